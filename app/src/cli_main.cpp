@@ -1,0 +1,57 @@
+// unbolt-cli: the headless front end (DESIGN.md §7).
+#include "cli_command.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <exception>
+
+namespace {
+
+QString usage()
+{
+    return QCoreApplication::translate(
+        "unbolt::app::Cli", "Usage: unbolt-cli COMMAND [options]\n"
+                            "\n"
+                            "Commands:\n"
+                            "  info MODEL [--json]                     parts, triangles, geometries, bounds, warnings\n"
+                            "  generate KIND [--PARAM VALUE] -o FILE   write a generated example assembly as glTF\n"
+                            "  generate --list                         list the example kinds and their parameters\n"
+                            "\n"
+                            "Exit status: 0 success, 2 bad input, 1 anything else.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication application(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("unbolt-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(UNBOLT_VERSION));
+    QStringList arguments = QCoreApplication::arguments();
+    arguments.removeFirst();
+    if (arguments.isEmpty() || arguments.front() == QLatin1String("--help") ||
+        arguments.front() == QLatin1String("-h")) {
+        QTextStream(arguments.isEmpty() ? stderr : stdout) << usage();
+        return arguments.isEmpty() ? unbolt::app::ExitBadInput : unbolt::app::ExitSuccess;
+    }
+    if (arguments.front() == QLatin1String("--version")) {
+        QTextStream(stdout) << "unbolt-cli " << UNBOLT_VERSION << '\n';
+        return unbolt::app::ExitSuccess;
+    }
+    const QString command = arguments.takeFirst();
+    try {
+        if (command == QLatin1String("info"))
+            return unbolt::app::runInfoCommand(arguments);
+        if (command == QLatin1String("generate"))
+            return unbolt::app::runGenerateCommand(arguments);
+        return unbolt::app::badInput(
+            QCoreApplication::translate("unbolt::app::Cli", "unknown command \"%1\" (try --help)").arg(command));
+    } catch (const std::bad_alloc&) {
+        QTextStream(stderr) << "unbolt-cli: out of memory\n";
+        return unbolt::app::ExitFailure;
+    } catch (const std::exception& error) {
+        QTextStream(stderr) << "unbolt-cli: " << QString::fromUtf8(error.what()) << '\n';
+        return unbolt::app::ExitFailure;
+    }
+}

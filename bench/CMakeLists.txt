@@ -1,0 +1,14 @@
+# unbolt-bench: benchmarks that print tables; never part of the test run. The blocking
+# benchmarks build from gpu/ alone; the model ones only in the full project.
+add_executable(unbolt-bench
+  bench_main.cpp
+  bench_table.h
+  bench_table.cpp
+)
+target_link_libraries(unbolt-bench PRIVATE unbolt::blocking unbolt::examples)
+unbolt_target_defaults(unbolt-bench)
+if(TARGET unbolt::model)
+  target_sources(unbolt-bench PRIVATE import_bench.cpp)
+  target_link_libraries(unbolt-bench PRIVATE unbolt::model)
+  target_compile_definitions(unbolt-bench PRIVATE UNBOLT_BENCH_MODEL=1)
+endif()

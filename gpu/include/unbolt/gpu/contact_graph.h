@@ -1,0 +1,45 @@
+// The contact graph (DESIGN.md §4): pairs whose surfaces come within δ, with an estimate of
+// the contact area and B's clustered outward normals, and local blocking from those normals.
+#pragma once
+
+#include "unbolt/gpu/scene.h"
+#include "unbolt/gpu/task_control.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace unbolt::gpu {
+
+struct ContactOptions {
+    double delta = 0;                  // contact tolerance (absolute)
+    double facingCosine = -0.5;        // triangle pairs count when n_A·n_B ≤ this
+    double normalClusterAngle = 0.02;  // radians: normals closer than this merge
+};
+
+struct Contact {
+    std::uint32_t a = 0, b = 0;  // a < b
+    double distance = 0;         // closest approach of the surfaces
+    double area = 0;             // estimated contact area
+    // World-frame outward normals of b's surface where it touches a, clustered. Moving a by d
+    // pushes into b iff d·n < 0 for one of them; moving b by d pushes into a iff d·n > 0.
+    std::vector<Eigen::Vector3d> normals;
+};
+
+struct ContactGraph {
+    std::size_t partCount = 0;
+    std::vector<Contact> contacts;  // sorted by (a, b)
+    std::vector<std::vector<std::uint32_t>> neighbours;
+
+    const Contact* find(std::uint32_t a, std::uint32_t b) const;
+    // Local blocking (paper §1.1): `blocker` blocks `moving` along d iff they touch and d
+    // points into the blocker at one of the contact normals.
+    bool locallyBlocks(std::uint32_t moving, std::uint32_t blocker, const Eigen::Vector3d& d,
+                       double tolerance = 1e-9) const;
+};
+
+// The default δ: 2ε plus 1e-4 of the assembly diagonal.
+double defaultContactDelta(double epsilon, double assemblyDiagonal);
+
+ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options, TaskControl* control = nullptr);
+
+}  // namespace unbolt::gpu

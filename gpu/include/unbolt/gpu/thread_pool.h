@@ -1,0 +1,51 @@
+// A fixed pool of std::thread workers with a parallel-for over index ranges (no TBB: gpu/
+// builds with the standard library alone).
+#pragma once
+
+#include "unbolt/gpu/task_control.h"
+
+#include <condition_variable>
+#include <cstddef>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace unbolt::gpu {
+
+class ThreadPool {
+public:
+    // threads = 0: one per hardware thread.
+    explicit ThreadPool(unsigned threads = 0);
+    ~ThreadPool();
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    unsigned size() const { return unsigned(m_workers.size()) + 1; }
+
+    // Calls body(begin, end) on disjoint chunks covering [0, count), on the workers and the
+    // calling thread, and returns when all are done. The first exception thrown by a chunk is
+    // rethrown here; remaining chunks are skipped, as they are once `control` is cancelled
+    // (then Cancelled is thrown).
+    void parallelFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body,
+                     std::size_t grain = 1, TaskControl* control = nullptr);
+
+    // The process-wide pool (hardware concurrency), created on first use.
+    static ThreadPool& shared();
+
+private:
+    struct Job;
+    void workerLoop();
+    static void runChunks(Job& job);
+
+    std::vector<std::thread> m_workers;
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::condition_variable m_done;
+    Job* m_job = nullptr;
+    std::size_t m_generation = 0;
+    std::size_t m_busy = 0;
+    bool m_stopping = false;
+    std::mutex m_callMutex;  // one parallelFor at a time; nested calls run inline
+};
+
+}  // namespace unbolt::gpu

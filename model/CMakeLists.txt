@@ -1,0 +1,15 @@
+# The document, import/export, persistence and planning core: Qt Core/Gui/Sql, no widgets.
+add_library(unbolt_model STATIC
+  src/assembly.cpp
+  src/assembly_import.cpp
+  src/assembly_info.cpp
+  src/example_assembly.cpp
+  src/geometry_identity.cpp
+  src/gltf_writer.cpp
+)
+add_library(unbolt::model ALIAS unbolt_model)
+target_include_directories(unbolt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(unbolt_model
+  PUBLIC unbolt::blocking unbolt::examples Qt6::Core Qt6::Gui Qt6::Sql
+  PRIVATE assimp::assimp)
+unbolt_qt_defaults(unbolt_model)

@@ -1,0 +1,68 @@
+// The assembly of DESIGN.md §2: parts (rigid bodies) placed in the world, sharing geometries.
+#pragma once
+
+#include "unbolt/gpu/mesh.h"
+#include "unbolt/gpu/mesh_preparation.h"
+
+#include <Eigen/Core>
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <vector>
+
+namespace unbolt::model {
+
+// x_world = rotation * x_local + translation, rotation proper (det = +1).
+struct RigidTransform {
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+    Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return rotation * p + translation; }
+    bool operator==(const RigidTransform&) const = default;
+};
+
+// A mesh in its local frame, prepared (welded, oriented, classified), shared by its instances.
+struct Geometry {
+    QString name;
+    gpu::TriangleMesh mesh;
+    gpu::MeshPreparationReport preparation;
+};
+
+struct Part {
+    QString name;      // unique within the assembly (the node path where plain names repeat)
+    QString nodePath;  // the scene path of the node in the source file
+    int geometry = -1;
+    RigidTransform transform;
+    std::array<float, 4> colour{0.72f, 0.72f, 0.74f, 1.0f};  // linear RGBA
+};
+
+// A part of the file that was not imported, and why.
+struct DroppedPart {
+    QString nodePath;
+    QString reason;
+};
+
+// How shared geometry was found: the file's own instancing, or equal canonical forms.
+struct InstancingStatistics {
+    int fileInstances = 0;      // parts that reuse a geometry by the file's instancing
+    int detectedInstances = 0;  // parts matched to another geometry by canonical form
+};
+
+struct Assembly {
+    QString sourcePath;
+    QString format;  // "gltf", "obj", "stl", …
+    QString units;   // "m", "mm", "LDU" or "unspecified"
+    Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+    std::vector<Geometry> geometries;
+    std::vector<Part> parts;  // in the pre-order numbering of DESIGN.md §7
+    std::vector<DroppedPart> dropped;
+    QStringList warnings;
+    InstancingStatistics instancing;
+};
+
+gpu::BoundingBox worldBoundingBox(const Assembly& assembly, const Part& part);
+gpu::BoundingBox worldBoundingBox(const Assembly& assembly);
+std::size_t placedTriangleCount(const Assembly& assembly);
+
+}  // namespace unbolt::model

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine for Unbolt: installs the Debian packages that are missing,
+# configures and builds, then runs the main job on a bundled example (`demo`) or the whole test
+# suite (`test`). Run as root or as a user with sudo.
+#
+#   bash scripts/bootstrap.sh demo    # build, then generate and process the bundled example
+#   bash scripts/bootstrap.sh test    # build, then run every test (GUI tests under xvfb-run)
+#   bash scripts/bootstrap.sh build   # build only
+set -euo pipefail
+
+mode=${1:-build}
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${UNBOLT_BUILD_DIR:-$root/build}
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+  libqt6sql6-sqlite libgl-dev libegl-dev libglx-dev libgl1-mesa-dri
+  libassimp-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libsqlite3-dev sqlite3
+  libgtest-dev xvfb xauth clang-format poppler-utils
+)
+
+install_missing_packages() {
+  local missing=()
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "bootstrap: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  local launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_CUDA_COMPILER_LAUNCHER=ccache)
+  cmake -G Ninja -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNBOLT_CUDA="${UNBOLT_CUDA:-AUTO}" "${launcher[@]}"
+  cmake --build "$build" -j2
+}
+
+check_format() {
+  local files
+  mapfile -t files < <(cd "$root" && git ls-files '*.cpp' '*.h' '*.cu' '*.cuh' 2>/dev/null || true)
+  [ ${#files[@]} -eq 0 ] && return 0
+  (cd "$root" && clang-format --dry-run --Werror "${files[@]}")
+  echo "bootstrap: clang-format check passed (${#files[@]} files)"
+}
+
+run_demo() {
+  local out="$build/demo"
+  mkdir -p "$out"
+  "$build/app/unbolt-cli" generate press -o "$out/press.glb"
+  "$build/app/unbolt-cli" info "$out/press.glb"
+  echo "bootstrap: the bundled example is in $out/press.glb"
+}
+
+run_tests() {
+  check_format
+  # GUI tests need a display: run the whole suite under a virtual X server with Mesa.
+  xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir "$build" --output-on-failure -j2 --timeout 900
+}
+
+install_missing_packages
+configure_and_build
+case "$mode" in
+  demo) run_demo ;;
+  test) run_tests ;;
+  build) ;;
+  *) echo "usage: $0 demo|test|build" >&2; exit 2 ;;
+esac

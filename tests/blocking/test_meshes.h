@@ -1,0 +1,62 @@
+// Small closed meshes for blocking-engine tests: boxes and cylinders.
+#pragma once
+
+#include "unbolt/gpu/mesh.h"
+
+#include <cmath>
+
+namespace unbolt::gpu::test {
+
+// Axis-aligned box [lo, hi], outward oriented, 12 triangles.
+inline TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+    TriangleMesh mesh;
+    for (int i = 0; i < 8; ++i)
+        mesh.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        mesh.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
+        mesh.triangles.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
+    }
+    return mesh;
+}
+
+// Cylinder along z with `segments` sides, radius r, from z0 to z1, outward oriented.
+inline TriangleMesh cylinder(double r, double z0, double z1, int segments)
+{
+    TriangleMesh mesh;
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < segments; ++i) {
+        const double a = 2 * pi * i / segments;
+        mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z0);
+        mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z1);
+    }
+    const std::uint32_t bottom = std::uint32_t(mesh.vertices.size());
+    mesh.vertices.emplace_back(0, 0, z0);
+    const std::uint32_t top = std::uint32_t(mesh.vertices.size());
+    mesh.vertices.emplace_back(0, 0, z1);
+    for (int i = 0; i < segments; ++i) {
+        const std::uint32_t a0 = std::uint32_t(2 * i), a1 = a0 + 1;
+        const std::uint32_t b0 = std::uint32_t(2 * ((i + 1) % segments)), b1 = b0 + 1;
+        mesh.triangles.push_back({a0, b0, b1});
+        mesh.triangles.push_back({a0, b1, a1});
+        mesh.triangles.push_back({bottom, b0, a0});
+        mesh.triangles.push_back({top, a1, b1});
+    }
+    return mesh;
+}
+
+// Splits every triangle's vertices apart (as files with per-face normals store them).
+inline TriangleMesh unwelded(const TriangleMesh& mesh)
+{
+    TriangleMesh out;
+    for (const Triangle& t : mesh.triangles) {
+        const std::uint32_t base = std::uint32_t(out.vertices.size());
+        for (std::uint32_t v : t)
+            out.vertices.push_back(mesh.vertices[v]);
+        out.triangles.push_back({base, base + 1, base + 2});
+    }
+    return out;
+}
+
+}  // namespace unbolt::gpu::test

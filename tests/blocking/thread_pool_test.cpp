@@ -1,0 +1,83 @@
+// The thread pool: covers every index once, propagates exceptions, honours cancellation.
+#include "unbolt/gpu/thread_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <vector>
+
+namespace unbolt::gpu {
+namespace {
+
+TEST(ThreadPool, CoversEveryIndexExactlyOnce)
+{
+    ThreadPool pool(4);
+    std::vector<std::atomic<int>> hits(10007);
+    pool.parallelFor(
+        hits.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                ++hits[i];
+        },
+        13);
+    for (const auto& h : hits)
+        EXPECT_EQ(h.load(), 1);
+}
+
+TEST(ThreadPool, NestedCallsRunInline)
+{
+    ThreadPool pool(3);
+    std::atomic<int> total{0};
+    pool.parallelFor(8, [&](std::size_t, std::size_t) {
+        pool.parallelFor(5, [&](std::size_t b, std::size_t e) { total += int(e - b); });
+    });
+    EXPECT_EQ(total.load(), 40);
+}
+
+TEST(ThreadPool, RethrowsTheFirstException)
+{
+    ThreadPool pool(4);
+    EXPECT_THROW(pool.parallelFor(100,
+                                  [](std::size_t begin, std::size_t) {
+                                      if (begin == 42)
+                                          throw std::runtime_error("boom");
+                                  }),
+                 std::runtime_error);
+    // The pool stays usable.
+    std::atomic<int> count{0};
+    pool.parallelFor(10, [&](std::size_t b, std::size_t e) { count += int(e - b); });
+    EXPECT_EQ(count.load(), 10);
+}
+
+TEST(ThreadPool, CancellationStopsAndThrows)
+{
+    ThreadPool pool(2);
+    TaskControl control;
+    std::atomic<int> done{0};
+    EXPECT_THROW(pool.parallelFor(
+                     100000,
+                     [&](std::size_t, std::size_t) {
+                         if (++done == 10)
+                             control.requestCancel();
+                     },
+                     1, &control),
+                 Cancelled);
+    EXPECT_LT(done.load(), 100000);
+}
+
+TEST(TaskControl, ReportsProgress)
+{
+    TaskControl control;
+    double last = -1;
+    std::string stage;
+    control.setProgressCallback([&](double f, std::string_view s) {
+        last = f;
+        stage = s;
+    });
+    control.report(0.5, "catalog");
+    EXPECT_EQ(last, 0.5);
+    EXPECT_EQ(stage, "catalog");
+}
+
+}  // namespace
+}  // namespace unbolt::gpu

@@ -1,0 +1,117 @@
+// The editor's main window: opens with its panels, imports a model off the GUI thread, shows
+// the parts, restores its layout. Screenshots go to $UNBOLT_SCREENSHOT_DIR.
+#include "main_window.h"
+#include "test_files.h"
+#include "test_meshes.h"
+
+#include "unbolt/views/assembly_tree.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTimer>
+
+namespace {
+
+void saveScreenshot(QWidget& widget, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("UNBOLT_SCREENSHOT_DIR");
+    if (dir.isEmpty())
+        return;
+    QDir().mkpath(dir);
+    widget.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("UnboltTests"));
+        QCoreApplication::setApplicationName(QStringLiteral("UnboltGuiTests"));
+        QSettings().clear();
+    }
+
+    void opensWithItsPanels()
+    {
+        unbolt::app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QStringList expected{QStringLiteral("partsDock"), QStringLiteral("constraintsDock"),
+                                   QStringLiteral("stepsDock"), QStringLiteral("diagnosticsDock"),
+                                   QStringLiteral("statisticsDock")};
+        for (const QString& name : expected) {
+            auto* dock = window.findChild<QDockWidget*>(name);
+            QVERIFY2(dock, qPrintable(name));
+            QVERIFY(dock->isVisible());
+        }
+        saveScreenshot(window, QStringLiteral("main-window-empty"));
+    }
+
+    void importsAModelAndListsItsParts()
+    {
+        QTemporaryDir dir;
+        unbolt::model::test::GltfBuilder gltf;
+        const int cube = gltf.addMesh(unbolt::gpu::test::box({0, 0, 0}, {1, 1, 1}), QStringLiteral("cube"),
+                                      gltf.addMaterial(0.8f, 0.3f, 0.1f));
+        const int group = gltf.addNode(QStringLiteral("frame"), -1);
+        for (int i = 0; i < 4; ++i)
+            gltf.addNode(QStringLiteral("block.%1").arg(i), cube, group,
+                         {{QStringLiteral("translation"), QJsonArray{1.5 * i, 0, 0}}});
+        const QString path = dir.filePath(QStringLiteral("blocks.gltf"));
+        gltf.write(path);
+
+        unbolt::app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.importModel(path));
+        QVERIFY(window.assembly());
+        QCOMPARE(window.assembly()->parts.size(), std::size_t(4));
+        auto* tree = window.findChild<unbolt::views::AssemblyTree*>();
+        QVERIFY(tree);
+        QCOMPARE(tree->topLevelItemCount(), 1);  // the "frame" group
+        QCOMPARE(tree->topLevelItem(0)->childCount(), 4);
+        QCOMPARE(tree->topLevelItem(0)->child(2)->text(0), QStringLiteral("block.2"));
+        QVERIFY(window.windowTitle().contains(QStringLiteral("blocks.gltf")));
+        saveScreenshot(window, QStringLiteral("main-window-imported"));
+    }
+
+    void aFailedImportKeepsTheWindowUsable()
+    {
+        unbolt::app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        // The failure message box is modal: close it as soon as it shows.
+        QTimer::singleShot(200, [] {
+            if (QWidget* box = QApplication::activeModalWidget())
+                box->close();
+        });
+        QVERIFY(!window.importModel(QStringLiteral("/no/such/model.glb")));
+        QVERIFY(!window.assembly());
+    }
+
+    void restoresItsDockLayout()
+    {
+        {
+            unbolt::app::MainWindow window;
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.findChild<QDockWidget*>(QStringLiteral("statisticsDock"))->hide();
+            window.close();
+        }
+        unbolt::app::MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(!again.findChild<QDockWidget*>(QStringLiteral("statisticsDock"))->isVisible());
+        QVERIFY(again.findChild<QDockWidget*>(QStringLiteral("partsDock"))->isVisible());
+    }
+};
+
+}  // namespace
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

@@ -1,0 +1,10 @@
+# Widgets, the 3D viewport and the panels of the editor.
+add_library(unbolt_views STATIC
+  include/unbolt/views/assembly_tree.h
+  src/assembly_tree.cpp
+)
+add_library(unbolt::views ALIAS unbolt_views)
+target_include_directories(unbolt_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(unbolt_views PUBLIC unbolt::model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::PrintSupport Qt6::Svg)
+set_target_properties(unbolt_views PROPERTIES AUTOMOC ON)
+unbolt_qt_defaults(unbolt_views)
