@@ -3,6 +3,7 @@
 add_executable(unbolt-cli
   src/cli_main.cpp
   src/cli_command.h
+  src/cli_blocking.cpp
   src/cli_generate.cpp
   src/cli_info.cpp
 )

@@ -24,11 +24,18 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/UnboltCuda.cmake)
 
 add_library(unbolt_blocking STATIC
   src/backend.cpp
+  src/blocking_engine.cpp
+  src/blocking_store.cpp
   src/constellation_catalog.cpp
   src/contact_graph.cpp
+  src/contact_serialization.cpp
+  src/cspace_primitives.cpp
+  src/direction_samplers.cpp
   src/erosion.cpp
   src/mesh.cpp
   src/mesh_preparation.cpp
+  src/prepared_geometry.cpp
+  src/primitive_bvh.cpp
   src/principal_frame.cpp
   src/scene.cpp
   src/thread_pool.cpp

@@ -3,9 +3,11 @@ add_library(unbolt_model STATIC
   src/assembly.cpp
   src/assembly_import.cpp
   src/assembly_info.cpp
+  src/blocking_scene.cpp
   src/example_assembly.cpp
   src/geometry_identity.cpp
   src/gltf_writer.cpp
+  src/project_file.cpp
 )
 add_library(unbolt::model ALIAS unbolt_model)
 target_include_directories(unbolt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

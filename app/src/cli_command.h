@@ -10,6 +10,9 @@ enum ExitStatus { ExitSuccess = 0, ExitFailure = 1, ExitBadInput = 2, ExitTarget
 
 int runInfoCommand(const QStringList& arguments);
 int runGenerateCommand(const QStringList& arguments);
+int runPreprocessCommand(const QStringList& arguments);
+int runBlockersCommand(const QStringList& arguments);
+int runStatsCommand(const QStringList& arguments);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

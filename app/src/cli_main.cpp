@@ -11,14 +11,20 @@ namespace {
 QString usage()
 {
     return QCoreApplication::translate(
-        "unbolt::app::Cli", "Usage: unbolt-cli COMMAND [options]\n"
-                            "\n"
-                            "Commands:\n"
-                            "  info MODEL [--json]                     parts, triangles, geometries, bounds, warnings\n"
-                            "  generate KIND [--PARAM VALUE] -o FILE   write a generated example assembly as glTF\n"
-                            "  generate --list                         list the example kinds and their parameters\n"
-                            "\n"
-                            "Exit status: 0 success, 2 bad input, 1 anything else.\n");
+        "unbolt::app::Cli",
+        "Usage: unbolt-cli COMMAND [options]\n"
+        "\n"
+        "Commands:\n"
+        "  info MODEL [--json]                     parts, triangles, geometries, bounds, warnings\n"
+        "  generate KIND [--PARAM VALUE] -o FILE   write a generated example assembly as glTF\n"
+        "  generate --list                         list the example kinds and their parameters\n"
+        "  preprocess MODEL -o PROJECT.unbolt      compute the blocking data: [--backend auto|cpu|cuda]\n"
+        "                                          [--erosion E] [--broad R|off] [--no-catalog] [--no-filter]\n"
+        "  blockers MODEL|PROJECT --part I --direction X,Y,Z [--json]\n"
+        "                                          what blocks a part's motion along a sampled direction\n"
+        "  stats MODEL|PROJECT                     catalog, exhaustion, primitives, T_prep\n"
+        "\n"
+        "Exit status: 0 success, 2 bad input, 1 anything else.\n");
 }
 
 }  // namespace
@@ -45,6 +51,12 @@ int main(int argc, char** argv)
             return unbolt::app::runInfoCommand(arguments);
         if (command == QLatin1String("generate"))
             return unbolt::app::runGenerateCommand(arguments);
+        if (command == QLatin1String("preprocess"))
+            return unbolt::app::runPreprocessCommand(arguments);
+        if (command == QLatin1String("blockers"))
+            return unbolt::app::runBlockersCommand(arguments);
+        if (command == QLatin1String("stats"))
+            return unbolt::app::runStatsCommand(arguments);
         return unbolt::app::badInput(
             QCoreApplication::translate("unbolt::app::Cli", "unknown command \"%1\" (try --help)").arg(command));
     } catch (const std::bad_alloc&) {

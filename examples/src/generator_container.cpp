@@ -19,7 +19,8 @@ Assembly buildContainer(const ResolvedParameters& p)
     const int plateMesh = b.addMesh(box({-halfX, 0, -halfZ}, {halfX, plate, halfZ}, "plate"));
     // Side wall spans the full depth; an end wall is it turned 90 degrees, fitting between the sides.
     const int sideMesh = b.addMesh(box({-wall / 2, 0, -halfZ}, {wall / 2, wallHeight, halfZ}, "side wall"));
-    const int endMesh = b.addMesh(box({-(halfX - wall), 0, -wall / 2}, {halfX - wall, wallHeight, wall / 2}, "end wall"));
+    const int endMesh =
+        b.addMesh(box({-(halfX - wall), 0, -wall / 2}, {halfX - wall, wallHeight, wall / 2}, "end wall"));
     const int blockMesh = b.addMesh(box({0, 0, 0}, {0.15 * f, 0.15 * f, 0.10 * f}, "inner block"));
 
     const int bottom = b.addPart("bottom", plateMesh, Pose{}, palette::wood);

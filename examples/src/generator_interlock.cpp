@@ -18,15 +18,15 @@ Assembly buildInterlock(const ResolvedParameters& p)
     const double length = 0.10, width = 0.05, bar = 0.01;
     const double pitch = length - 2 * bar;
     AssemblyBuilder b("interlock");
-    const int linkMesh = b.addMesh(extrudeAnnulus(rectangleLoop({-length / 2, -width / 2}, {length / 2, width / 2}, 1),
-                                                  rectangleLoop({-length / 2 + bar, -width / 2 + bar},
-                                                                {length / 2 - bar, width / 2 - bar}, 1),
-                                                  -bar / 2, bar / 2, "chain link"));
+    const int linkMesh = b.addMesh(
+        extrudeAnnulus(rectangleLoop({-length / 2, -width / 2}, {length / 2, width / 2}, 1),
+                       rectangleLoop({-length / 2 + bar, -width / 2 + bar}, {length / 2 - bar, width / 2 - bar}, 1),
+                       -bar / 2, bar / 2, "chain link"));
     std::vector<int> ids;
     for (int i = 0; i < links; ++i) {
         Pose pose;
         if (i % 2 == 1)
-            pose.rotation = quarterTurnX(1);   // into the xz plane
+            pose.rotation = quarterTurnX(1);  // into the xz plane
         pose.translation = {pitch * i, 0, 0};
         ids.push_back(b.addPart(numbered("link", i + 1), linkMesh, pose, i % 2 ? palette::brass : palette::steel));
     }

@@ -41,17 +41,17 @@ Assembly buildPress(const ResolvedParameters& p)
     const int baseMesh = b.addMesh(box({-0.15, 0, -0.12}, {0.15, 0.04, 0.14}, "base plate"));
     GridSolid column({-0.05, -screwX - cellHalf, -screwX + cellHalf, screwX - cellHalf, screwX + cellHalf, 0.05},
                      {0.04, 0.37, 0.40}, {-0.11, screwZ - cellHalf, screwZ + cellHalf, -0.03}, N);
-    column.fill({-1, -1, -1}, {1, 1, 1});
+    column.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     for (const double sx : {-screwX, screwX})
         column.drill({sx - 1e-6, 0.37, screwZ - 1e-6}, {sx + 1e-6, 0.40, screwZ + 1e-6}, 1, screwR);
     const int columnMesh = b.addMesh(column.build("column"));
 
     const double frontWall = 0.059;
-    GridSolid head({-0.05, -screwX - cellHalf, -screwX + cellHalf, -channel, channel, screwX - cellHalf,
-                    screwX + cellHalf, 0.05},
-                   {0.40, shaftY - 0.008, shaftY + 0.008, 0.52},
-                   {-0.11, screwZ - cellHalf, screwZ + cellHalf, -0.03, -0.008, 0.008, frontWall, 0.069, 0.079}, N);
-    head.fill({-1, -1, -1}, {1, 1, 1});
+    GridSolid head(
+        {-0.05, -screwX - cellHalf, -screwX + cellHalf, -channel, channel, screwX - cellHalf, screwX + cellHalf, 0.05},
+        {0.40, shaftY - 0.008, shaftY + 0.008, 0.52},
+        {-0.11, screwZ - cellHalf, screwZ + cellHalf, -0.03, -0.008, 0.008, frontWall, 0.069, 0.079}, N);
+    head.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     head.fill({-channel, 0, -0.03}, {channel, 1, frontWall}, false);
     head.drill({-0.05, shaftY - 1e-6, -1e-6}, {-channel, shaftY + 1e-6, 1e-6}, 0, shaftR);
     head.drill({channel, shaftY - 1e-6, -1e-6}, {0.05, shaftY + 1e-6, 1e-6}, 0, shaftR);
@@ -63,7 +63,7 @@ Assembly buildPress(const ResolvedParameters& p)
 
     GridSolid cover({-0.05, -screwX - cellHalf, -screwX + cellHalf, screwX - cellHalf, screwX + cellHalf, 0.05},
                     {0.40, shaftY - cellHalf, shaftY + cellHalf, 0.52}, {0.079, 0.085}, N);
-    cover.fill({-1, -1, -1}, {1, 1, 1});
+    cover.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     for (const double sx : {-screwX, screwX})
         cover.drill({sx - 1e-6, shaftY - 1e-6, 0}, {sx + 1e-6, shaftY + 1e-6, 1}, 2, screwR);
     const int coverMesh = b.addMesh(cover.build("front cover"));
@@ -98,8 +98,9 @@ Assembly buildPress(const ResolvedParameters& p)
     const int shaftMesh = b.addMesh(cylinderY(shaftR, -0.058, 0.075, N, kRoundPhase, "shaft"));
     const int collarMesh = b.addMesh(tubeY(0.012, shaftR, 0, 0.008, N, kRoundPhase, "collar"));
 
-    GridSolid hub({0.05, 0.075}, {0.44, shaftY - 0.008, shaftY + 0.008, 0.48}, {-0.012, -0.008, 0.008, 0.010, 0.026, 0.03}, N);
-    hub.fill({-1, -1, -1}, {1, 1, 1});
+    GridSolid hub({0.05, 0.075}, {0.44, shaftY - 0.008, shaftY + 0.008, 0.48},
+                  {-0.012, -0.008, 0.008, 0.010, 0.026, 0.03}, N);
+    hub.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     hub.drill({0, shaftY - 1e-6, -1e-6}, {1, shaftY + 1e-6, 1e-6}, 0, shaftR);
     hub.drill({0, 0, 0.018 - 1e-6}, {1, 1, 0.018 + 1e-6}, 1, 0.005);
     const int hubMesh = b.addMesh(hub.build("hub"));
@@ -128,7 +129,8 @@ Assembly buildPress(const ResolvedParameters& p)
     const int hubPart = b.addPart("hub", hubMesh, Pose{}, palette::darkSteel);
     const int lever = b.addPart("lever", leverMesh, translation({0.0625, 0, 0.018}), palette::steel);
     const int knobTop = b.addPart("knob.top", knobMesh, translation({0.0625, 0.62, 0.018}), palette::black);
-    const int knobBottom = b.addPart("knob.bottom", knobMesh, along(quarterTurnZ(2), {0.0625, 0.30, 0.018}), palette::black);
+    const int knobBottom =
+        b.addPart("knob.bottom", knobMesh, along(quarterTurnZ(2), {0.0625, 0.30, 0.018}), palette::black);
     const int anvil = b.addPart("anvil", anvilMesh, Pose{}, palette::castIron);
     const int work = b.addPart("workpiece", workMesh, translation({0, 0.12, 0.04}), palette::copper);
     const int coverPart = b.addPart("front cover", coverMesh, Pose{}, palette::slate);
@@ -150,8 +152,10 @@ Assembly buildPress(const ResolvedParameters& p)
     b.addContact(hd, coverPart);
     int n = 1;
     for (const double sx : {-screwX, screwX}) {
-        const int washer = b.addPart(numbered("washer", n), washerMesh, translation({sx, 0.52, screwZ}), palette::steel);
-        const int screw = b.addPart(numbered("screw.head", n), screwMesh, translation({sx, 0.522, screwZ}), palette::black);
+        const int washer =
+            b.addPart(numbered("washer", n), washerMesh, translation({sx, 0.52, screwZ}), palette::steel);
+        const int screw =
+            b.addPart(numbered("screw.head", n), screwMesh, translation({sx, 0.522, screwZ}), palette::black);
         b.addContact(hd, washer);
         b.addContact(washer, screw);
         b.addContact(screw, hd);

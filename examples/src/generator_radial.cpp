@@ -26,9 +26,9 @@ Assembly buildRadial(const ResolvedParameters& p)
     const double caseRadius = facet / std::cos(kPi / n);
     const double caseHalfHeight = 0.1;
 
-    const int caseMesh = b.addMesh(lathe({{0, -caseHalfHeight}, {caseRadius, -caseHalfHeight},
-                                          {caseRadius, caseHalfHeight}, {0, caseHalfHeight}},
-                                         n, -kPi / n, false, "crankcase"));
+    const int caseMesh = b.addMesh(
+        lathe({{0, -caseHalfHeight}, {caseRadius, -caseHalfHeight}, {caseRadius, caseHalfHeight}, {0, caseHalfHeight}},
+              n, -kPi / n, false, "crankcase"));
     std::vector<Eigen::Vector2d> barrel{{0, 0}, {0.055, 0}, {0.055, 0.01}, {0.045, 0.01}};
     for (double y = 0.03; y + 0.004 < 0.165; y += 0.008) {
         barrel.emplace_back(0.045, y);
@@ -41,24 +41,29 @@ Assembly buildRadial(const ResolvedParameters& p)
     barrel.emplace_back(0.05, 0.17);
     barrel.emplace_back(0, 0.17);
     const int barrelMesh = b.addMesh(lathe(barrel, 48, kRoundPhase, false, "cylinder barrel"));
-    const int headMesh = b.addMesh(lathe({{0, 0}, {0.05, 0}, {0.055, 0.02}, {0.05, 0.05}, {0.035, 0.07}, {0.02, 0.08}, {0, 0.08}},
-                                         48, kRoundPhase, false, "cylinder head"));
-    const int plugMesh = b.addMesh(lathe({{0, 0}, {0.011, 0}, {0.011, 0.012}, {0.007, 0.014}, {0.006, 0.05}, {0.003, 0.055}, {0, 0.055}},
-                                         24, kRoundPhase, false, "spark plug"));
+    const int headMesh =
+        b.addMesh(lathe({{0, 0}, {0.05, 0}, {0.055, 0.02}, {0.05, 0.05}, {0.035, 0.07}, {0.02, 0.08}, {0, 0.08}}, 48,
+                        kRoundPhase, false, "cylinder head"));
+    const int plugMesh =
+        b.addMesh(lathe({{0, 0}, {0.011, 0}, {0.011, 0.012}, {0.007, 0.014}, {0.006, 0.05}, {0.003, 0.055}, {0, 0.055}},
+                        24, kRoundPhase, false, "spark plug"));
     const int boltMesh = b.addMesh(capScrew(0.005, 0.01, 0.012, 0.008, 24, 0, "clamp bolt"));
-    const int noseMesh = b.addMesh(lathe({{0, 0}, {0.1, 0}, {0.08, 0.08}, {0.05, 0.1}, {0, 0.1}}, 48, kRoundPhase, false, "nose case"));
+    const int noseMesh =
+        b.addMesh(lathe({{0, 0}, {0.1, 0}, {0.08, 0.08}, {0.05, 0.1}, {0, 0.1}}, 48, kRoundPhase, false, "nose case"));
     const int shaftMesh = b.addMesh(cylinderY(0.02, 0, 0.1, 6, -kPi / 6, "propeller shaft"));
     const int hubMesh = b.addMesh(tubeY(0.045, 0.02, 0, 0.08, 6, -kPi / 6, "propeller hub"));
     const double hubFacet = 0.045 * std::cos(kPi / 6);
     Pose upright;
     upright.rotation = quarterTurnX(-1);
-    Mesh blade = transformed(extrudePolygon({{hubFacet, -0.015}, {0.1, -0.035}, {0.5, -0.02}, {0.52, 0}, {0.5, 0.02},
-                                             {0.1, 0.035}, {hubFacet, 0.015}},
-                                            0.01, 0.07),
-                             upright);
+    Mesh blade = transformed(
+        extrudePolygon(
+            {{hubFacet, -0.015}, {0.1, -0.035}, {0.5, -0.02}, {0.52, 0}, {0.5, 0.02}, {0.1, 0.035}, {hubFacet, 0.015}},
+            0.01, 0.07),
+        upright);
     blade.name = "propeller blade";
     const int bladeMesh = b.addMesh(std::move(blade));
-    const int rearMesh = b.addMesh(lathe({{0, -0.05}, {0.1, -0.05}, {0.1, 0}, {0, 0}}, 48, kRoundPhase, false, "rear cover"));
+    const int rearMesh =
+        b.addMesh(lathe({{0, -0.05}, {0.1, -0.05}, {0.1, 0}, {0, 0}}, 48, kRoundPhase, false, "rear cover"));
 
     const int crankcase = b.addPart("crankcase", caseMesh, Pose{}, palette::darkSteel);
     Facts& facts = b.facts();
@@ -82,9 +87,9 @@ Assembly buildRadial(const ResolvedParameters& p)
         std::vector<int> group{barrelPart, head, plug};
         for (int k = 0; k < 4; ++k) {
             const double a = kPi / 4 + kPi / 2 * k;
-            const int bolt = b.addPart(numbered("clamp bolt" + tag, k + 1), boltMesh,
-                                       at({0.064 * std::cos(a), 0.01, 0.064 * std::sin(a)}), palette::black,
-                                       "cylinder" + tag);
+            const int bolt =
+                b.addPart(numbered("clamp bolt" + tag, k + 1), boltMesh,
+                          at({0.064 * std::cos(a), 0.01, 0.064 * std::sin(a)}), palette::black, "cylinder" + tag);
             b.addContact(bolt, barrelPart);
             b.addContact(bolt, crankcase);
             group.push_back(bolt);
@@ -92,7 +97,8 @@ Assembly buildRadial(const ResolvedParameters& p)
         facts.recurringGroups.push_back(group);
     }
     const int nose = b.addPart("nose case", noseMesh, translation({0, caseHalfHeight, 0}), palette::darkSteel);
-    const int shaft = b.addPart("propeller shaft", shaftMesh, translation({0, caseHalfHeight + 0.1, 0}), palette::steel);
+    const int shaft =
+        b.addPart("propeller shaft", shaftMesh, translation({0, caseHalfHeight + 0.1, 0}), palette::steel);
     const int hub = b.addPart("propeller hub", hubMesh, translation({0, caseHalfHeight + 0.1, 0}), palette::wood);
     const int rear = b.addPart("rear cover", rearMesh, translation({0, -caseHalfHeight, 0}), palette::darkSteel);
     b.addContact(crankcase, nose);

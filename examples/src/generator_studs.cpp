@@ -64,10 +64,10 @@ Assembly buildStuds(const ResolvedParameters& p)
     const int layers = p.integer("layers");
     AssemblyBuilder b("studs");
 
-    const int brickMesh = b.addMesh(studdedBlock(-2 * kPitch + kInset, 2 * kPitch - kInset, -kPitch + kInset,
-                                                 kPitch - kInset, kBrickHeight,
-                                                 {-1.5 * kPitch, -0.5 * kPitch, 0.5 * kPitch, 1.5 * kPitch},
-                                                 {-0.5 * kPitch, 0.5 * kPitch}, kStudHeight, "brick 2x4"));
+    const int brickMesh =
+        b.addMesh(studdedBlock(-2 * kPitch + kInset, 2 * kPitch - kInset, -kPitch + kInset, kPitch - kInset,
+                               kBrickHeight, {-1.5 * kPitch, -0.5 * kPitch, 0.5 * kPitch, 1.5 * kPitch},
+                               {-0.5 * kPitch, 0.5 * kPitch}, kStudHeight, "brick 2x4"));
     std::vector<double> plateX, plateZ;
     for (int i = 0; i < 4 * columns; ++i)
         plateX.push_back((i + 0.5) * kPitch);
@@ -86,9 +86,9 @@ Assembly buildStuds(const ResolvedParameters& p)
             for (int c = 0; c < columns; ++c) {
                 const double x = (4 * c + 2 + (l % 2 ? 2 : 0)) * kPitch;
                 const double z = (2 * r + 1) * kPitch;
-                at(l, c, r) = b.addPart("brick.L" + std::to_string(l) + ".c" + std::to_string(c) + ".r" + std::to_string(r),
-                                        brickMesh, translation({x, l * kBrickHeight, z}),
-                                        colours[(l + c + r) % 4], "layer." + std::to_string(l));
+                at(l, c, r) = b.addPart(
+                    "brick.L" + std::to_string(l) + ".c" + std::to_string(c) + ".r" + std::to_string(r), brickMesh,
+                    translation({x, l * kBrickHeight, z}), colours[(l + c + r) % 4], "layer." + std::to_string(l));
             }
     Facts& facts = b.facts();
     for (int l = 0; l < layers; ++l)

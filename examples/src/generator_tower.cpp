@@ -38,7 +38,7 @@ std::vector<Eigen::Vector2d> sector(double rIn, double rOut, double halfAngle, d
 Mesh flatSector(double rIn, double rOut, double halfAngle, int pieces, double height, std::string name)
 {
     Pose upright;
-    upright.rotation = quarterTurnX(-1);   // extrusion z -> y
+    upright.rotation = quarterTurnX(-1);  // extrusion z -> y
     Mesh m = transformed(extrudePolygon(sector(rIn, rOut, halfAngle, 0, pieces), 0, height), upright);
     m.name = std::move(name);
     return m;
@@ -69,7 +69,7 @@ Assembly buildTower(const ResolvedParameters& p)
     const double wallOut = columnRadius - 1.0, wallIn = wallOut - 0.8;
     const double floorT = 0.3;
     const double baseH = 0.25, shaftH = 2.8, capitalH = 0.3;
-    const double capitalHalf = 0.45 * std::cos(kPi / 4);   // square capital top half-size
+    const double capitalHalf = 0.45 * std::cos(kPi / 4);  // square capital top half-size
     const double archT = 0.5;
     const double footEnd = chord / 2 - ((archT / 2) * std::tan(halfBay) + 0.05);
     const double intrados = chord / 2 - 0.8 * capitalHalf;
@@ -83,8 +83,16 @@ Assembly buildTower(const ResolvedParameters& p)
     const int floorMesh = b.addMesh(flatSector(wallIn, outerRadius, halfBay, arcPieces, floorT, "floor segment"));
     const double courseH = (colonnadeH + archH) / 4;
     const int blockMesh = b.addMesh(flatSector(wallIn, wallOut, halfBay, arcPieces, courseH, "wall block"));
-    const int baseMesh = b.addMesh(lathe({{0, 0}, {0.30, 0}, {0.30, 0.06}, {0.28, 0.08}, {0.26, 0.10}, {0.26, 0.15},
-                                          {0.24, 0.17}, {0.22, 0.21}, {0.22, baseH}, {0, baseH}},
+    const int baseMesh = b.addMesh(lathe({{0, 0},
+                                          {0.30, 0},
+                                          {0.30, 0.06},
+                                          {0.28, 0.08},
+                                          {0.26, 0.10},
+                                          {0.26, 0.15},
+                                          {0.24, 0.17},
+                                          {0.22, 0.21},
+                                          {0.22, baseH},
+                                          {0, baseH}},
                                          32, kRoundPhase, false, "column base"));
     std::vector<Eigen::Vector2d> shaftProfile{{0, 0}};
     for (int i = 0; i <= 8; ++i) {
@@ -94,8 +102,8 @@ Assembly buildTower(const ResolvedParameters& p)
     }
     shaftProfile.emplace_back(0, shaftH);
     const int shaftMesh = b.addMesh(lathe(shaftProfile, 32, kRoundPhase, false, "column shaft"));
-    const int capitalMesh = b.addMesh(lathe({{0, 0}, {0.25, 0}, {0.45, 0.2}, {0.45, capitalH}, {0, capitalH}}, 4,
-                                            kRoundPhase, false, "capital"));
+    const int capitalMesh = b.addMesh(
+        lathe({{0, 0}, {0.25, 0}, {0.45, 0.2}, {0.45, capitalH}, {0, capitalH}}, 4, kRoundPhase, false, "capital"));
     // Arch stones in the (u = along the chord, v = up) plane, extruded across the wall thickness.
     const double gamma = 10.0 * kPi / 180;
     const double split = kPi / 2 + gamma;
@@ -125,15 +133,15 @@ Assembly buildTower(const ResolvedParameters& p)
     const int keystoneMesh = b.addMesh(std::move(keystoneShape));
     // Lamp: bracket frame lying flat (0.6 x 0.2 m, 0.04 m bars), ring frame hung through it.
     const double bar = 0.04;
-    Mesh bracketShape = transformed(extrudeAnnulus(rectangleLoop({-0.3, -0.1}, {0.3, 0.1}, 1),
-                                                   rectangleLoop({-0.3 + bar, -0.1 + bar}, {0.3 - bar, 0.1 - bar}, 1),
-                                                   0, bar),
-                                    pose(quarterTurnX(-1), Eigen::Vector3d::Zero()));
+    Mesh bracketShape =
+        transformed(extrudeAnnulus(rectangleLoop({-0.3, -0.1}, {0.3, 0.1}, 1),
+                                   rectangleLoop({-0.3 + bar, -0.1 + bar}, {0.3 - bar, 0.1 - bar}, 1), 0, bar),
+                    pose(quarterTurnX(-1), Eigen::Vector3d::Zero()));
     bracketShape.name = "lamp bracket";
     const int bracketMesh = b.addMesh(std::move(bracketShape));
-    const int ringMesh = b.addMesh(extrudeAnnulus(rectangleLoop({-0.15, -0.15}, {0.15, 0.15}, 1),
-                                                  rectangleLoop({-0.15 + bar, -0.15 + bar}, {0.15 - bar, 0.15 - bar}, 1),
-                                                  -bar / 2, bar / 2, "lamp ring"));
+    const int ringMesh = b.addMesh(extrudeAnnulus(
+        rectangleLoop({-0.15, -0.15}, {0.15, 0.15}, 1),
+        rectangleLoop({-0.15 + bar, -0.15 + bar}, {0.15 - bar, 0.15 - bar}, 1), -bar / 2, bar / 2, "lamp ring"));
 
     // --- parts ---------------------------------------------------------------------------
     const Pose lean = rotationAbout(Eigen::Vector3d(std::cos(0.35), 0, std::sin(0.35)), tilt);
@@ -164,7 +172,7 @@ Assembly buildTower(const ResolvedParameters& p)
     for (int k = 0; k < levels; ++k) {
         const double y0 = k * storeyH + floorT;
         const std::string level = "level." + std::to_string(k);
-        const std::string tag = ".L" + std::to_string(k) + "." ;
+        const std::string tag = ".L" + std::to_string(k) + ".";
         const auto& floorHere = floors[std::size_t(k)];
         const auto& floorAbove = floors[std::size_t(k + 1)];
         std::vector<int> capitals(static_cast<std::size_t>(bays));
@@ -175,9 +183,9 @@ Assembly buildTower(const ResolvedParameters& p)
                                        place(pose(r, at + Eigen::Vector3d(0, y0, 0))), palette::marble, level);
             const int shaft = b.addPart("column.shaft" + tag + std::to_string(j), shaftMesh,
                                         place(pose(r, at + Eigen::Vector3d(0, y0 + baseH, 0))), palette::marble, level);
-            const int capital = b.addPart("column.capital" + tag + std::to_string(j), capitalMesh,
-                                          place(pose(r, at + Eigen::Vector3d(0, y0 + baseH + shaftH, 0))),
-                                          palette::marble, level);
+            const int capital =
+                b.addPart("column.capital" + tag + std::to_string(j), capitalMesh,
+                          place(pose(r, at + Eigen::Vector3d(0, y0 + baseH + shaftH, 0))), palette::marble, level);
             capitals[std::size_t(j)] = capital;
             b.addContact(base, floorHere[wrap(j - 1)]);
             b.addContact(base, floorHere[wrap(j)]);
@@ -187,7 +195,8 @@ Assembly buildTower(const ResolvedParameters& p)
         }
         for (int j = 0; j < bays; ++j) {
             const Eigen::Matrix3d r = bayTurn(2 * halfBay * j + halfBay);
-            const Eigen::Vector3d centre = r * Eigen::Vector3d(chordDistance, 0, 0) + Eigen::Vector3d(0, y0 + colonnadeH, 0);
+            const Eigen::Vector3d centre =
+                r * Eigen::Vector3d(chordDistance, 0, 0) + Eigen::Vector3d(0, y0 + colonnadeH, 0);
             // Springer 1 lies toward column j + 1 (local -z maps to it after the turn); springer 2
             // is the same stone turned half a turn about the arch's vertical axis.
             const int s1 = b.addPart("arch.springer" + tag + std::to_string(j) + ".a", springerMesh,
@@ -215,8 +224,7 @@ Assembly buildTower(const ResolvedParameters& p)
             for (int j = 0; j < bays; ++j) {
                 const double angle = 2 * halfBay * j + halfBay + (c % 2 ? halfBay : 0);
                 course[std::size_t(j)] = b.addPart("wall" + tag + "c" + std::to_string(c) + "." + std::to_string(j),
-                                                   blockMesh,
-                                                   place(pose(bayTurn(angle), {0, y0 + c * courseH, 0})),
+                                                   blockMesh, place(pose(bayTurn(angle), {0, y0 + c * courseH, 0})),
                                                    c % 2 ? palette::sand : palette::marble, level);
             }
             for (int j = 0; j < bays; ++j) {
@@ -226,7 +234,7 @@ Assembly buildTower(const ResolvedParameters& p)
                     b.addContact(course[std::size_t(j)], floorHere[std::size_t(j)]);
                     b.addContact(course[std::size_t(j)], floorHere[wrap(j - 1)]);
                     b.addContact(course[std::size_t(j)], floorHere[wrap(j + 1)]);
-                } else if (c % 2 == 1) {   // odd block j spans bays j and j + 1 of the course below
+                } else if (c % 2 == 1) {  // odd block j spans bays j and j + 1 of the course below
                     b.addContact(course[std::size_t(j)], below[std::size_t(j)]);
                     b.addContact(course[std::size_t(j)], below[wrap(j + 1)]);
                 } else {
@@ -247,9 +255,9 @@ Assembly buildTower(const ResolvedParameters& p)
             const Eigen::Matrix3d r = bayTurn(2 * halfBay * j + halfBay);
             const double top = k * storeyH + floorT;
             const std::string tag = ".L" + std::to_string(k) + "." + std::to_string(j);
-            const int bracket = b.addPart("lamp.bracket" + tag, bracketMesh,
-                                          place(pose(r, r * Eigen::Vector3d(outerRadius, top, 0))), palette::darkSteel,
-                                          "lamps");
+            const int bracket =
+                b.addPart("lamp.bracket" + tag, bracketMesh, place(pose(r, r * Eigen::Vector3d(outerRadius, top, 0))),
+                          palette::darkSteel, "lamps");
             const int ring = b.addPart("lamp.ring" + tag, ringMesh,
                                        place(pose(r, r * Eigen::Vector3d(outerRadius + 0.25, top + 2 * bar - 0.15, 0))),
                                        palette::brass, "lamps");

@@ -31,7 +31,7 @@ Assembly buildValve(const ResolvedParameters& p)
     AssemblyBuilder b("valve");
     const int N = 24;
     const double half = 0.05, top = 0.09;
-    const double c = 0.03;                  // pocket/bolt centres at (±c, ±c)
+    const double c = 0.03;  // pocket/bolt centres at (±c, ±c)
     const double boltR = 0.005, boltCell = 0.007;
     const double floorY = 0.060, windowY = 0.070, ceilingY = 0.073;
     const double nutHalf = 0.008, nutHeight = 0.008;
@@ -56,14 +56,16 @@ Assembly buildValve(const ResolvedParameters& p)
         ys.push_back(y + screwCell);
     }
     GridSolid body(xs, ys, zs, N);
-    body.fill({-1, -1, -1}, {1, 1, 1});
+    body.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     int corner = 0;
     for (const double sz : {1.0, -1.0})
         for (const double sx : {1.0, -1.0}) {
             const double cx = sx * c, cz = sz * c;
             const double zBack = cz - sz * pocketHalf;
             const double zFace = sz * half;
-            const auto zRange = [](double a, double bb) { return std::array<double, 2>{std::min(a, bb), std::max(a, bb)}; };
+            const auto zRange = [](double a, double bb) {
+                return std::array<double, 2>{std::min(a, bb), std::max(a, bb)};
+            };
             const auto pocketZ = zRange(zBack, zFace);
             body.fill({cx - pocketHalf, floorY, pocketZ[0]}, {cx + pocketHalf, ceilingY, pocketZ[1]}, false);
             if (corner < pocketNuts) {
@@ -86,7 +88,7 @@ Assembly buildValve(const ResolvedParameters& p)
     GridSolid bonnet({-half, -c - boltCell, -c + boltCell, -boreCellZ, boreCellZ, c - boltCell, c + boltCell, half},
                      {top, top + 0.01},
                      {-half, -c - boltCell, -c + boltCell, -boreCellZ, boreCellZ, c - boltCell, c + boltCell, half}, N);
-    bonnet.fill({-1, -1, -1}, {1, 1, 1});
+    bonnet.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     for (const double sx : {-c, c})
         for (const double sz : {-c, c})
             bonnet.drill({sx - 1e-6, 0, sz - 1e-6}, {sx + 1e-6, 1, sz + 1e-6}, 1, boltR);
@@ -99,7 +101,7 @@ Assembly buildValve(const ResolvedParameters& p)
                      {0, screwYs[0] - screwCell, screwYs[0] + screwCell, boreY - boreCellY, boreY + boreCellY,
                       screwYs[1] - screwCell, screwYs[1] + screwCell, 0.06},
                      {-half, -c - boltCell, -c + boltCell, -boreCellZ, boreCellZ, c - boltCell, c + boltCell, half}, N);
-    flange.fill({-1, -1, -1}, {1, 1, 1});
+    flange.fill({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
     flange.drill({0, boreY - 1e-6, -1e-6}, {1, boreY + 1e-6, 1e-6}, 0, boreR);
     for (const double y : screwYs)
         for (const double sz : {-c, c})
@@ -115,7 +117,7 @@ Assembly buildValve(const ResolvedParameters& p)
     const int screwWasherMesh = b.addMesh(flatWasher(0.007, screwR, 0.002, N, "washer M8"));
     const int stemMesh = b.addMesh(cylinderY(stemR, stemBottom + 0.002, 0.14, N, kRoundPhase, "stem"));
     const int glandMesh = b.addMesh(polygonNut(6, 0.011, stemR, 0.008, N, "gland nut"));
-    const int wheelMesh = b.addMesh(tubeY(0.035, stemR, 0.125, 0.133, N, kRoundPhase, "handwheel"));
+    const int wheelMesh = b.addMesh(tubeY(0.025, stemR, 0.125, 0.133, N, kRoundPhase, "handwheel"));
     const int wheelNutMesh = b.addMesh(polygonNut(6, 0.010, stemR, 0.006, N, "wheel nut"));
 
     const int bodyPart = b.addPart("body", bodyMesh, Pose{}, palette::castIron);
@@ -129,7 +131,7 @@ Assembly buildValve(const ResolvedParameters& p)
             const int n = corner + 1;
             // Bolt and washer turn with the nut (their polygons map onto themselves), so the four
             // bolt/washer/nut groups are congruent.
-            const Eigen::Matrix3d turn = quarterTurnY(sz > 0 ? -1 : 1);   // nut's local x out of the pocket
+            const Eigen::Matrix3d turn = quarterTurnY(sz > 0 ? -1 : 1);  // nut's local x out of the pocket
             Pose washerPose{turn, {cx, top + 0.01, cz}};
             Pose boltPose{turn, {cx, top + 0.012, cz}};
             const int washer = b.addPart(numbered("washer.bonnet", n), washerMesh, washerPose, palette::steel);
@@ -168,8 +170,10 @@ Assembly buildValve(const ResolvedParameters& p)
                 washerPose.translation = turn * Eigen::Vector3d(half + flangeT, y, sz);
                 Pose screwPose = washerPose;
                 screwPose.translation = turn * Eigen::Vector3d(half + flangeT + 0.002, y, sz);
-                const int w = b.addPart(numbered("washer.flange", screwNumber), screwWasherMesh, washerPose, palette::steel);
-                const int s = b.addPart(numbered("screw.flange", screwNumber), screwMesh, screwPose, palette::darkSteel);
+                const int w =
+                    b.addPart(numbered("washer.flange", screwNumber), screwWasherMesh, washerPose, palette::steel);
+                const int s =
+                    b.addPart(numbered("screw.flange", screwNumber), screwMesh, screwPose, palette::darkSteel);
                 b.addContact(fl, w);
                 b.addContact(w, s);
                 b.addContact(s, fl);

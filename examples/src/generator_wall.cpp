@@ -26,7 +26,8 @@ Assembly buildWall(const ResolvedParameters& p)
     const int groundMesh = b.addMesh(box({-groundHalf, -0.10, -0.30}, {groundHalf, 0, 0.30}, "ground slab"));
     const int brickMesh = b.addMesh(box({-length / 2, 0, -depth / 2}, {length / 2, height, depth / 2}, "brick"));
     const double lintelHalf = gap / 2 + 0.10;
-    const int lintelMesh = b.addMesh(box({-lintelHalf, 0, -length / 2}, {lintelHalf, lintelHeight, length / 2}, "lintel"));
+    const int lintelMesh =
+        b.addMesh(box({-lintelHalf, 0, -length / 2}, {lintelHalf, lintelHeight, length / 2}, "lintel"));
 
     const int ground = b.addPart("ground", groundMesh, Pose{}, palette::slate);
     Facts& facts = b.facts();
@@ -45,8 +46,8 @@ Assembly buildWall(const ResolvedParameters& p)
                     pose.rotation = quarterTurnY(1);
                     pose.translation = {cx + offset, k * height, 0};
                 }
-                pair[std::size_t(h)] = b.addPart(std::string(side == 0 ? "pier.left" : "pier.right") + ".c"
-                                                     + std::to_string(k) + "." + std::to_string(h),
+                pair[std::size_t(h)] = b.addPart(std::string(side == 0 ? "pier.left" : "pier.right") + ".c" +
+                                                     std::to_string(k) + "." + std::to_string(h),
                                                  brickMesh, pose, (k + h) % 2 ? palette::terracotta : palette::copper,
                                                  side == 0 ? "pier.left" : "pier.right");
             }

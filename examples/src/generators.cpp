@@ -29,7 +29,8 @@ const std::vector<GeneratorEntry>& entries()
         {{"valve",
           "Figure 7(a): a valve body with bonnet, pipe flanges, screws, and square nuts in pockets that "
           "only a dual (down, then sideways) translation frees.",
-          {{"pocketNuts", 4, 0, 4, true, "how many of the four bonnet nuts sit in pockets (the rest sit on open ledges)"}}},
+          {{"pocketNuts", 4, 0, 4, true,
+            "how many of the four bonnet nuts sit in lipped pockets (the rest sit in open recesses)"}}},
          &buildValve},
         {{"wall",
           "Two brick piers on a ground slab, a lintel over the gap and a stack of bricks on the lintel: "
@@ -52,9 +53,10 @@ const std::vector<GeneratorEntry>& entries()
            {"tilt", 3.97, 0.0, 10.0, false, "lean of the tower in degrees"}}},
          &buildTower},
         {{"engine",
-          "A V engine with liners, pistons, rings, heads, covers, oil pan, crankshaft, flywheel, gears and "
-          "many screws and washers (cylinders = 4 per bank gives a V8 of about 500 parts and 500k triangles).",
-          {{"cylinders", 4, 1, 8, true, "cylinders per bank (two banks)"}}},
+          "A twin-bank engine: block, pistons and rings, heads, valve covers over a valvetrain, oil pan, crankshaft, "
+          "gear, pulley, flywheel with ring gear, many screws and washers (10 per bank: 495 parts, about 500k "
+          "triangles).",
+          {{"cylinders", 10, 1, 12, true, "cylinders per bank (two banks)"}}},
          &buildEngine},
         {{"radial",
           "A radial engine: finned cylinders with heads, clamp bolts and plugs repeated around the crankcase.",

@@ -54,7 +54,10 @@ GridSolid::GridSolid(std::vector<double> xs, std::vector<double> ys, std::vector
     m_lines = {std::move(xs), std::move(ys), std::move(zs)};
     for (auto& lines : m_lines) {
         std::sort(lines.begin(), lines.end());
-        lines.erase(std::unique(lines.begin(), lines.end()), lines.end());
+        // Lines computed two ways (0.03 and 0.07 - 0.04) must not leave a sliver cell.
+        const double merge = 1e-9 * (lines.back() - lines.front());
+        lines.erase(std::unique(lines.begin(), lines.end(), [&](double a, double b) { return b - a <= merge; }),
+                    lines.end());
         if (lines.size() < 2)
             throw std::logic_error("GridSolid: each axis needs two lines");
     }
@@ -116,8 +119,10 @@ void GridSolid::drill(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int 
                 if (!cell.solid)
                     throw std::logic_error("GridSolid: drilling an empty cell");
                 const int idx[3] = {i, j, k};
-                const double su = m_lines[std::size_t(u)][std::size_t(idx[u] + 1)] - m_lines[std::size_t(u)][std::size_t(idx[u])];
-                const double sv = m_lines[std::size_t(v)][std::size_t(idx[v] + 1)] - m_lines[std::size_t(v)][std::size_t(idx[v])];
+                const double su =
+                    m_lines[std::size_t(u)][std::size_t(idx[u] + 1)] - m_lines[std::size_t(u)][std::size_t(idx[u])];
+                const double sv =
+                    m_lines[std::size_t(v)][std::size_t(idx[v] + 1)] - m_lines[std::size_t(v)][std::size_t(idx[v])];
                 if (2 * radius >= std::min(su, sv))
                     throw std::logic_error("GridSolid: hole wider than its cell");
                 cell.holeAxis = axis;
@@ -137,7 +142,7 @@ Mesh GridSolid::build(std::string name) const
     const int n[3] = {cellCount(0), cellCount(1), cellCount(2)};
 
     // Lattice edges that bound a hole cap are split into perSide pieces, everywhere they occur.
-    std::map<std::array<int, 4>, int> split;   // (axis, i, j, k of the lower end) -> pieces
+    std::map<std::array<int, 4>, int> split;  // (axis, i, j, k of the lower end) -> pieces
     for (int k = 0; k < n[2]; ++k)
         for (int j = 0; j < n[1]; ++j)
             for (int i = 0; i < n[0]; ++i) {
@@ -162,7 +167,8 @@ Mesh GridSolid::build(std::string name) const
             }
 
     const auto latticePoint = [&](const std::array<int, 3>& p) {
-        return Eigen::Vector3d(m_lines[0][std::size_t(p[0])], m_lines[1][std::size_t(p[1])], m_lines[2][std::size_t(p[2])]);
+        return Eigen::Vector3d(m_lines[0][std::size_t(p[0])], m_lines[1][std::size_t(p[1])],
+                               m_lines[2][std::size_t(p[2])]);
     };
     // Vertex ids along the lattice edge from `from` to its neighbour along +axis.
     const auto edgePoints = [&](int axis, const std::array<int, 3>& from) {
@@ -196,18 +202,18 @@ Mesh GridSolid::build(std::string name) const
                 std::reverse(ids.begin(), ids.end());
             loop.insert(loop.end(), ids.begin(), ids.end() - 1);
         };
-        append(edgePoints(u, corner(0, 1)), true);    // (+u,+v) -> (-u,+v)
-        append(edgePoints(v, corner(0, 0)), true);    // (-u,+v) -> (-u,-v)
-        append(edgePoints(u, corner(0, 0)), false);   // (-u,-v) -> (+u,-v)
-        append(edgePoints(v, corner(1, 0)), false);   // (+u,-v) -> (+u,+v)
+        append(edgePoints(u, corner(0, 1)), true);   // (+u,+v) -> (-u,+v)
+        append(edgePoints(v, corner(0, 0)), true);   // (-u,+v) -> (-u,-v)
+        append(edgePoints(u, corner(0, 0)), false);  // (-u,-v) -> (+u,-v)
+        append(edgePoints(v, corner(1, 0)), false);  // (+u,-v) -> (+u,+v)
         return loop;
     };
     const auto circle = [&](int a, int plane, const std::array<int, 3>& cell, double radius) {
         const int u = (a + 1) % 3, v = (a + 2) % 3;
-        const double cu = 0.5 * (m_lines[std::size_t(u)][std::size_t(cell[std::size_t(u)])]
-                                 + m_lines[std::size_t(u)][std::size_t(cell[std::size_t(u)] + 1)]);
-        const double cvv = 0.5 * (m_lines[std::size_t(v)][std::size_t(cell[std::size_t(v)])]
-                                  + m_lines[std::size_t(v)][std::size_t(cell[std::size_t(v)] + 1)]);
+        const double cu = 0.5 * (m_lines[std::size_t(u)][std::size_t(cell[std::size_t(u)])] +
+                                 m_lines[std::size_t(u)][std::size_t(cell[std::size_t(u)] + 1)]);
+        const double cvv = 0.5 * (m_lines[std::size_t(v)][std::size_t(cell[std::size_t(v)])] +
+                                  m_lines[std::size_t(v)][std::size_t(cell[std::size_t(v)] + 1)]);
         std::vector<std::uint32_t> ids;
         for (int s = 0; s < m_holeSegments; ++s) {
             const double angle = kRoundPhase + 2 * kPi * s / m_holeSegments;
@@ -280,7 +286,7 @@ Mesh GridSolid::build(std::string name) const
                         if (otherSolid) {
                             if (other->holeAxis == a && cell->holeAxis >= 0)
                                 throw std::logic_error("GridSolid: a hole ends on a cell drilled another way");
-                            continue;   // interior, or the neighbour's blind cap
+                            continue;  // interior, or the neighbour's blind cap
                         }
                         const auto loop = faceLoop(a, plane, idx[std::size_t(u)], idx[std::size_t(v)]);
                         if (loop.size() == 4) {
@@ -289,10 +295,10 @@ Mesh GridSolid::build(std::string name) const
                         } else {
                             Eigen::Vector3d centre = Eigen::Vector3d::Zero();
                             centre[a] = m_lines[std::size_t(a)][std::size_t(plane)];
-                            centre[u] = 0.5 * (m_lines[std::size_t(u)][std::size_t(idx[std::size_t(u)])]
-                                               + m_lines[std::size_t(u)][std::size_t(idx[std::size_t(u)] + 1)]);
-                            centre[v] = 0.5 * (m_lines[std::size_t(v)][std::size_t(idx[std::size_t(v)])]
-                                               + m_lines[std::size_t(v)][std::size_t(idx[std::size_t(v)] + 1)]);
+                            centre[u] = 0.5 * (m_lines[std::size_t(u)][std::size_t(idx[std::size_t(u)])] +
+                                               m_lines[std::size_t(u)][std::size_t(idx[std::size_t(u)] + 1)]);
+                            centre[v] = 0.5 * (m_lines[std::size_t(v)][std::size_t(idx[std::size_t(v)])] +
+                                               m_lines[std::size_t(v)][std::size_t(idx[std::size_t(v)] + 1)]);
                             const std::uint32_t c0 = writer.vertex(centre);
                             for (std::size_t b = 0; b < loop.size(); ++b)
                                 writer.triangle(c0, loop[b], loop[(b + 1) % loop.size()], normal);

@@ -64,8 +64,8 @@ std::vector<std::array<int, 3>> earClip(const std::vector<Eigen::Vector2d>& loop
                 if (p == a || p == b || p == c)
                     continue;
                 // Inside or on the ear (inclusive): such an ear would cut the polygon.
-                if (cross2(a, b, p) >= -areaTolerance && cross2(b, c, p) >= -areaTolerance
-                    && cross2(c, a, p) >= -areaTolerance) {
+                if (cross2(a, b, p) >= -areaTolerance && cross2(b, c, p) >= -areaTolerance &&
+                    cross2(c, a, p) >= -areaTolerance) {
                     blocked = true;
                     break;
                 }
@@ -85,8 +85,7 @@ std::vector<std::array<int, 3>> earClip(const std::vector<Eigen::Vector2d>& loop
 
 // Splits the planar quad a-b-c-d (counter-clockwise in 2D) along a diagonal that keeps both
 // halves positively oriented.
-void addQuad(std::vector<Triangle>& out, const std::array<std::uint32_t, 4>& q,
-             const std::array<Eigen::Vector2d, 4>& p)
+void addQuad(std::vector<Triangle>& out, const std::array<std::uint32_t, 4>& q, const std::array<Eigen::Vector2d, 4>& p)
 {
     if (cross2(p[0], p[1], p[2]) > 0 && cross2(p[0], p[2], p[3]) > 0) {
         out.push_back({q[0], q[1], q[2]});
@@ -146,9 +145,18 @@ Eigen::Matrix3d quarterTurn(int axis, int k)
 }
 }  // namespace
 
-Eigen::Matrix3d quarterTurnX(int k) { return quarterTurn(0, k); }
-Eigen::Matrix3d quarterTurnY(int k) { return quarterTurn(1, k); }
-Eigen::Matrix3d quarterTurnZ(int k) { return quarterTurn(2, k); }
+Eigen::Matrix3d quarterTurnX(int k)
+{
+    return quarterTurn(0, k);
+}
+Eigen::Matrix3d quarterTurnY(int k)
+{
+    return quarterTurn(1, k);
+}
+Eigen::Matrix3d quarterTurnZ(int k)
+{
+    return quarterTurn(2, k);
+}
 
 Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::string name)
 {
@@ -304,11 +312,10 @@ Mesh cylinderY(double radius, double y0, double y1, int segments, double phase, 
     return lathe({{0, y0}, {radius, y0}, {radius, y1}, {0, y1}}, segments, phase, false, std::move(name));
 }
 
-Mesh tubeY(double outerRadius, double innerRadius, double y0, double y1, int segments, double phase,
-           std::string name)
+Mesh tubeY(double outerRadius, double innerRadius, double y0, double y1, int segments, double phase, std::string name)
 {
-    return lathe({{innerRadius, y0}, {outerRadius, y0}, {outerRadius, y1}, {innerRadius, y1}}, segments, phase,
-                 true, std::move(name));
+    return lathe({{innerRadius, y0}, {outerRadius, y0}, {outerRadius, y1}, {innerRadius, y1}}, segments, phase, true,
+                 std::move(name));
 }
 
 Mesh rectangularCup(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double wall, double floor, std::string name)

@@ -419,3 +419,25 @@ PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions
 }
 
 }  // namespace unbolt::gpu
+
+namespace unbolt::gpu {
+
+bool isClosedManifold(const TriangleMesh& mesh)
+{
+    if (mesh.triangles.empty())
+        return false;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> directed;
+    directed.reserve(3 * mesh.triangles.size());
+    for (const Triangle& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k)
+            directed.emplace_back(t[k], t[(k + 1) % 3]);
+    std::sort(directed.begin(), directed.end());
+    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end())
+        return false;  // an edge used twice in the same direction
+    for (const auto& [a, b] : directed)
+        if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(b, a)))
+            return false;
+    return true;
+}
+
+}  // namespace unbolt::gpu

@@ -255,7 +255,8 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
         }
         const Eigen::Matrix4d world = pending.parentWorld * toEigen(node.mTransformation);
         const QString name = nodeName(node);
-        const bool artificialRoot = &node == scene->mRootNode && node.mNumMeshes == 0 && isArtificialRootName(name, file);
+        const bool artificialRoot =
+            &node == scene->mRootNode && node.mNumMeshes == 0 && isArtificialRootName(name, file);
         const QString nodePath = artificialRoot                 ? QString()
                                  : pending.parentPath.isEmpty() ? name
                                                                 : pending.parentPath + QLatin1Char('/') + name;

@@ -46,7 +46,8 @@ private:
     QByteArray m_data;
 };
 
-template <typename T> void appendLittleEndian(QByteArray& bytes, T value)
+template <typename T>
+void appendLittleEndian(QByteArray& bytes, T value)
 {
     const T le = qToLittleEndian(value);
     bytes.append(reinterpret_cast<const char*>(&le), sizeof(T));

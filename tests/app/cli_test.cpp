@@ -2,6 +2,7 @@
 #include "test_files.h"
 #include "test_meshes.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -85,6 +86,69 @@ TEST(Cli, GenerateWritesAnImportableGlb)
     EXPECT_EQ(list.status, 0);
     for (const char* kind : {"container", "press", "valve", "wall", "studs", "tower", "engine", "radial", "interlock"})
         EXPECT_TRUE(list.out.contains(QLatin1String(kind))) << kind;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, PreprocessBlockersAndStatsOnTheContainer)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("container.glb"));
+    const QString project = dir.filePath(QStringLiteral("container.unbolt"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("container"), QStringLiteral("-o"), model}).status, 0);
+    const CliRun pre =
+        cli({QStringLiteral("preprocess"), model, QStringLiteral("-o"), project, QStringLiteral("--backend"),
+             QStringLiteral("cpu"), QStringLiteral("--broad"), QStringLiteral("21")});
+    ASSERT_EQ(pre.status, 0) << pre.err.toStdString();
+    EXPECT_TRUE(QFileInfo::exists(project));
+
+    // The inner block (the last part) is blocked upward by the lid, globally.
+    const QJsonObject info =
+        QJsonDocument::fromJson(cli({QStringLiteral("info"), model, QStringLiteral("--json")}).out.toUtf8()).object();
+    const int inner = info[QStringLiteral("parts")].toInt() - 1;
+    const CliRun up = cli({QStringLiteral("blockers"), project, QStringLiteral("--part"), QString::number(inner),
+                           QStringLiteral("--direction"), QStringLiteral("0,1,0"), QStringLiteral("--json")});
+    ASSERT_EQ(up.status, 0) << up.err.toStdString();
+    const QJsonObject result = QJsonDocument::fromJson(up.out.toUtf8()).object();
+    EXPECT_FALSE(result[QStringLiteral("free")].toBool());
+    EXPECT_EQ(result[QStringLiteral("sample")].toObject()[QStringLiteral("kind")].toString(), QStringLiteral("broad"));
+    const QJsonArray blockers = result[QStringLiteral("blockers")].toArray();
+    ASSERT_EQ(blockers.size(), 1);
+    EXPECT_EQ(blockers[0].toObject()[QStringLiteral("name")].toString(), QStringLiteral("lid"));
+    const QJsonArray used = result[QStringLiteral("direction")].toArray();
+    EXPECT_NEAR(used[1].toDouble(), 1.0, 0.01);
+
+    // A model instead of a project is preprocessed on the fly and answers the same.
+    const CliRun onTheFly =
+        cli({QStringLiteral("blockers"), model, QStringLiteral("--part"), QString::number(inner),
+             QStringLiteral("--direction"), QStringLiteral("0,1,0"), QStringLiteral("--json"),
+             QStringLiteral("--broad"), QStringLiteral("21"), QStringLiteral("--backend"), QStringLiteral("cpu")});
+    ASSERT_EQ(onTheFly.status, 0) << onTheFly.err.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(onTheFly.out.toUtf8()).object()[QStringLiteral("blockers")].toArray(), blockers);
+
+    const CliRun stats = cli({QStringLiteral("stats"), project});
+    ASSERT_EQ(stats.status, 0) << stats.err.toStdString();
+    for (const char* field :
+         {"Catalog entries:", "C-space exhaustion:", "Primitives before:", "Primitives after:", "T_prep:"})
+        EXPECT_TRUE(stats.out.contains(QLatin1String(field))) << field;
+
+    // Bad input: a part out of range, a broken project, bad option values.
+    EXPECT_EQ(cli({QStringLiteral("blockers"), project, QStringLiteral("--part"), QStringLiteral("99"),
+                   QStringLiteral("--direction"), QStringLiteral("0,1,0")})
+                  .status,
+              2);
+    const QString broken = dir.filePath(QStringLiteral("broken.unbolt"));
+    QFile file(broken);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("SQLite format 3\0 and then nothing useful", 40);
+    file.close();
+    EXPECT_EQ(cli({QStringLiteral("stats"), broken}).status, 2);
+    EXPECT_EQ(cli({QStringLiteral("preprocess"), model, QStringLiteral("-o"), project, QStringLiteral("--broad"),
+                   QStringLiteral("zero")})
+                  .status,
+              2);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # Tests of the blocking engine; buildable from gpu/ alone (no Qt, no CGAL needed).
 include(GoogleTest)
 add_executable(unbolt_blocking_tests
+  broad_sampling_test.cpp
   catalog_test.cpp
   contact_graph_test.cpp
   erosion_test.cpp

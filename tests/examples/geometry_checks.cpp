@@ -90,8 +90,10 @@ double triangleDistanceSq(const std::array<Vector3d, 3>& s, const std::array<Vec
     }
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i) {
-        best = std::min(best, (closestOnTriangle(s[std::size_t(i)], t[0], t[1], t[2]) - s[std::size_t(i)]).squaredNorm());
-        best = std::min(best, (closestOnTriangle(t[std::size_t(i)], s[0], s[1], s[2]) - t[std::size_t(i)]).squaredNorm());
+        best =
+            std::min(best, (closestOnTriangle(s[std::size_t(i)], t[0], t[1], t[2]) - s[std::size_t(i)]).squaredNorm());
+        best =
+            std::min(best, (closestOnTriangle(t[std::size_t(i)], s[0], s[1], s[2]) - t[std::size_t(i)]).squaredNorm());
         for (int j = 0; j < 3; ++j)
             best = std::min(best, segmentSegmentDistanceSq(s[std::size_t(i)], s[std::size_t((i + 1) % 3)],
                                                            t[std::size_t(j)], t[std::size_t((j + 1) % 3)]));
@@ -137,7 +139,24 @@ bool insideByParity(const PlacedPart& solid, const Vector3d& p)
         const double drift = reach * 0.0025 + 1e-12;
         int hits = 0;
         bool ambiguous = false;
-        for (std::size_t t = 0; t < solid.triangles.size() && !ambiguous; ++t) {
+        const auto& bins = solid.bins[std::size_t(axis)];
+        const int axisU = (axis + 1) % 3, axisV = (axis + 2) % 3;
+        const auto binRange = [&](int k, double cell) {
+            const double rel = p[k] - solid.lo[k];
+            return std::array<int, 2>{std::clamp(int(std::floor((rel - drift) / cell)), 0, bins.size - 1),
+                                      std::clamp(int(std::floor((rel + drift) / cell)), 0, bins.size - 1)};
+        };
+        const auto ru = binRange(axisU, bins.cellU), rv = binRange(axisV, bins.cellV);
+        std::vector<std::uint32_t> candidates;
+        for (int bu = ru[0]; bu <= ru[1]; ++bu)
+            for (int bv = rv[0]; bv <= rv[1]; ++bv) {
+                const auto& cell = bins.cells[std::size_t(bu * bins.size + bv)];
+                candidates.insert(candidates.end(), cell.begin(), cell.end());
+            }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+        for (std::size_t ci = 0; ci < candidates.size() && !ambiguous; ++ci) {
+            const std::size_t t = candidates[ci];
             bool candidate = solid.triangleHi[t][axis] >= p[axis];
             for (int k = 0; k < 3 && candidate; ++k)
                 if (k != axis)
@@ -150,7 +169,7 @@ bool insideByParity(const PlacedPart& solid, const Vector3d& p)
             const double det = e1.dot(h);
             const double scale = e1.norm() * e2.norm();
             if (std::abs(det) < 1e-12 * scale)
-                continue;   // parallel: the ray meets the neighbours instead
+                continue;  // parallel: the ray meets the neighbours instead
             const Vector3d s = p - c[0];
             const double u = s.dot(h) / det;
             const Vector3d qv = s.cross(e1);
@@ -174,8 +193,16 @@ bool insideByParity(const PlacedPart& solid, const Vector3d& p)
     return insideVotes > outsideVotes;
 }
 
-double distanceToSurface(const PlacedPart& solid, const Vector3d& p)
+double distanceToSurface(const PlacedPart& solid, const Vector3d& p, double tolerance)
 {
+    // Points on the surface are common (touching parts): find a face within tolerance first.
+    for (std::size_t t = 0; t < solid.triangles.size(); ++t) {
+        if (!boxOverlap(solid.triangleLo[t], solid.triangleHi[t], p, p, tolerance))
+            continue;
+        const auto c = corners(solid, t);
+        if ((closestOnTriangle(p, c[0], c[1], c[2]) - p).norm() <= tolerance)
+            return 0;
+    }
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t < solid.triangles.size(); ++t) {
         const auto c = corners(solid, t);
@@ -192,7 +219,7 @@ bool vertexInside(const PlacedPart& x, const PlacedPart& y, double tolerance)
             inBox = inBox && p[k] > y.lo[k] + tolerance && p[k] < y.hi[k] - tolerance;
         if (!inBox)
             continue;
-        if (insideByParity(y, p) && distanceToSurface(y, p) > tolerance)
+        if (insideByParity(y, p) && distanceToSurface(y, p, tolerance) > tolerance)
             return true;
     }
     return false;
@@ -260,7 +287,8 @@ MeshReport inspectMesh(const examples::Mesh& mesh)
             used[t[std::size_t(i)]] = true;
             directed.push_back((std::uint64_t(t[std::size_t(i)]) << 32) | t[std::size_t((i + 1) % 3)]);
         }
-        const double area = 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+        const double area =
+            0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
         if (area <= 1e-14 * diag * diag || t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
             ++report.degenerateTriangles;
     }
@@ -274,12 +302,14 @@ MeshReport inspectMesh(const examples::Mesh& mesh)
         if (repeated) {
             report.consistentlyOriented = false;
             if (report.problem.empty())
-                report.problem = "directed edge used twice (" + std::to_string(e >> 32) + "," + std::to_string(e & 0xffffffffu) + ")";
+                report.problem = "directed edge used twice (" + std::to_string(e >> 32) + "," +
+                                 std::to_string(e & 0xffffffffu) + ")";
         }
         if (!hasReverse) {
             report.closedManifold = false;
             if (report.problem.empty())
-                report.problem = "edge without its reverse (" + std::to_string(e >> 32) + "," + std::to_string(e & 0xffffffffu) + ")";
+                report.problem = "edge without its reverse (" + std::to_string(e >> 32) + "," +
+                                 std::to_string(e & 0xffffffffu) + ")";
         }
     }
     // Shells by union-find over the triangles.
@@ -348,6 +378,23 @@ std::vector<PlacedPart> placeParts(const examples::Assembly& assembly, const std
             p.triangleLo.push_back(c[0].cwiseMin(c[1]).cwiseMin(c[2]));
             p.triangleHi.push_back(c[0].cwiseMax(c[1]).cwiseMax(c[2]));
         }
+        for (int axis = 0; axis < 3; ++axis) {
+            auto& bins = p.bins[std::size_t(axis)];
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            bins.size = std::clamp(int(std::sqrt(double(p.triangles.size()) / 8.0)), 1, 64);
+            bins.cellU = std::max((p.hi[u] - p.lo[u]) / bins.size, 1e-300);
+            bins.cellV = std::max((p.hi[v] - p.lo[v]) / bins.size, 1e-300);
+            bins.cells.assign(std::size_t(bins.size * bins.size), {});
+            const auto cellOf = [&](double x, int k, double cell) {
+                return std::clamp(int(std::floor((x - p.lo[k]) / cell)), 0, bins.size - 1);
+            };
+            for (std::size_t t = 0; t < p.triangles.size(); ++t)
+                for (int bu = cellOf(p.triangleLo[t][u], u, bins.cellU);
+                     bu <= cellOf(p.triangleHi[t][u], u, bins.cellU); ++bu)
+                    for (int bv = cellOf(p.triangleLo[t][v], v, bins.cellV);
+                         bv <= cellOf(p.triangleHi[t][v], v, bins.cellV); ++bv)
+                        bins.cells[std::size_t(bu * bins.size + bv)].push_back(std::uint32_t(t));
+        }
         placed.push_back(std::move(p));
     }
     return placed;
@@ -393,8 +440,8 @@ bool interpenetrate(const PlacedPart& a, const PlacedPart& b, double tolerance)
 {
     if (!boxesOverlap(a, b, -tolerance))
         return false;
-    return vertexInside(a, b, tolerance) || vertexInside(b, a, tolerance) || edgeCrossesFace(a, b, tolerance)
-        || edgeCrossesFace(b, a, tolerance);
+    return vertexInside(a, b, tolerance) || vertexInside(b, a, tolerance) || edgeCrossesFace(a, b, tolerance) ||
+           edgeCrossesFace(b, a, tolerance);
 }
 
 double modelDiagonal(const examples::Assembly& assembly)

@@ -14,13 +14,13 @@
 namespace unbolt::examples::test {
 
 struct MeshReport {
-    bool closedManifold = true;      // every directed edge once, its reverse once
+    bool closedManifold = true;  // every directed edge once, its reverse once
     bool consistentlyOriented = true;
     int degenerateTriangles = 0;
     int unusedVertices = 0;
     int shells = 0;
-    double minShellVolume = 0;       // smallest signed shell volume
-    std::string problem;             // first problem found, for messages
+    double minShellVolume = 0;  // smallest signed shell volume
+    std::string problem;        // first problem found, for messages
 };
 
 MeshReport inspectMesh(const examples::Mesh& mesh);
@@ -29,9 +29,17 @@ MeshReport inspectMesh(const examples::Mesh& mesh);
 struct PlacedPart {
     std::vector<Eigen::Vector3d> vertices;
     std::vector<std::array<std::uint32_t, 3>> triangles;
-    std::vector<std::array<std::uint32_t, 2>> edges;   // unique undirected edges
+    std::vector<std::array<std::uint32_t, 2>> edges;  // unique undirected edges
     std::vector<Eigen::Vector3d> triangleLo, triangleHi;
     Eigen::Vector3d lo, hi;
+    // For rays along each axis: triangles binned on a grid over the two other axes, in
+    // coordinates relative to lo (so moving the part keeps the bins valid).
+    struct AxisBins {
+        int size = 1;
+        double cellU = 1, cellV = 1;
+        std::vector<std::vector<std::uint32_t>> cells;
+    };
+    std::array<AxisBins, 3> bins;
 };
 
 std::vector<PlacedPart> placeParts(const examples::Assembly& assembly);

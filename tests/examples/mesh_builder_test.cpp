@@ -57,7 +57,7 @@ TEST(MeshBuilder, AnnulusAndLatheAreValid)
     expectValid(ring);
     const double holeArea = 0.5 * 16 * 0.25 * std::sin(2 * kPi / 16);
     EXPECT_NEAR(signedVolume(ring), 4.0 - holeArea, 1e-12);
-    const Mesh cylinder = cylinderY(1.0, 0, 2, 4);   // a 4-segment lathe is a square prism
+    const Mesh cylinder = cylinderY(1.0, 0, 2, 4);  // a 4-segment lathe is a square prism
     expectValid(cylinder);
     EXPECT_NEAR(signedVolume(cylinder), 4.0, 1e-12);
     expectValid(tubeY(1.0, 0.5, 0, 1, 24));
@@ -80,9 +80,9 @@ TEST(GridSolidTest, HolesPocketsAndBlindEndsAreWatertight)
 {
     GridSolid solid({0, 1, 1.4, 2.6, 3, 4}, {0, 1, 2, 3}, {0, 1, 1.4, 2.6, 3, 4}, 16);
     solid.fill({0, 0, 0}, {4, 3, 4});
-    solid.drill({2, 1, 2}, {2, 3, 2}, 1, 0.5);        // blind from the top
-    solid.drill({0, 0.5, 0.5}, {4, 0.5, 0.5}, 0, 0.4);    // through along x
-    solid.fill({0, 2, 0}, {1, 3, 4}, false);          // a step
+    solid.drill({2, 1, 2}, {2, 3, 2}, 1, 0.5);          // blind from the top
+    solid.drill({0, 0.5, 0.5}, {4, 0.5, 0.5}, 0, 0.4);  // through along x
+    solid.fill({0, 2, 0}, {1, 3, 4}, false);            // a step
     const Mesh m = solid.build("block");
     expectValid(m);
 }
@@ -104,8 +104,9 @@ TEST(GeometryChecks, DetectTouchingApartAndOverlap)
         const auto placed = placeParts(twoParts(a, a, {0.99, 0.5, 0.5}));
         EXPECT_TRUE(interpenetrate(placed[0], placed[1], 1e-9));
     }
-    {   // edges crossing, no vertex inside: a cross of two bars
-        const auto placed = placeParts(twoParts(box({0, 0.4, -1}, {1, 0.6, 2}), box({-1, 0.45, 0}, {2, 0.55, 1}), {0, 0, 0}));
+    {  // edges crossing, no vertex inside: a cross of two bars
+        const auto placed =
+            placeParts(twoParts(box({0, 0.4, -1}, {1, 0.6, 2}), box({-1, 0.45, 0}, {2, 0.55, 1}), {0, 0, 0}));
         EXPECT_TRUE(interpenetrate(placed[0], placed[1], 1e-9));
     }
 }
@@ -126,7 +127,7 @@ TEST(GeometryChecks, PinInHoleTouchesButAFatterPinOverlaps)
         const auto placed = placeParts(twoParts(holed, cylinderY(0.41, -0.5, 1.0, 24), {0, 0, 0}));
         EXPECT_TRUE(interpenetrate(placed[0], placed[1], 1e-9));
     }
-    {   // pin turned a quarter turn about x fits a hole drilled along z
+    {  // pin turned a quarter turn about x fits a hole drilled along z
         GridSolid side({-1, 1}, {-1, 1}, {0, 0.5}, 24);
         side.fill({-1, -1, 0}, {1, 1, 0.5});
         side.drill({0, 0, 0}, {0, 0, 0.5}, 2, 0.4);

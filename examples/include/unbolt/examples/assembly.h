@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cstdint>
@@ -22,11 +23,11 @@ struct Mesh {
 // One placed part: x_world = rotation * x_local + translation (rotation proper, det = +1).
 struct Part {
     std::string name;
-    int mesh = -1;                 // index into Assembly::meshes; parts may share a mesh
+    int mesh = -1;  // index into Assembly::meshes; parts may share a mesh
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-    std::array<float, 4> colour{0.7f, 0.7f, 0.7f, 1.0f};   // linear RGBA
-    std::string group;             // optional sub-assembly path ("frame/left"), "" for top level
+    std::array<float, 4> colour{0.7f, 0.7f, 0.7f, 1.0f};  // linear RGBA
+    std::string group;                                    // optional sub-assembly path ("frame/left"), "" for top level
 };
 
 // A removal that a naive peel may choose and that would leave `floating` unsupported.
@@ -47,18 +48,18 @@ struct LocallyFreeGloballyBlocked {
 struct Facts {
     int partCount = 0;
     int uniqueMeshCount = 0;
-    std::vector<std::array<int, 2>> contacts;            // pairs i < j touching by construction
-    std::vector<int> needsDualMove;                      // parts with no free straight removal
-                                                         // that a two-step translation frees
-    std::vector<std::array<int, 2>> interlockingPairs;   // pairs no translation separates
+    std::vector<std::array<int, 2>> contacts;           // pairs i < j touching by construction
+    std::vector<int> needsDualMove;                     // parts with no free straight removal
+                                                        // that a two-step translation frees
+    std::vector<std::array<int, 2>> interlockingPairs;  // pairs no translation separates
     std::vector<FloatingRemoval> floatingRemovals;
     std::vector<LocallyFreeGloballyBlocked> locallyFreeGloballyBlocked;
-    std::vector<std::vector<int>> recurringGroups;       // generated repeats of constellations:
-                                                         // groups with the same sequence of meshes
-                                                         // repeat one constellation (same relative
-                                                         // transforms, member by member)
-    int basePart = -1;                                   // the natural base (the ground part)
-    Eigen::Vector3d bboxMin = Eigen::Vector3d::Zero();   // world bounding box of all parts
+    std::vector<std::vector<int>> recurringGroups;      // generated repeats of constellations:
+                                                        // groups with the same sequence of meshes
+                                                        // repeat one constellation (same relative
+                                                        // transforms, member by member)
+    int basePart = -1;                                  // the natural base (the ground part)
+    Eigen::Vector3d bboxMin = Eigen::Vector3d::Zero();  // world bounding box of all parts
     Eigen::Vector3d bboxMax = Eigen::Vector3d::Zero();
 };
 

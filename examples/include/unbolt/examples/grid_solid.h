@@ -40,7 +40,7 @@ private:
         double holeRadius = 0;
     };
 
-    const Cell* cellAt(int i, int j, int k) const;   // nullptr outside the grid
+    const Cell* cellAt(int i, int j, int k) const;  // nullptr outside the grid
     Cell& cellAt(int i, int j, int k);
     std::array<int, 2> cellRange(int axis, double lo, double hi) const;
 

@@ -16,14 +16,14 @@ namespace unbolt::examples {
 // Round features (lathes, annulus holes, grid-solid holes) put their first vertex at this angle,
 // so a pin and a hole with the same segment count (a multiple of 4) have coinciding polygons in
 // any axis-aligned orientation.
-inline constexpr double kRoundPhase = 0.78539816339744830962;   // pi / 4
+inline constexpr double kRoundPhase = 0.78539816339744830962;  // pi / 4
 
 // A rigid placement x' = rotation * x + translation.
 struct Pose {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
-    Pose then(const Pose& outer) const;   // outer ∘ this
+    Pose then(const Pose& outer) const;  // outer ∘ this
     Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return rotation * p + translation; }
 };
 
@@ -41,27 +41,26 @@ Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::string name 
 
 // A simple polygon in the xy plane (either winding) extruded along z from z0 to z1; the caps are
 // ear-clipped, collinear vertices are kept so that neighbouring parts can share them.
-Mesh extrudePolygon(const std::vector<Eigen::Vector2d>& outline, double z0, double z1,
-                    std::string name = "prism");
+Mesh extrudePolygon(const std::vector<Eigen::Vector2d>& outline, double z0, double z1, std::string name = "prism");
 
 // The region between an outer and an inner loop (equal vertex counts, same winding, inner inside
 // outer, vertex i of each roughly at the same angle) extruded along z from z0 to z1.
-Mesh extrudeAnnulus(const std::vector<Eigen::Vector2d>& outer, const std::vector<Eigen::Vector2d>& inner,
-                    double z0, double z1, std::string name = "ring");
+Mesh extrudeAnnulus(const std::vector<Eigen::Vector2d>& outer, const std::vector<Eigen::Vector2d>& inner, double z0,
+                    double z1, std::string name = "ring");
 
 // Revolves a profile of (radius, y) points about the y axis with `segments` sides starting at
 // `phase`. An open profile starts and ends on the axis (radius 0: a pole); a closed profile
 // (closed = true, every radius > 0) gives a ring. A 4-segment lathe gives square cups and pockets.
-Mesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments, double phase = kRoundPhase,
-           bool closed = false, std::string name = "lathe");
+Mesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments, double phase = kRoundPhase, bool closed = false,
+           std::string name = "lathe");
 
 // Cylinder about the y axis from y0 to y1 (a lathe of a rectangle).
 Mesh cylinderY(double radius, double y0, double y1, int segments, double phase = kRoundPhase,
                std::string name = "cylinder");
 
 // Tube about the y axis (outer and inner radius) from y0 to y1.
-Mesh tubeY(double outerRadius, double innerRadius, double y0, double y1, int segments,
-           double phase = kRoundPhase, std::string name = "tube");
+Mesh tubeY(double outerRadius, double innerRadius, double y0, double y1, int segments, double phase = kRoundPhase,
+           std::string name = "tube");
 
 // Open-topped rectangular cup: outer box [lo, hi], walls `wall` thick, floor `floor` thick.
 Mesh rectangularCup(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double wall, double floor,

@@ -42,3 +42,10 @@ PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions
 bool isInsideClosedMesh(const TriangleMesh& mesh, const Eigen::Vector3d& point);
 
 }  // namespace unbolt::gpu
+
+namespace unbolt::gpu {
+
+// True when every edge is shared by exactly two triangles traversing it in opposite directions.
+bool isClosedManifold(const TriangleMesh& mesh);
+
+}  // namespace unbolt::gpu

@@ -25,7 +25,8 @@ public:
     }
 
     // Calls visit(triangle) for every triangle whose box overlaps `box`.
-    template <typename Visit> void forEachOverlapping(const BoundingBox& box, Visit&& visit) const
+    template <typename Visit>
+    void forEachOverlapping(const BoundingBox& box, Visit&& visit) const
     {
         if (m_nodes.empty())
             return;

@@ -1,0 +1,81 @@
+// Preprocessing (DESIGN.md §2–§4): prepare and erode the geometries, build the catalog and the
+// contact graph, generate each entry's C-space primitives and sample every pair's blocking.
+#pragma once
+
+#include "unbolt/gpu/backend.h"
+#include "unbolt/gpu/blocking_store.h"
+#include "unbolt/gpu/constellation_catalog.h"
+#include "unbolt/gpu/contact_graph.h"
+#include "unbolt/gpu/cspace_primitives.h"
+#include "unbolt/gpu/prepared_geometry.h"
+#include "unbolt/gpu/scene.h"
+#include "unbolt/gpu/task_control.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace unbolt::gpu {
+
+struct BlockingSettings {
+    std::optional<double> epsilon;  // absolute; default from ErosionDefaults
+    ErosionDefaults erosion;
+    int broadResolution = 45;  // 0: broad sampling off
+    bool catalog = true;
+    PrimitiveOptions primitives;
+    std::optional<double> contactDelta;    // absolute; default 2ε + 1e-4·diagonal
+    double catalogToleranceFactor = 1e-3;  // catalog tolerance = factor · ε
+    BackendRequest backend = BackendRequest::Auto;
+};
+
+// Two parts that overlap by more than the erosion: every direction reads blocked.
+struct OverlapReport {
+    std::uint32_t a = 0, b = 0;
+    double depth = 0;  // estimated interpenetration of the original surfaces
+};
+
+struct GeometryReport {
+    std::uint32_t geometry = 0;
+    double epsilon = 0;  // the ε it was eroded by (after its cap and any retries)
+    ErosionStatus status = ErosionStatus::Eroded;
+    bool thin = false;  // thinner than 2ε at the assembly's ε
+    std::string problem;
+};
+
+struct PreprocessStatistics {
+    std::size_t parts = 0;
+    std::size_t placedTriangles = 0;
+    std::size_t catalogEntries = 0;
+    std::size_t pairs = 0;
+    double exhaustion = 0;
+    std::size_t entriesWithPrimitives = 0;  // entries whose pairs needed their primitives
+    std::size_t pairsSampled = 0;           // pairs with at least one candidate sample
+    PrimitiveCounts primitivesCandidates;   // all feature pairs, over generated entries
+    PrimitiveCounts primitivesKept;         // after the conservative filter
+    double secondsPreparation = 0, secondsCatalog = 0, secondsContacts = 0, secondsSampling = 0, secondsTotal = 0;
+    Backend backend = Backend::Cpu;
+};
+
+struct BlockingModel {
+    BlockingSettings settings;
+    double epsilon = 0;
+    double contactDelta = 0;
+    std::vector<PreparedGeometry> geometries;
+    std::vector<GeometryReport> geometryReports;
+    ConstellationCatalog catalog;
+    ContactGraph contacts;
+    BlockingStore store;
+    std::vector<OverlapReport> overlaps;
+    PreprocessStatistics statistics;
+    std::string backendNotice;
+};
+
+BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control = nullptr);
+
+// The broad blocking mask of `moving` against `blocker` computed directly from the prepared
+// geometries, without catalog or store (for tests and on-demand checks).
+SampleMask sampleBroadPair(const Scene& scene, const std::vector<PreparedGeometry>& geometries,
+                           const CubeMapSampler& sampler, std::uint32_t moving, std::uint32_t blocker,
+                           const PrimitiveOptions& options = {});
+
+}  // namespace unbolt::gpu

@@ -1,0 +1,51 @@
+// C-space primitives of one catalog entry (DESIGN.md §3): the convolution of K·G_B and −G_A
+// as FV and VF triangles and EE parallelograms in A's local frame, with the conservative filter
+// that keeps every primitive that can touch the boundary of M = K·B ⊖ A.
+#pragma once
+
+#include "unbolt/gpu/prepared_geometry.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace unbolt::gpu {
+
+enum class PrimitiveKind : std::uint8_t { FaceVertex, VertexFace, EdgeEdge };
+
+struct CSpacePrimitive {
+    std::array<Eigen::Vector3d, 4> corners;            // a triangle uses the first three
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // outward normal of M where it is ∂M
+    PrimitiveKind kind = PrimitiveKind::FaceVertex;
+    bool twoSided = false;  // the filter could not orient it: never culled
+    int cornerCount() const { return kind == PrimitiveKind::EdgeEdge ? 4 : 3; }
+};
+
+struct PrimitiveCounts {
+    std::size_t faceVertex = 0, vertexFace = 0, edgeEdge = 0;
+    std::size_t total() const { return faceVertex + vertexFace + edgeEdge; }
+    PrimitiveCounts& operator+=(const PrimitiveCounts& o)
+    {
+        faceVertex += o.faceVertex;
+        vertexFace += o.vertexFace;
+        edgeEdge += o.edgeEdge;
+        return *this;
+    }
+};
+
+struct PrimitiveOptions {
+    bool filter = true;
+    double tolerance = 1e-7;  // inclusive sign tests on unit vectors
+};
+
+struct EntryPrimitives {
+    std::vector<CSpacePrimitive> primitives;
+    PrimitiveCounts candidates;  // all feature pairs (non-degenerate)
+    PrimitiveCounts kept;
+};
+
+// The primitives of C_K = K·G_B ⊖ G_A (A moving, B static) in A's local frame.
+EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
+                                   const PrimitiveOptions& options = {});
+
+}  // namespace unbolt::gpu
