@@ -6,6 +6,7 @@ add_executable(unbolt-cli
   src/cli_blocking.cpp
   src/cli_generate.cpp
   src/cli_info.cpp
+  src/cli_plan.cpp
 )
 target_link_libraries(unbolt-cli PRIVATE unbolt::model unbolt::examples Qt6::Core)
 target_compile_definitions(unbolt-cli PRIVATE UNBOLT_VERSION="${PROJECT_VERSION}")

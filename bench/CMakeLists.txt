@@ -4,6 +4,8 @@ add_executable(unbolt-bench
   bench_main.cpp
   bench_table.h
   bench_table.cpp
+  blocking_bench.cpp
+  example_scene.h
 )
 target_link_libraries(unbolt-bench PRIVATE unbolt::blocking unbolt::examples)
 unbolt_target_defaults(unbolt-bench)

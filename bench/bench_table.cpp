@@ -64,6 +64,11 @@ std::string formatCount(double value)
     return text;
 }
 
+void resetPeakMemory()
+{
+    std::ofstream("/proc/self/clear_refs") << "5";
+}
+
 double peakMemoryMiB()
 {
     std::ifstream status("/proc/self/status");

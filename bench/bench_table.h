@@ -31,6 +31,8 @@ std::string formatSeconds(double seconds);
 std::string formatCount(double value);
 // Peak resident memory of this process in MiB (from /proc/self/status), 0 if unknown.
 double peakMemoryMiB();
+// Starts a new peak for peakMemoryMiB() (Linux: /proc/self/clear_refs).
+void resetPeakMemory();
 
 // Benchmarks register here; main() dispatches on the first argument.
 struct Benchmark {

@@ -13,9 +13,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/UnboltCompiler.cmake)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(Threads REQUIRED)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../examples/src/generators.cpp)
-    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../examples examples)
-  endif()
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../examples examples)
   set(UNBOLT_BLOCKING_STANDALONE ON)
   set(UNBOLT_CUDA AUTO CACHE STRING "CUDA backend of the blocking engine: AUTO, ON or OFF")
 endif()
@@ -32,11 +30,16 @@ add_library(unbolt_blocking STATIC
   src/cspace_primitives.cpp
   src/direction_samplers.cpp
   src/erosion.cpp
+  src/gauss_map_index.cpp
   src/mesh.cpp
   src/mesh_preparation.cpp
+  src/motion_queries.cpp
+  src/motion_sampling.cpp
+  src/pair_sampling.cpp
   src/prepared_geometry.cpp
   src/primitive_bvh.cpp
   src/principal_frame.cpp
+  src/sample_mask.cpp
   src/scene.cpp
   src/thread_pool.cpp
   src/triangle_bvh.cpp
@@ -56,6 +59,7 @@ if(UNBOLT_HAVE_CUDA)
 endif()
 
 if(UNBOLT_BLOCKING_STANDALONE)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../bench bench)
   find_package(GTest QUIET)
   if(GTest_FOUND)
     enable_testing()

@@ -7,7 +7,12 @@ add_library(unbolt_model STATIC
   src/example_assembly.cpp
   src/geometry_identity.cpp
   src/gltf_writer.cpp
+  src/planner.cpp
+  src/planner_motions.cpp
+  src/planner_stuck.cpp
+  src/planner_stuck.h
   src/project_file.cpp
+  src/sequence_json.cpp
 )
 add_library(unbolt::model ALIAS unbolt_model)
 target_include_directories(unbolt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

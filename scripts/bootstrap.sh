@@ -49,11 +49,13 @@ check_format() {
 }
 
 run_demo() {
-  local out="$build/demo"
+  local out="$build/demo" cli="$build/app/unbolt-cli"
   mkdir -p "$out"
-  "$build/app/unbolt-cli" generate press -o "$out/press.glb"
-  "$build/app/unbolt-cli" info "$out/press.glb"
-  echo "bootstrap: the bundled example is in $out/press.glb"
+  "$cli" generate press -o "$out/press.glb"
+  "$cli" info "$out/press.glb"
+  "$cli" preprocess "$out/press.glb" -o "$out/press.unbolt"
+  "$cli" stats "$out/press.unbolt"
+  echo "bootstrap: the bundled example and its preprocessed project are in $out"
 }
 
 run_tests() {

@@ -13,6 +13,7 @@
 #include <QLocale>
 #include <QTextStream>
 
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -24,10 +25,7 @@ QString tr(const char* text)
     return QCoreApplication::translate("unbolt::app::Cli", text);
 }
 
-// Options shared by the commands that may preprocess.
-struct PreprocessOptions {
-    gpu::BlockingSettings settings;
-};
+}  // namespace
 
 // Parses one preprocessing option at arguments[i]; returns false if it is not one, throws a
 // QString for a bad value.
@@ -65,6 +63,28 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
             options.settings.broadResolution = r;
         else
             throw tr("--broad takes a resolution from 1 to 1024 or \"off\", not \"%1\"").arg(text);
+    } else if (a == QLatin1String("--dense")) {
+        const QString text = value();
+        bool ok = false;
+        const int r = text.toInt(&ok);
+        if (!ok || r < 1 || r > 4095 || r % 2 == 0)
+            throw tr("--dense takes an odd resolution from 1 to 4095, not \"%1\"").arg(text);
+        options.settings.denseResolution = r;
+    } else if (a == QLatin1String("--alpha")) {
+        const double degrees = number(0);
+        if (!(degrees > 0 && degrees < 90))
+            throw tr("--alpha takes a cone half-angle in degrees between 0 and 90, not %1").arg(degrees);
+        options.settings.coneAngle = degrees * M_PI / 180.0;
+    } else if (a == QLatin1String("--dual")) {
+        const QString text = value();
+        bool ok = false;
+        const int n = text.toInt(&ok);
+        if (text == QLatin1String("off"))
+            options.settings.dualMidpoints = 0;
+        else if (ok && n >= 0 && n <= 65536)
+            options.settings.dualMidpoints = n;
+        else
+            throw tr("--dual takes a number of midpoints from 0 to 65536 or \"off\", not \"%1\"").arg(text);
     } else if (a == QLatin1String("--no-catalog")) {
         options.settings.catalog = false;
     } else if (a == QLatin1String("--no-filter")) {
@@ -77,6 +97,8 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
 
 model::ProjectContents preprocessModel(const QString& path, const PreprocessOptions& options)
 {
+    if (const std::string problem = gpu::settingsProblem(options.settings); !problem.empty())
+        throw model::ImportError(problem);
     model::ProjectContents contents;
     contents.assembly = model::importAssembly(path);
     const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly), options.settings);
@@ -102,6 +124,8 @@ model::ProjectContents openModelOrProject(const QString& path, const PreprocessO
     }
     return preprocessModel(path, options);
 }
+
+namespace {
 
 QJsonArray jsonVector(const Eigen::Vector3d& v)
 {
@@ -147,13 +171,14 @@ int runPreprocessCommand(const QStringList& arguments)
         const model::ProjectContents contents = preprocessModel(modelPath, options);
         model::writeProjectFile(output, contents);
         const gpu::PreprocessStatistics& s = contents.blocking->statistics;
-        QTextStream(stdout) << tr("%1: %2 parts, %3 catalog entries (exhaustion %4 %), %5 blocking pairs stored, "
-                                  "preprocessed in %6 s, written to %7\n")
+        QTextStream(stdout) << tr("%1: %2 parts, %3 catalog entries (exhaustion %4 %), %5 blocking pairs stored "
+                                  "(%6 bytes), preprocessed in %7 s, written to %8\n")
                                    .arg(modelPath)
                                    .arg(s.parts)
                                    .arg(s.catalogEntries)
                                    .arg(100 * s.exhaustion, 0, 'f', 3)
                                    .arg(contents.blocking->store.storedPairs())
+                                   .arg(formatCount(contents.blocking->store.byteSize()))
                                    .arg(s.secondsTotal, 0, 'f', 2)
                                    .arg(output);
     } catch (const model::ImportError& error) {
@@ -164,18 +189,63 @@ int runPreprocessCommand(const QStringList& arguments)
     return ExitSuccess;
 }
 
+namespace {
+
+// The sampled motion `blockers` reports on: what it is, its blockers among all other parts.
+struct SampledMotion {
+    QString kind;  // broad, dense or dual
+    qint64 index = 0;
+    QJsonObject details;  // direction, or path
+    QString description;  // for the text output
+    std::vector<std::uint32_t> blockers;
+};
+
+QString formatVector(const Eigen::Vector3d& v)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(v.x(), 0, 'f', 6).arg(v.y(), 0, 'f', 6).arg(v.z(), 0, 'f', 6);
+}
+
+// Parses "KA,KB,I".
+std::optional<std::array<int, 3>> parseDual(const QString& text)
+{
+    const QStringList fields = text.split(QLatin1Char(','));
+    if (fields.size() != 3)
+        return std::nullopt;
+    std::array<int, 3> values{};
+    for (int k = 0; k < 3; ++k) {
+        bool ok = false;
+        values[std::size_t(k)] = fields[k].toInt(&ok);
+        if (!ok)
+            return std::nullopt;
+    }
+    return values;
+}
+
+}  // namespace
+
 int runBlockersCommand(const QStringList& arguments)
 {
     PreprocessOptions options;
     QString path;
     std::optional<long> part;
     std::optional<Eigen::Vector3d> direction;
+    std::optional<int> axis;
+    std::optional<std::array<int, 3>> dual;
     bool json = false;
     try {
         for (qsizetype i = 0; i < arguments.size(); ++i) {
+            const QString& a = arguments[i];
+            // --dual with three comma-separated values asks for a dual sample; a bare number
+            // is the preprocessing option.
+            if (a == QLatin1String("--dual") && i + 1 < arguments.size() &&
+                arguments[i + 1].contains(QLatin1Char(','))) {
+                dual = parseDual(arguments[++i]);
+                if (!dual)
+                    return badInput(tr("blockers: --dual takes KA,KB,I (two axes 0–5 and a midpoint index)"));
+                continue;
+            }
             if (parsePreprocessOption(arguments, i, options))
                 continue;
-            const QString& a = arguments[i];
             if (a == QLatin1String("--json")) {
                 json = true;
             } else if (a == QLatin1String("--part")) {
@@ -191,6 +261,12 @@ int runBlockersCommand(const QStringList& arguments)
                 if (!ok || !d.allFinite() || d.norm() == 0)
                     return badInput(tr("blockers: --direction takes X,Y,Z (not all zero)"));
                 direction = d.normalized();
+            } else if (a == QLatin1String("--axis")) {
+                bool ok = false;
+                const int k = ++i < arguments.size() ? arguments[i].toInt(&ok) : -1;
+                if (!ok || k < 0 || k > 5)
+                    return badInput(tr("blockers: --axis takes 0–5 (+e1, −e1, +e2, −e2, +e3, −e3)"));
+                axis = k;
             } else if (a.startsWith(QLatin1Char('-'))) {
                 return badInput(tr("blockers: unknown option \"%1\"").arg(a));
             } else if (path.isEmpty()) {
@@ -202,8 +278,9 @@ int runBlockersCommand(const QStringList& arguments)
     } catch (const QString& message) {
         return badInput(QStringLiteral("blockers: ") + message);
     }
-    if (path.isEmpty() || !part || !direction)
-        return badInput(tr("blockers: usage: unbolt-cli blockers MODEL|PROJECT --part I --direction X,Y,Z [--json]"));
+    if (path.isEmpty() || !part || int(direction.has_value()) + int(axis.has_value()) + int(dual.has_value()) != 1)
+        return badInput(tr("blockers: usage: unbolt-cli blockers MODEL|PROJECT --part I "
+                           "[--direction X,Y,Z | --axis K | --dual KA,KB,I] [--json]"));
 
     model::ProjectContents contents;
     try {
@@ -217,40 +294,81 @@ int runBlockersCommand(const QStringList& arguments)
     if (*part >= long(assembly.parts.size()))
         return badInput(
             tr("blockers: --part %1 is out of range (the model has %2 parts)").arg(*part).arg(assembly.parts.size()));
+    const std::uint32_t moving = std::uint32_t(*part);
     const gpu::BlockingStore& store = contents.blocking->store;
-    if (store.broadSampler().sampleCount() == 0)
-        return badInput(tr("blockers: the project was preprocessed without broad samples (--broad off)"));
-    const std::uint32_t sample = store.broadSampler().nearest(*direction);
-    const Eigen::Vector3d used = store.broadSampler().direction(sample);
-    const std::vector<std::uint32_t> blockers = store.broadBlockers(std::uint32_t(*part), sample);
+    SampledMotion motion;
+    if (direction) {
+        if (store.broadSampler().sampleCount() == 0)
+            return badInput(tr("blockers: the project was preprocessed without broad samples (--broad off)"));
+        const std::uint32_t sample = store.broadSampler().nearest(*direction);
+        const Eigen::Vector3d used = store.broadSampler().direction(sample);
+        motion = {QStringLiteral("broad"), qint64(sample), QJsonObject{{QStringLiteral("direction"), jsonVector(used)}},
+                  tr("broad sample %1 along %2").arg(sample).arg(formatVector(used)),
+                  store.broadBlockers(moving, sample)};
+    } else if (!store.hasMotionSamples()) {
+        return badInput(tr("blockers: the project has no dense or dual samples (preprocess it again)"));
+    } else if (axis) {
+        // The motion the planner would use along the axis: the centre sample if free, else the
+        // free cone sample nearest to the axis; the centre when none is free.
+        const gpu::MotionQueries q = store.motions(moving);
+        const auto free = q.coneMotion(*axis);
+        const gpu::ConeMotion used = free ? *free : q.coneSample(*axis, store.motionLayout().cone.centre());
+        motion = {
+            QStringLiteral("dense"), qint64(used.sample),
+            QJsonObject{{QStringLiteral("direction"), jsonVector(used.direction)},
+                        {QStringLiteral("axis"), *axis},
+                        {QStringLiteral("axis_direction"), jsonVector(q.axes().direction(*axis))}},
+            tr("dense sample %1 of axis %2 along %3").arg(used.sample).arg(*axis).arg(formatVector(used.direction)),
+            q.coneBlockers(*axis, used.sample)};
+    } else {
+        const auto [ka, kb, i] = *dual;
+        if (!gpu::perpendicularAxes(ka, kb))
+            return badInput(tr("blockers: --dual needs two perpendicular axes from 0–5, not %1,%2").arg(ka).arg(kb));
+        const int n = store.motionLayout().dualMidpoints;
+        if (i < 0 || i >= n)
+            return badInput(tr("blockers: --dual midpoint %1 is out of range (the project has %2)").arg(i).arg(n));
+        const gpu::MotionQueries q = store.motions(moving);
+        const gpu::DualMotion d = q.dualSample(ka, kb, i);
+        const QJsonArray segments{
+            QJsonObject{{QStringLiteral("direction"), jsonVector(d.first)}, {QStringLiteral("length"), d.length}},
+            QJsonObject{{QStringLiteral("direction"), jsonVector(d.second)}, {QStringLiteral("length"), QJsonValue()}}};
+        motion = {QStringLiteral("dual"), qint64(gpu::dualPairIndex(ka, kb) * n + i),
+                  QJsonObject{{QStringLiteral("path"), QJsonObject{{QStringLiteral("kind"), QStringLiteral("path")},
+                                                                   {QStringLiteral("segments"), segments}}}},
+                  tr("dual sample %1,%2,%3: %4 along %5, then along %6")
+                      .arg(ka)
+                      .arg(kb)
+                      .arg(i)
+                      .arg(d.length, 0, 'g', 6)
+                      .arg(formatVector(d.first), formatVector(d.second)),
+                  q.dualBlockers(ka, kb, i)};
+    }
 
     QTextStream out(stdout);
     if (json) {
         QJsonArray list;
-        for (std::uint32_t b : blockers)
+        for (std::uint32_t b : motion.blockers)
             list.append(
                 QJsonObject{{QStringLiteral("index"), qint64(b)}, {QStringLiteral("name"), assembly.parts[b].name}});
-        const QJsonObject result{
-            {QStringLiteral("part"), qint64(*part)},
-            {QStringLiteral("name"), assembly.parts[std::size_t(*part)].name},
-            {QStringLiteral("requested"), jsonVector(*direction)},
-            {QStringLiteral("sample"),
-             QJsonObject{{QStringLiteral("kind"), QStringLiteral("broad")}, {QStringLiteral("index"), qint64(sample)}}},
-            {QStringLiteral("direction"), jsonVector(used)},
-            {QStringLiteral("blockers"), list},
-            {QStringLiteral("free"), blockers.empty()}};
+        QJsonObject sample{{QStringLiteral("kind"), motion.kind}, {QStringLiteral("index"), motion.index}};
+        QJsonObject result{{QStringLiteral("part"), qint64(*part)},
+                           {QStringLiteral("name"), assembly.parts[moving].name},
+                           {QStringLiteral("blockers"), list},
+                           {QStringLiteral("free"), motion.blockers.empty()}};
+        if (direction)
+            result[QStringLiteral("requested")] = jsonVector(*direction);
+        for (auto it = motion.details.begin(); it != motion.details.end(); ++it) {
+            sample[it.key()] = it.value();
+            if (it.key() == QLatin1String("direction") || it.key() == QLatin1String("path"))
+                result[it.key()] = it.value();
+        }
+        result[QStringLiteral("sample")] = sample;
         out << QJsonDocument(result).toJson(QJsonDocument::Indented);
     } else {
-        out << tr("Part %1 (%2), broad sample %3 along (%4, %5, %6):\n")
-                   .arg(*part)
-                   .arg(assembly.parts[std::size_t(*part)].name)
-                   .arg(sample)
-                   .arg(used.x(), 0, 'f', 6)
-                   .arg(used.y(), 0, 'f', 6)
-                   .arg(used.z(), 0, 'f', 6);
-        if (blockers.empty())
+        out << tr("Part %1 (%2), %3:\n").arg(*part).arg(assembly.parts[moving].name, motion.description);
+        if (motion.blockers.empty())
             out << tr("  free: no other part blocks this motion\n");
-        for (std::uint32_t b : blockers)
+        for (std::uint32_t b : motion.blockers)
             out << tr("  blocked by %1 (%2)\n").arg(b).arg(assembly.parts[b].name);
     }
     return ExitSuccess;
@@ -285,6 +403,7 @@ int runStatsCommand(const QStringList& arguments)
     }
     const model::BlockingData& b = *contents.blocking;
     const gpu::PreprocessStatistics& s = b.statistics;
+    const gpu::StoreSizes sizes = b.store.sizes();
     int thin = 0, unEroded = 0;
     for (const gpu::GeometryReport& r : b.geometryReports) {
         thin += r.thin ? 1 : 0;
@@ -310,12 +429,23 @@ int runStatsCommand(const QStringList& arguments)
                .arg(contents.assembly.units)
         << tr("Broad samples:          %1\n")
                .arg(b.broadResolution > 0 ? QStringLiteral("6 × %1 × %1").arg(b.broadResolution) : tr("off"))
+        << tr("Dense cones:            6 × %1 samples (r = %2, α = %3°)\n")
+               .arg(b.store.motionLayout().cone.sampleCount())
+               .arg(b.store.motionLayout().cone.resolution())
+               .arg(b.store.motionLayout().cone.halfAngle() * 180 / M_PI, 0, 'g', 4)
+        << tr("Dual midpoints:         %1\n")
+               .arg(b.store.motionLayout().dualMidpoints > 0
+                        ? QStringLiteral("24 × %1").arg(b.store.motionLayout().dualMidpoints)
+                        : tr("off"))
         << tr("Contacts:               %1\n").arg(b.contacts.contacts.size())
         << tr("Overlapping pairs:      %1\n").arg(b.overlaps.size())
         << tr("Thin or un-eroded geometries: %1 / %2\n").arg(thin).arg(unEroded)
-        << tr("Store:                  %1 pairs, %2 bytes\n")
+        << tr("Store:                  %1 pairs, %2 directed pairs, %3 bytes "
+              "(broad %4, dense %5, depth %6, dual %7)\n")
                .arg(b.store.storedPairs())
-               .arg(formatCount(b.store.byteSize()))
+               .arg(b.store.storedDirectedPairs())
+               .arg(formatCount(sizes.total), formatCount(sizes.broad), formatCount(sizes.dense),
+                    formatCount(sizes.depth), formatCount(sizes.dual))
         << tr("T_prep:                 %1 s (preparation %2, catalog %3, contacts %4, sampling %5; %6 backend)\n")
                .arg(s.secondsTotal, 0, 'f', 2)
                .arg(s.secondsPreparation, 0, 'f', 2)

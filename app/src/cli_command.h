@@ -2,6 +2,9 @@
 // status (0 success, 2 bad input with a one-line reason on stderr, 1 anything else).
 #pragma once
 
+#include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/project_file.h"
+
 #include <QStringList>
 
 namespace unbolt::app {
@@ -13,6 +16,18 @@ int runGenerateCommand(const QStringList& arguments);
 int runPreprocessCommand(const QStringList& arguments);
 int runBlockersCommand(const QStringList& arguments);
 int runStatsCommand(const QStringList& arguments);
+int runPlanCommand(const QStringList& arguments);
+
+// Options shared by the commands that may preprocess (cli_blocking.cpp).
+struct PreprocessOptions {
+    gpu::BlockingSettings settings;
+};
+// Parses one preprocessing option at arguments[i]; returns false if it is not one, throws a
+// QString for a bad value.
+bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, PreprocessOptions& options);
+// A project as given, or a model preprocessed on the fly with `options`; throws
+// model::ImportError or model::ProjectFileError.
+model::ProjectContents openModelOrProject(const QString& path, const PreprocessOptions& options);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

@@ -23,8 +23,10 @@ QString usage()
         "  blockers MODEL|PROJECT --part I --direction X,Y,Z [--json]\n"
         "                                          what blocks a part's motion along a sampled direction\n"
         "  stats MODEL|PROJECT                     catalog, exhaustion, primitives, T_prep\n"
+        "  plan MODEL|PROJECT [--targets IDS] [--base I] [--local-only] [--json FILE]\n"
+        "                                          a disassembly sequence (exit 3: a target is out of reach)\n"
         "\n"
-        "Exit status: 0 success, 2 bad input, 1 anything else.\n");
+        "Exit status: 0 success, 2 bad input, 3 target unreachable, 1 anything else.\n");
 }
 
 }  // namespace
@@ -57,6 +59,8 @@ int main(int argc, char** argv)
             return unbolt::app::runBlockersCommand(arguments);
         if (command == QLatin1String("stats"))
             return unbolt::app::runStatsCommand(arguments);
+        if (command == QLatin1String("plan"))
+            return unbolt::app::runPlanCommand(arguments);
         return unbolt::app::badInput(
             QCoreApplication::translate("unbolt::app::Cli", "unknown command \"%1\" (try --help)").arg(command));
     } catch (const std::bad_alloc&) {

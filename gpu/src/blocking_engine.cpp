@@ -1,6 +1,8 @@
 // Preprocessing on the CPU backend (see blocking_engine.h).
 #include "unbolt/gpu/blocking_engine.h"
 
+#include "pair_sampling.h"
+
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/primitive_bvh.h"
 #include "unbolt/gpu/thread_pool.h"
@@ -8,9 +10,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 
 namespace unbolt::gpu {
 namespace {
@@ -18,31 +22,6 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Rays of `moving` against `fixed` in the entry frame (the moving part's local frame): origin
-// R_mᵀ(t_m − t_f), directions R_mᵀ d.
-struct PairFrame {
-    Eigen::Vector3d origin;
-    Eigen::Matrix3d toEntry;
-};
-
-PairFrame pairFrame(const Scene& scene, std::uint32_t moving, std::uint32_t fixed)
-{
-    const ScenePart& m = scene.parts[moving];
-    const ScenePart& f = scene.parts[fixed];
-    return {m.rotation.transpose() * (m.translation - f.translation), m.rotation.transpose()};
-}
-
-// A sphere around C_K = K·G_B ⊖ G_A in the entry frame.
-struct Sphere {
-    Eigen::Vector3d centre;
-    double radius;
-};
-
-Sphere obstacleSphere(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k)
-{
-    return {k * b.boundingCentre - a.boundingCentre, a.boundingRadius + b.boundingRadius};
 }
 
 // Broad samples of one ordered pair whose obstacle lies in `sphere`: only samples inside the
@@ -148,6 +127,34 @@ std::optional<double> overlapDepth(const Scene& scene, const std::vector<Prepare
 
 }  // namespace
 
+std::string settingsProblem(const BlockingSettings& settings)
+{
+    if (settings.broadResolution < 0 || settings.broadResolution > 4096)
+        return "the broad resolution must be from 0 (off) to 4096";
+    if (settings.denseResolution < 1 || settings.denseResolution > 4095 || settings.denseResolution % 2 == 0)
+        return "the dense resolution must be odd, from 1 to 4095 (the centre sample is the axis)";
+    if (!(settings.coneAngle > 0 && settings.coneAngle < M_PI / 2))
+        return "the cone angle must lie strictly between 0 and 90 degrees";
+    if (settings.dualMidpoints < 0 || settings.dualMidpoints > 65536)
+        return "the number of dual midpoints must be from 0 (off) to 65536";
+    if (settings.epsilon && !(*settings.epsilon >= 0 && std::isfinite(*settings.epsilon)))
+        return "the erosion must be a finite number ≥ 0";
+    return {};
+}
+
+MotionLayout motionLayout(const BlockingSettings& settings, const Scene& scene)
+{
+    return {ConeSampler(settings.denseResolution, settings.coneAngle), settings.dualMidpoints,
+            scene.parts.empty() ? 0.0 : worldBoundingBox(scene).diagonal()};
+}
+
+MotionAxes partAxes(const Scene& scene, const std::vector<PreparedGeometry>& geometries, std::uint32_t part)
+{
+    const ScenePart& p = scene.parts[part];
+    const PrincipalFrame& frame = geometries[p.geometry].frame;
+    return {p.rotation * frame.axes, frame.extent()};
+}
+
 SampleMask sampleBroadPair(const Scene& scene, const std::vector<PreparedGeometry>& geometries,
                            const CubeMapSampler& sampler, std::uint32_t moving, std::uint32_t blocker,
                            const PrimitiveOptions& options)
@@ -167,6 +174,8 @@ SampleMask sampleBroadPair(const Scene& scene, const std::vector<PreparedGeometr
 
 BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control)
 {
+    if (const std::string problem = settingsProblem(settings); !problem.empty())
+        throw std::invalid_argument(problem);
     const auto start = std::chrono::steady_clock::now();
     BlockingModel model;
     model.settings = settings;
@@ -243,12 +252,23 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
     }
     stats.secondsContacts = secondsSince(stageStart);
 
-    // Broad sampling, grouped by catalog entry: an entry's primitives live only while its
-    // pairs are sampled.
+    // Sampling, grouped by catalog entry: an entry's primitives live only while its pairs are
+    // sampled. Broad masks per unordered pair; dense, depth and dual per ordered pair (they
+    // follow the moving part's own frame). Results are merged in any order and sorted by
+    // finish(), so every run gives the same store.
     stageStart = std::chrono::steady_clock::now();
     model.store = BlockingStore(std::uint32_t(scene.parts.size()), settings.broadResolution);
+    const MotionLayout layout = motionLayout(settings, scene);
+    std::vector<MotionAxes> axes(scene.parts.size());
+    for (std::uint32_t p = 0; p < scene.parts.size(); ++p)
+        axes[p] = partAxes(scene, model.geometries, p);
+    model.store.setMotionLayout(layout, axes);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping;
+    for (const OverlapReport& o : model.overlaps)
+        overlapping.emplace_back(std::min(o.a, o.b), std::max(o.a, o.b));
+    std::sort(overlapping.begin(), overlapping.end());
     const CubeMapSampler& sampler = model.store.broadSampler();
-    if (sampler.sampleCount() > 0 && scene.parts.size() > 1) {
+    if (scene.parts.size() > 1) {
         const auto groups = model.catalog.pairsByEntry();
         std::mutex merge;
         std::size_t done = 0;
@@ -263,37 +283,64 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                     const Sphere sphere = obstacleSphere(ga, gb, entry.relativeRotation);
                     std::optional<EntryPrimitives> primitives;
                     std::optional<PrimitiveBvh> bvh;
-                    std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> results;
+                    std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> broad;
+                    std::vector<std::pair<std::uint32_t, DirectedBlocking>> directed;
                     std::size_t sampledPairs = 0;
                     for (const auto& [lower, higher] : groups[e]) {
                         const bool entryMovesHigher = model.catalog.constellationOf(lower, higher).reversed;
                         const std::uint32_t moving = entryMovesHigher ? higher : lower;
                         const std::uint32_t fixed = entryMovesHigher ? lower : higher;
                         const PairFrame frame = pairFrame(scene, moving, fixed);
-                        // Skip the pair when no sample centre lies in the obstacle's silhouette.
-                        const Eigen::Vector3d offset = sphere.centre - frame.origin;
-                        const double distance = offset.norm();
-                        const double radius = sphere.radius * (1 + 1e-9);
-                        if (distance > radius) {
-                            sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance),
-                                                  std::asin(radius / distance) + 1e-9, candidates);
-                            if (candidates.empty())
-                                continue;
+                        const PairFrame reverse = pairFrame(scene, moving, fixed, true);
+                        // Skip the pair when no sample of any kind lies in the obstacle's silhouette.
+                        bool broadCandidates = false;
+                        if (sampler.sampleCount() > 0) {
+                            const Eigen::Vector3d offset = sphere.centre - frame.origin;
+                            const double distance = offset.norm();
+                            const double radius = sphere.radius * (1 + 1e-9);
+                            broadCandidates = distance <= radius;
+                            if (!broadCandidates) {
+                                sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance),
+                                                      std::asin(radius / distance) + 1e-9, candidates);
+                                broadCandidates = !candidates.empty();
+                            }
                         }
+                        const bool forwardCandidates = motionCandidates(sphere, frame, layout, axes[moving]);
+                        const bool reverseCandidates = motionCandidates(sphere, reverse, layout, axes[fixed]);
+                        if (!broadCandidates && !forwardCandidates && !reverseCandidates)
+                            continue;
                         if (!bvh) {
                             primitives = generatePrimitives(ga, gb, entry.relativeRotation, settings.primitives);
                             bvh.emplace(primitives->primitives);
                         }
                         ++sampledPairs;
-                        SampleMask mask(sampler.sampleCount());
-                        sampleBroad(*bvh, sphere, frame, sampler, candidates, mask);
-                        if (mask.any())
-                            results.emplace_back(lower, higher,
-                                                 entryMovesHigher ? antipodalRemap(mask, sampler) : std::move(mask));
+                        if (broadCandidates) {
+                            SampleMask mask(sampler.sampleCount());
+                            sampleBroad(*bvh, sphere, frame, sampler, candidates, mask);
+                            if (mask.any())
+                                broad.emplace_back(lower, higher,
+                                                   entryMovesHigher ? antipodalRemap(mask, sampler) : std::move(mask));
+                        }
+                        const bool overlap =
+                            std::binary_search(overlapping.begin(), overlapping.end(), std::make_pair(lower, higher));
+                        for (const bool forward : {true, false}) {
+                            if (!(forward ? forwardCandidates : reverseCandidates) && !overlap)
+                                continue;
+                            const std::uint32_t a = forward ? moving : fixed, b = forward ? fixed : moving;
+                            MotionMasks masks(layout);
+                            sampleMotions(*bvh, &sphere, forward ? frame : reverse, layout, axes[a], masks);
+                            if (overlap)
+                                masks.depth.fill(0.0);  // the origin lies inside M
+                            DirectedBlocking record = masks.compact(b);
+                            if (!record.empty())
+                                directed.emplace_back(a, std::move(record));
+                        }
                     }
                     std::lock_guard lock(merge);
-                    for (auto& [lower, higher, mask] : results)
+                    for (auto& [lower, higher, mask] : broad)
                         model.store.setBroad(lower, higher, std::move(mask));
+                    for (auto& [a, record] : directed)
+                        model.store.setDirected(a, std::move(record));
                     stats.pairsSampled += sampledPairs;
                     if (primitives) {
                         ++stats.entriesWithPrimitives;

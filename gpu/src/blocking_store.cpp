@@ -2,14 +2,14 @@
 #include "unbolt/gpu/blocking_store.h"
 
 #include <algorithm>
-#include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace unbolt::gpu {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4B4C4255;  // "UBLK"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;         // 1: broad samples only (still read)
 
 class Writer {
 public:
@@ -47,26 +47,6 @@ private:
 
 }  // namespace
 
-bool SampleMask::any() const
-{
-    return std::any_of(m_words.begin(), m_words.end(), [](std::uint64_t w) { return w != 0; });
-}
-
-std::uint32_t SampleMask::count() const
-{
-    std::uint32_t n = 0;
-    for (std::uint64_t w : m_words)
-        n += std::uint32_t(std::popcount(w));
-    return n;
-}
-
-SampleMask& SampleMask::operator|=(const SampleMask& other)
-{
-    for (std::size_t i = 0; i < m_words.size() && i < other.m_words.size(); ++i)
-        m_words[i] |= other.m_words[i];
-    return *this;
-}
-
 BlockingStore::BlockingStore(std::uint32_t partCount, int broadResolution)
     : m_partCount(partCount), m_broad(broadResolution)
 {
@@ -88,6 +68,101 @@ void BlockingStore::finish()
         m_neighbours[m_pairs[i].lower].push_back({m_pairs[i].higher, i});
         m_neighbours[m_pairs[i].higher].push_back({m_pairs[i].lower, i});
     }
+    m_directed.resize(m_partCount);
+    for (std::vector<DirectedBlocking>& records : m_directed)
+        std::sort(records.begin(), records.end(),
+                  [](const DirectedBlocking& x, const DirectedBlocking& y) { return x.blocker < y.blocker; });
+}
+
+void BlockingStore::setMotionLayout(MotionLayout layout, std::vector<MotionAxes> axes)
+{
+    m_layout = std::move(layout);
+    m_axes = std::move(axes);
+    m_directed.assign(m_partCount, {});
+}
+
+void BlockingStore::setDirected(std::uint32_t moving, DirectedBlocking blocking)
+{
+    if (blocking.empty())
+        return;
+    if (m_directed.size() < m_partCount)
+        m_directed.resize(m_partCount);
+    m_directed[moving].push_back(std::move(blocking));
+}
+
+MotionQueries BlockingStore::motions(std::uint32_t moving) const
+{
+    static const MotionAxes noAxes;
+    return MotionQueries(m_layout, m_axes.empty() ? noAxes : m_axes[moving],
+                         moving < m_directed.size() ? std::span<const DirectedBlocking>(m_directed[moving])
+                                                    : std::span<const DirectedBlocking>());
+}
+
+const DirectedBlocking* BlockingStore::directed(std::uint32_t moving, std::uint32_t blocker) const
+{
+    if (moving >= m_directed.size())
+        return nullptr;
+    const std::vector<DirectedBlocking>& records = m_directed[moving];
+    auto it = std::lower_bound(records.begin(), records.end(), blocker,
+                               [](const DirectedBlocking& r, std::uint32_t b) { return r.blocker < b; });
+    return it != records.end() && it->blocker == blocker ? &*it : nullptr;
+}
+
+std::size_t BlockingStore::storedDirectedPairs() const
+{
+    std::size_t n = 0;
+    for (const std::vector<DirectedBlocking>& records : m_directed)
+        n += records.size();
+    return n;
+}
+
+std::vector<std::uint32_t> BlockingStore::broadBlockers(std::span<const std::uint32_t> members, std::uint32_t sample,
+                                                        const std::vector<char>& present) const
+{
+    std::vector<char> others = present.empty() ? std::vector<char>(m_partCount, 1) : present;
+    for (std::uint32_t m : members)
+        others[m] = 0;
+    std::vector<std::uint32_t> blockers;
+    for (std::uint32_t m : members)
+        for (std::uint32_t b : broadBlockers(m, sample, others))
+            blockers.push_back(b);
+    std::sort(blockers.begin(), blockers.end());
+    blockers.erase(std::unique(blockers.begin(), blockers.end()), blockers.end());
+    return blockers;
+}
+
+SampleMask BlockingStore::freeBroadSamples(std::span<const std::uint32_t> members,
+                                           const std::vector<char>& present) const
+{
+    std::vector<char> others = present.empty() ? std::vector<char>(m_partCount, 1) : present;
+    for (std::uint32_t m : members)
+        others[m] = 0;
+    SampleMask free(m_broad.sampleCount());
+    for (std::uint32_t s = 0; s < free.size(); ++s)
+        free.set(s);
+    for (std::uint32_t m : members) {
+        const SampleMask own = freeBroadSamples(m, others);
+        for (std::size_t w = 0; w < free.words().size(); ++w)
+            free.words()[w] &= own.words()[w];
+    }
+    return free;
+}
+
+StoreSizes BlockingStore::sizes() const
+{
+    StoreSizes sizes;
+    for (const PairEntry& p : m_pairs)
+        sizes.broad += sizeof(PairEntry) + p.broad.words().size() * sizeof(std::uint64_t);
+    for (const std::vector<DirectedBlocking>& records : m_directed)
+        for (const DirectedBlocking& r : records) {
+            for (const CompactMask& m : r.dense)
+                sizes.dense += m.byteSize();
+            sizes.depth += sizeof(r.depth) + sizeof(r.blocker);
+            sizes.dual += r.dual.byteSize();
+        }
+    sizes.total = sizeof(*this) + sizes.broad + sizes.dense + sizes.depth + sizes.dual +
+                  m_axes.size() * sizeof(MotionAxes) + m_directed.size() * sizeof(std::vector<DirectedBlocking>);
+    return sizes;
 }
 
 const BlockingStore::PairEntry* BlockingStore::findPair(std::uint32_t a, std::uint32_t b) const
@@ -151,13 +226,29 @@ SampleMask BlockingStore::freeBroadSamples(std::uint32_t moving, const std::vect
     return free;
 }
 
-std::size_t BlockingStore::byteSize() const
+namespace {
+
+void putMask(Writer& out, const CompactMask& mask)
 {
-    std::size_t bytes = sizeof(*this);
-    for (const PairEntry& p : m_pairs)
-        bytes += sizeof(PairEntry) + p.broad.words().size() * sizeof(std::uint64_t);
-    return bytes;
+    out.put(std::uint8_t(mask.encoding()));
+    out.put(std::uint32_t(mask.data().size()));
+    for (std::uint32_t w : mask.data())
+        out.put(w);
 }
+
+CompactMask getMask(Reader& in, std::uint32_t size)
+{
+    const auto encoding = in.get<std::uint8_t>();
+    const auto count = in.get<std::uint32_t>();
+    if (count > in.remaining() / 4)
+        throw StoreFormatError("blocking data is truncated");
+    std::vector<std::uint32_t> data(count);
+    for (std::uint32_t& w : data)
+        w = in.get<std::uint32_t>();
+    return CompactMask::fromParts(CompactMask::Encoding(encoding), size, std::move(data));
+}
+
+}  // namespace
 
 std::vector<std::uint8_t> BlockingStore::serialize() const
 {
@@ -173,6 +264,36 @@ std::vector<std::uint8_t> BlockingStore::serialize() const
         for (std::uint64_t w : p.broad.words())
             out.put(w);
     }
+    // Motion samples: the layout, the parts' axes, then the directed records.
+    out.put(std::uint8_t(hasMotionSamples() ? 1 : 0));
+    if (!hasMotionSamples())
+        return out.take();
+    out.put(std::int32_t(m_layout.cone.resolution()));
+    out.put(m_layout.cone.halfAngle());
+    out.put(std::int32_t(m_layout.dualMidpoints));
+    out.put(m_layout.diameter);
+    for (const MotionAxes& a : m_axes) {
+        for (int i = 0; i < 9; ++i)
+            out.put(a.axes(i % 3, i / 3));
+        for (int i = 0; i < 3; ++i)
+            out.put(a.extent[i]);
+    }
+    out.put(std::uint64_t(storedDirectedPairs()));
+    for (std::uint32_t moving = 0; moving < m_directed.size(); ++moving)
+        for (const DirectedBlocking& r : m_directed[moving]) {
+            out.put(moving);
+            out.put(r.blocker);
+            std::uint8_t finite = 0;
+            for (int k = 0; k < 6; ++k)
+                finite |= std::uint8_t((r.depth[std::size_t(k)] < DirectedBlocking::infinity() ? 1 : 0) << k);
+            out.put(finite);
+            for (int k = 0; k < 6; ++k)
+                if (finite & (1 << k))
+                    out.put(r.depth[std::size_t(k)]);
+            for (const CompactMask& m : r.dense)
+                putMask(out, m);
+            putMask(out, r.dual);
+        }
     return out.take();
 }
 
@@ -182,13 +303,15 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
     if (in.get<std::uint32_t>() != kMagic)
         throw StoreFormatError("blocking data has an unknown format");
     const std::uint32_t version = in.get<std::uint32_t>();
-    if (version != kVersion)
-        throw StoreFormatError("blocking data has version " + std::to_string(version) + ", this build reads version " +
-                               std::to_string(kVersion));
+    if (version != kVersion && version != 1)
+        throw StoreFormatError("blocking data has version " + std::to_string(version) +
+                               ", this build reads versions 1 to " + std::to_string(kVersion));
     const std::uint32_t parts = in.get<std::uint32_t>();
     const std::int32_t resolution = in.get<std::int32_t>();
     if (resolution < 0 || resolution > 4096)
         throw StoreFormatError("blocking data has an invalid broad resolution");
+    if (parts > (1u << 24))
+        throw StoreFormatError("blocking data is corrupt (part count)");
     BlockingStore store(parts, resolution);
     const std::uint64_t pairs = in.get<std::uint64_t>();
     const std::size_t words = (store.m_broad.sampleCount() + 63) / 64;
@@ -206,6 +329,57 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
             entry.broad.words()[w] = in.get<std::uint64_t>();
         store.m_pairs.push_back(std::move(entry));
     }
+    if (version >= 2 && in.get<std::uint8_t>() != 0) {
+        const std::int32_t dense = in.get<std::int32_t>();
+        const double angle = in.get<double>();
+        const std::int32_t midpoints = in.get<std::int32_t>();
+        const double diameter = in.get<double>();
+        if (dense < 1 || dense > 4095 || dense % 2 == 0 || !(angle > 0 && angle < M_PI / 2) || midpoints < 0 ||
+            midpoints > 65536 || !std::isfinite(diameter) || diameter < 0)
+            throw StoreFormatError("blocking data has an invalid motion layout");
+        if (std::uint64_t(parts) * 96 > in.remaining())
+            throw StoreFormatError("blocking data is truncated");
+        MotionLayout layout{ConeSampler(dense, angle), midpoints, diameter};
+        std::vector<MotionAxes> axes(parts);
+        for (MotionAxes& a : axes) {
+            for (int i = 0; i < 9; ++i)
+                a.axes(i % 3, i / 3) = in.get<double>();
+            for (int i = 0; i < 3; ++i)
+                a.extent[i] = in.get<double>();
+            if (!a.axes.allFinite() || !a.extent.allFinite())
+                throw StoreFormatError("blocking data is corrupt (principal axes)");
+        }
+        const std::uint32_t coneSamples = layout.cone.sampleCount(), dualSamples = layout.dualSampleCount();
+        store.setMotionLayout(std::move(layout), std::move(axes));
+        const std::uint64_t records = in.get<std::uint64_t>();
+        if (records > in.remaining() / 44)
+            throw StoreFormatError("blocking data is truncated");
+        std::uint32_t previousMoving = 0, previousBlocker = 0;
+        for (std::uint64_t i = 0; i < records; ++i) {
+            const std::uint32_t moving = in.get<std::uint32_t>();
+            DirectedBlocking r;
+            r.blocker = in.get<std::uint32_t>();
+            if (moving >= parts || r.blocker >= parts || moving == r.blocker ||
+                (i > 0 && std::tie(moving, r.blocker) <= std::tie(previousMoving, previousBlocker)))
+                throw StoreFormatError("blocking data is corrupt (directed pair out of order or range)");
+            previousMoving = moving;
+            previousBlocker = r.blocker;
+            const std::uint8_t finite = in.get<std::uint8_t>();
+            if (finite >= 64)
+                throw StoreFormatError("blocking data is corrupt (depth flags)");
+            for (int k = 0; k < 6; ++k)
+                if (finite & (1 << k)) {
+                    const double depth = in.get<double>();
+                    if (!(depth >= 0) || !std::isfinite(depth))
+                        throw StoreFormatError("blocking data is corrupt (depth)");
+                    r.depth[std::size_t(k)] = depth;
+                }
+            for (CompactMask& m : r.dense)
+                m = getMask(in, coneSamples);
+            r.dual = getMask(in, dualSamples);
+            store.m_directed[moving].push_back(std::move(r));
+        }
+    }
     if (in.remaining() != 0)
         throw StoreFormatError("blocking data has trailing bytes");
     store.finish();
@@ -221,7 +395,37 @@ bool BlockingStore::operator==(const BlockingStore& other) const
         if (m_pairs[i].lower != other.m_pairs[i].lower || m_pairs[i].higher != other.m_pairs[i].higher ||
             !(m_pairs[i].broad == other.m_pairs[i].broad))
             return false;
+    if (m_axes.size() != other.m_axes.size() || m_layout.cone.resolution() != other.m_layout.cone.resolution() ||
+        m_layout.cone.halfAngle() != other.m_layout.cone.halfAngle() ||
+        m_layout.dualMidpoints != other.m_layout.dualMidpoints || m_layout.diameter != other.m_layout.diameter)
+        return false;
+    for (std::size_t p = 0; p < m_axes.size(); ++p)
+        if (m_axes[p].axes != other.m_axes[p].axes || m_axes[p].extent != other.m_axes[p].extent)
+            return false;
+    const std::vector<DirectedBlocking> none;
+    for (std::size_t p = 0; p < std::max(m_directed.size(), other.m_directed.size()); ++p)
+        if ((p < m_directed.size() ? m_directed[p] : none) !=
+            (p < other.m_directed.size() ? other.m_directed[p] : none))
+            return false;
     return true;
+}
+
+bool BlockingStore::equivalent(const BlockingStore& other, double depthTolerance) const
+{
+    BlockingStore a = *this, b = other;
+    const double tolerance = depthTolerance * std::max(m_layout.diameter, 1e-300);
+    for (std::size_t p = 0; p < a.m_directed.size() && p < b.m_directed.size(); ++p) {
+        if (a.m_directed[p].size() != b.m_directed[p].size())
+            return false;
+        for (std::size_t i = 0; i < a.m_directed[p].size(); ++i)
+            for (std::size_t k = 0; k < 6; ++k) {
+                double& x = a.m_directed[p][i].depth[k];
+                double& y = b.m_directed[p][i].depth[k];
+                if (std::abs(x - y) <= tolerance)
+                    y = x;
+            }
+    }
+    return a == b;
 }
 
 }  // namespace unbolt::gpu

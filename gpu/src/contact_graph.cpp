@@ -211,4 +211,18 @@ ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options
     return graph;
 }
 
+std::vector<std::uint32_t> localBlockers(const ContactGraph& graph, std::span<const std::uint32_t> members,
+                                         const Eigen::Vector3d& d, const std::vector<char>& present)
+{
+    std::vector<std::uint32_t> blockers;
+    for (std::uint32_t m : members)
+        for (std::uint32_t b : graph.neighbours[m])
+            if ((present.empty() || present[b]) && std::find(members.begin(), members.end(), b) == members.end() &&
+                graph.locallyBlocks(m, b, d))
+                blockers.push_back(b);
+    std::sort(blockers.begin(), blockers.end());
+    blockers.erase(std::unique(blockers.begin(), blockers.end()), blockers.end());
+    return blockers;
+}
+
 }  // namespace unbolt::gpu

@@ -1,7 +1,15 @@
-// Convolution primitives and the conservative filter (see cspace_primitives.h).
+// Convolution primitives and the conservative filter (see cspace_primitives.h). The filtered path
+// finds its candidate pairs through the geometries' Gauss-map indexes (gauss_map_index.h) and
+// runs the very same per-pair filter as the brute-force loops on them, in the loops' order, so
+// both paths return identical primitives.
 #include "unbolt/gpu/cspace_primitives.h"
 
+#include "unbolt/gpu/gauss_map_index.h"
+
 #include <Eigen/Geometry>
+
+#include <algorithm>
+#include <optional>
 
 namespace unbolt::gpu {
 namespace {
@@ -20,108 +28,287 @@ bool extremeAgainst(const PreparedGeometry& g, const std::vector<Eigen::Vector3d
     return true;
 }
 
-}  // namespace
+enum class PairTest : std::uint8_t { Parallel, Rejected, Kept };
 
-EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
-                                   const PrimitiveOptions& options)
-{
-    EntryPrimitives out;
-    const double tol = options.tolerance;
-    // B in A's frame: vertices, face normals and in-face edge directions rotated by K.
-    std::vector<Eigen::Vector3d> bVertices(b.mesh.vertices.size());
-    for (std::size_t i = 0; i < bVertices.size(); ++i)
-        bVertices[i] = k * b.mesh.vertices[i];
-    const std::vector<Eigen::Vector3d>& aVertices = a.mesh.vertices;
+// One entry's feature pairs: B in A's frame, and the filter and primitive of a single pair.
+class PairFilter {
+public:
+    PairFilter(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
+               const PrimitiveOptions& options)
+        : m_a(a), m_b(b), m_k(k), m_filter(options.filter), m_tol(options.tolerance),
+          m_bVertices(b.mesh.vertices.size()), m_bInFace(b.edges.size())
+    {
+        for (std::size_t i = 0; i < m_bVertices.size(); ++i)
+            m_bVertices[i] = k * b.mesh.vertices[i];
+        for (std::size_t e = 0; e < b.edges.size(); ++e)
+            m_bInFace[e] = {k * b.edges[e].inFace[0], k * b.edges[e].inFace[1]};
+    }
+
+    Eigen::Vector3d faceNormalB(std::size_t f) const { return m_k * m_b.faceNormals[f]; }
 
     // FV: facet f of B shifted by −v; kept when v is extreme in A against n_f.
-    for (std::size_t f = 0; f < b.mesh.triangles.size(); ++f) {
-        const Triangle& tri = b.mesh.triangles[f];
-        const Eigen::Vector3d normal = k * b.faceNormals[f];
-        for (std::uint32_t v = 0; v < aVertices.size(); ++v) {
-            ++out.candidates.faceVertex;
-            if (options.filter && !extremeAgainst(a, aVertices, v, normal, tol))
-                continue;
-            CSpacePrimitive p;
-            p.kind = PrimitiveKind::FaceVertex;
-            for (int c = 0; c < 3; ++c)
-                p.corners[std::size_t(c)] = bVertices[tri[std::size_t(c)]] - aVertices[v];
-            p.corners[3] = p.corners[2];
-            p.normal = normal;
-            out.primitives.push_back(p);
-            ++out.kept.faceVertex;
-        }
+    bool keepsFaceVertex(const Eigen::Vector3d& normal, std::uint32_t v) const
+    {
+        return !m_filter || extremeAgainst(m_a, m_a.mesh.vertices, v, normal, m_tol);
+    }
+    CSpacePrimitive faceVertex(std::size_t f, const Eigen::Vector3d& normal, std::uint32_t v) const
+    {
+        const Triangle& tri = m_b.mesh.triangles[f];
+        CSpacePrimitive p;
+        p.kind = PrimitiveKind::FaceVertex;
+        for (int c = 0; c < 3; ++c)
+            p.corners[std::size_t(c)] = m_bVertices[tri[std::size_t(c)]] - m_a.mesh.vertices[v];
+        p.corners[3] = p.corners[2];
+        p.normal = normal;
+        return p;
     }
 
     // VF: vertex w of B minus facet f of A; kept when w is extreme in B against n^A_f.
-    for (std::size_t f = 0; f < a.mesh.triangles.size(); ++f) {
-        const Triangle& tri = a.mesh.triangles[f];
-        const Eigen::Vector3d& normal = a.faceNormals[f];
-        for (std::uint32_t w = 0; w < bVertices.size(); ++w) {
-            ++out.candidates.vertexFace;
-            if (options.filter && !extremeAgainst(b, bVertices, w, normal, tol))
-                continue;
-            CSpacePrimitive p;
-            p.kind = PrimitiveKind::VertexFace;
-            // −A reverses the facet's orientation.
-            p.corners[0] = bVertices[w] - aVertices[tri[0]];
-            p.corners[1] = bVertices[w] - aVertices[tri[2]];
-            p.corners[2] = bVertices[w] - aVertices[tri[1]];
-            p.corners[3] = p.corners[2];
-            p.normal = -normal;
-            out.primitives.push_back(p);
-            ++out.kept.vertexFace;
-        }
+    bool keepsVertexFace(std::size_t f, std::uint32_t w) const
+    {
+        return !m_filter || extremeAgainst(m_b, m_bVertices, w, m_a.faceNormals[f], m_tol);
+    }
+    CSpacePrimitive vertexFace(std::size_t f, std::uint32_t w) const
+    {
+        const Triangle& tri = m_a.mesh.triangles[f];
+        const std::vector<Eigen::Vector3d>& aVertices = m_a.mesh.vertices;
+        CSpacePrimitive p;
+        p.kind = PrimitiveKind::VertexFace;
+        // −A reverses the facet's orientation.
+        p.corners[0] = m_bVertices[w] - aVertices[tri[0]];
+        p.corners[1] = m_bVertices[w] - aVertices[tri[2]];
+        p.corners[2] = m_bVertices[w] - aVertices[tri[1]];
+        p.corners[3] = p.corners[2];
+        p.normal = -m_a.faceNormals[f];
+        return p;
+    }
+
+    bool parallel(std::size_t eb, std::size_t ea) const
+    {
+        const Eigen::Vector3d dirB = m_bVertices[m_b.edges[eb].v1] - m_bVertices[m_b.edges[eb].v0];
+        const Eigen::Vector3d dirA = m_a.mesh.vertices[m_a.edges[ea].v1] - m_a.mesh.vertices[m_a.edges[ea].v0];
+        const Eigen::Vector3d m = dirB.cross(dirA);
+        const double mNorm = m.norm();
+        return !(mNorm > 1e-12 * dirB.norm() * dirA.norm());
     }
 
     // EE: edge e of B minus edge e' of A, a parallelogram; kept when B's in-face directions lie
-    // on one side of m = e × e' and A's on the other (zero counts as either side).
-    std::vector<std::array<Eigen::Vector3d, 2>> bInFace(b.edges.size());
-    for (std::size_t e = 0; e < b.edges.size(); ++e)
-        bInFace[e] = {k * b.edges[e].inFace[0], k * b.edges[e].inFace[1]};
-    for (std::size_t eb = 0; eb < b.edges.size(); ++eb) {
-        const EdgeFeature& edgeB = b.edges[eb];
-        const Eigen::Vector3d p0 = bVertices[edgeB.v0], p1 = bVertices[edgeB.v1];
+    // on one side of m = e × e' and A's on the other (zero counts as either side). Fills
+    // `primitive` (if given) when kept.
+    PairTest edgeEdge(std::size_t eb, std::size_t ea, CSpacePrimitive* primitive) const
+    {
+        const EdgeFeature& edgeB = m_b.edges[eb];
+        const Eigen::Vector3d p0 = m_bVertices[edgeB.v0], p1 = m_bVertices[edgeB.v1];
         const Eigen::Vector3d dirB = p1 - p0;
-        for (std::size_t ea = 0; ea < a.edges.size(); ++ea) {
-            const EdgeFeature& edgeA = a.edges[ea];
-            const Eigen::Vector3d q0 = aVertices[edgeA.v0], q1 = aVertices[edgeA.v1];
-            const Eigen::Vector3d dirA = q1 - q0;
-            const Eigen::Vector3d m = dirB.cross(dirA);
-            const double mNorm = m.norm();
-            if (!(mNorm > 1e-12 * dirB.norm() * dirA.norm()))
-                continue;  // parallel edges: degenerate
-            ++out.candidates.edgeEdge;
-            bool positive = true, negative = true;  // σ = +1: B's on the + side, A's on the − side
-            if (options.filter) {
-                if ((edgeB.reflex && !edgeB.irregular) || (edgeA.reflex && !edgeA.irregular))
-                    continue;
-                const Eigen::Vector3d unit = m / mNorm;
-                if (!edgeB.irregular)
-                    for (const Eigen::Vector3d& t : bInFace[eb]) {
-                        const double s = t.dot(unit);
-                        positive = positive && s >= -tol;
-                        negative = negative && s <= tol;
-                    }
-                if (!edgeA.irregular)
-                    for (const Eigen::Vector3d& t : edgeA.inFace) {
-                        const double s = t.dot(unit);
-                        positive = positive && s <= tol;
-                        negative = negative && s >= -tol;
-                    }
-                if (!positive && !negative)
-                    continue;
-            }
-            CSpacePrimitive p;
+        const EdgeFeature& edgeA = m_a.edges[ea];
+        const Eigen::Vector3d q0 = m_a.mesh.vertices[edgeA.v0], q1 = m_a.mesh.vertices[edgeA.v1];
+        const Eigen::Vector3d dirA = q1 - q0;
+        const Eigen::Vector3d m = dirB.cross(dirA);
+        const double mNorm = m.norm();
+        if (!(mNorm > 1e-12 * dirB.norm() * dirA.norm()))
+            return PairTest::Parallel;          // parallel edges: degenerate
+        bool positive = true, negative = true;  // σ = +1: B's on the + side, A's on the − side
+        if (m_filter) {
+            if ((edgeB.reflex && !edgeB.irregular) || (edgeA.reflex && !edgeA.irregular))
+                return PairTest::Rejected;
+            const Eigen::Vector3d unit = m / mNorm;
+            if (!edgeB.irregular)
+                for (const Eigen::Vector3d& t : m_bInFace[eb]) {
+                    const double s = t.dot(unit);
+                    positive = positive && s >= -m_tol;
+                    negative = negative && s <= m_tol;
+                }
+            if (!edgeA.irregular)
+                for (const Eigen::Vector3d& t : edgeA.inFace) {
+                    const double s = t.dot(unit);
+                    positive = positive && s <= m_tol;
+                    negative = negative && s >= -m_tol;
+                }
+            if (!positive && !negative)
+                return PairTest::Rejected;
+        }
+        if (primitive) {
+            CSpacePrimitive& p = *primitive;
             p.kind = PrimitiveKind::EdgeEdge;
             p.corners = {p0 - q0, p1 - q0, p1 - q1, p0 - q1};
             // Outward normal −σ·m; both sides possible (or unfiltered): two-sided.
             p.twoSided = positive == negative;
             p.normal = (positive ? -1.0 : 1.0) * m / mNorm;
+        }
+        return PairTest::Kept;
+    }
+
+private:
+    const PreparedGeometry& m_a;
+    const PreparedGeometry& m_b;
+    const Eigen::Matrix3d& m_k;
+    bool m_filter;
+    double m_tol;
+    std::vector<Eigen::Vector3d> m_bVertices;
+    std::vector<std::array<Eigen::Vector3d, 2>> m_bInFace;
+};
+
+// A query direction the index can answer for: unit up to rounding (not a degenerate facet's).
+bool indexable(const Eigen::Vector3d& direction)
+{
+    const double n2 = direction.squaredNorm();
+    return n2 > 1 - 1e-6 && n2 < 1 + 1e-6;
+}
+
+void everyIndex(std::uint32_t count, std::vector<std::uint32_t>& out)
+{
+    out.resize(count);
+    for (std::uint32_t i = 0; i < count; ++i)
+        out[i] = i;
+}
+
+// The filtered generation through the Gauss-map indexes. Kept pairs are listed first and their
+// primitives built afterwards into storage of the exact size: at millions of primitives the
+// growth of the output vector costs more than the filter.
+EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIndex& indexA, const PreparedGeometry& b,
+                                     const GaussMapIndex& indexB, const Eigen::Matrix3d& k,
+                                     const PrimitiveOptions& options)
+{
+    const PairFilter filter(a, b, k, options);
+    using Pair = std::array<std::uint32_t, 2>;
+    std::vector<Pair> keptFaceVertex, keptVertexFace, keptEdgeEdge;
+    const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
+    const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
+    std::vector<std::uint32_t> candidates;
+
+    for (std::uint32_t f = 0; f < b.mesh.triangles.size(); ++f) {
+        const Eigen::Vector3d normal = filter.faceNormalB(f);
+        if (indexable(normal))
+            indexA.vertexCandidates(normal, candidates);
+        else
+            everyIndex(aVertexCount, candidates);
+        for (std::uint32_t v : candidates)
+            if (filter.keepsFaceVertex(normal, v))
+                keptFaceVertex.push_back({f, v});
+    }
+
+    // The filter tests B's rotated edges against n^A_f, that is B's own edges against Kᵀ·n^A_f.
+    const Eigen::Matrix3d kt = k.transpose();
+    for (std::uint32_t f = 0; f < a.mesh.triangles.size(); ++f) {
+        const Eigen::Vector3d query = kt * a.faceNormals[f];
+        if (indexable(query))
+            indexB.vertexCandidates(query, candidates);
+        else
+            everyIndex(bVertexCount, candidates);
+        for (std::uint32_t w : candidates)
+            if (filter.keepsVertexFace(f, w))
+                keptVertexFace.push_back({f, w});
+    }
+
+    // EE: a pair passes only where the unit normal ±m/|m| lies on A's own Gauss arc and on B's
+    // rotated arc with its sign flipped (B's in-face directions on the other side of m).
+    const Eigen::Matrix3d flip = -k;
+    std::vector<std::uint32_t> stamps(a.edges.size(), 0);
+    std::uint32_t stamp = 0;
+    std::size_t parallelPairs = 0;
+    for (std::uint32_t eb = 0; eb < b.edges.size(); ++eb) {
+        const double slack = indexB.directionSlack(eb);
+        if (slack < 0) {  // degenerate direction: compare with every edge
+            for (std::uint32_t ea = 0; ea < a.edges.size(); ++ea) {
+                const PairTest test = filter.edgeEdge(eb, ea, nullptr);
+                parallelPairs += test == PairTest::Parallel ? 1 : 0;
+                if (test == PairTest::Kept)
+                    keptEdgeEdge.push_back({eb, ea});
+            }
+            continue;
+        }
+        candidates.clear();
+        indexA.parallelCandidates(k * indexB.edgeDirection(eb), slack + 2e-9, candidates, stamps, ++stamp);
+        for (std::uint32_t ea : candidates)
+            parallelPairs += filter.parallel(eb, ea) ? 1 : 0;
+
+        std::optional<GaussArc> query;
+        if (indexB.edgeRole(eb) == EdgeRole::Arc)
+            query = indexB.edgeArc(eb).transformed(flip);
+        else if (indexB.edgeRole(eb) == EdgeRole::Always)
+            query = GaussArc::fullCircle(k * indexB.edgeDirection(eb), GaussMapIndex::arcDilation(slack));
+        if (!query)
+            continue;  // reflex: nothing passes
+        candidates.clear();
+        indexA.arcCandidates(*query, candidates, stamps, ++stamp);
+        std::sort(candidates.begin(), candidates.end());
+        for (std::uint32_t ea : candidates)
+            if (filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
+                keptEdgeEdge.push_back({eb, ea});
+    }
+
+    EntryPrimitives out;
+    out.candidates.faceVertex = b.mesh.triangles.size() * a.mesh.vertices.size();
+    out.candidates.vertexFace = a.mesh.triangles.size() * b.mesh.vertices.size();
+    out.candidates.edgeEdge = b.edges.size() * a.edges.size() - parallelPairs;
+    out.kept = {keptFaceVertex.size(), keptVertexFace.size(), keptEdgeEdge.size()};
+    out.primitives.reserve(out.kept.total());
+    for (const auto& [f, v] : keptFaceVertex)
+        out.primitives.push_back(filter.faceVertex(f, filter.faceNormalB(f), v));
+    for (const auto& [f, w] : keptVertexFace)
+        out.primitives.push_back(filter.vertexFace(f, w));
+    for (const auto& [eb, ea] : keptEdgeEdge)
+        filter.edgeEdge(eb, ea, &out.primitives.emplace_back());
+    return out;
+}
+
+// Whether K is orthogonal closely enough for the index's rounding bounds.
+bool nearlyOrthogonal(const Eigen::Matrix3d& k)
+{
+    const double deviation = (k.transpose() * k - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    return deviation <= 1e-9;
+}
+
+}  // namespace
+
+EntryPrimitives generatePrimitivesBruteForce(const PreparedGeometry& a, const PreparedGeometry& b,
+                                             const Eigen::Matrix3d& k, const PrimitiveOptions& options)
+{
+    EntryPrimitives out;
+    const PairFilter filter(a, b, k, options);
+    for (std::size_t f = 0; f < b.mesh.triangles.size(); ++f) {
+        const Eigen::Vector3d normal = filter.faceNormalB(f);
+        for (std::uint32_t v = 0; v < a.mesh.vertices.size(); ++v) {
+            ++out.candidates.faceVertex;
+            if (!filter.keepsFaceVertex(normal, v))
+                continue;
+            out.primitives.push_back(filter.faceVertex(f, normal, v));
+            ++out.kept.faceVertex;
+        }
+    }
+    for (std::size_t f = 0; f < a.mesh.triangles.size(); ++f)
+        for (std::uint32_t w = 0; w < b.mesh.vertices.size(); ++w) {
+            ++out.candidates.vertexFace;
+            if (!filter.keepsVertexFace(f, w))
+                continue;
+            out.primitives.push_back(filter.vertexFace(f, w));
+            ++out.kept.vertexFace;
+        }
+    for (std::size_t eb = 0; eb < b.edges.size(); ++eb)
+        for (std::size_t ea = 0; ea < a.edges.size(); ++ea) {
+            CSpacePrimitive p;
+            const PairTest test = filter.edgeEdge(eb, ea, &p);
+            if (test == PairTest::Parallel)
+                continue;
+            ++out.candidates.edgeEdge;
+            if (test == PairTest::Rejected)
+                continue;
             out.primitives.push_back(p);
             ++out.kept.edgeEdge;
         }
-    }
     return out;
+}
+
+EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
+                                   const PrimitiveOptions& options)
+{
+    if (!options.filter || !(options.tolerance <= GaussMapIndex::kTolerance) || !nearlyOrthogonal(k))
+        return generatePrimitivesBruteForce(a, b, k, options);
+    // Indexes are built by prepareGeometry(); a geometry assembled otherwise gets a temporary one.
+    std::optional<GaussMapIndex> ownA, ownB;
+    const GaussMapIndex* indexA = a.gaussMap && a.gaussMap->matches(a) ? a.gaussMap.get() : &ownA.emplace(a);
+    const GaussMapIndex* indexB = b.gaussMap && b.gaussMap->matches(b) ? b.gaussMap.get() : &ownB.emplace(b);
+    return generateThroughIndex(a, *indexA, b, *indexB, k, options);
 }
 
 }  // namespace unbolt::gpu

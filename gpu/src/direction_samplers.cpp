@@ -53,6 +53,31 @@ std::uint32_t CubeMapSampler::nearest(const Eigen::Vector3d& d) const
     return std::uint32_t((best * r + row) * r + column);
 }
 
+ConeSampler::ConeSampler(int resolution, double halfAngle)
+    : m_resolution(std::max(resolution, 1)), m_halfAngle(halfAngle)
+{
+    const int r = m_resolution;
+    const double half = std::tan(halfAngle);
+    const double limit = half * half * (1 + 1e-12);
+    for (int row = 0; row < r; ++row)
+        for (int column = 0; column < r; ++column) {
+            // Centred integer offsets keep the centre cell exactly at (0, 0).
+            const double u = half * double(2 * column - (r - 1)) / double(r);
+            const double v = half * double(2 * row - (r - 1)) / double(r);
+            if (u * u + v * v > limit)
+                continue;
+            m_cells.push_back(std::uint32_t(row * r + column));
+            m_u.push_back(u);
+            m_v.push_back(v);
+        }
+    m_byDistance.resize(m_cells.size());
+    for (std::uint32_t s = 0; s < m_byDistance.size(); ++s)
+        m_byDistance[s] = s;
+    std::stable_sort(m_byDistance.begin(), m_byDistance.end(), [this](std::uint32_t a, std::uint32_t b) {
+        return m_u[a] * m_u[a] + m_v[a] * m_v[a] < m_u[b] * m_u[b] + m_v[b] * m_v[b];
+    });
+}
+
 void CubeMapSampler::samplesInCone(const Eigen::Vector3d& axis, double halfAngle, std::vector<std::uint32_t>& out) const
 {
     out.clear();

@@ -1,6 +1,8 @@
 // Weld, clean, orient and classify triangle meshes (see mesh_preparation.h).
 #include "unbolt/gpu/mesh_preparation.h"
 
+#include "unbolt/gpu/triangle_bvh.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -140,13 +142,19 @@ struct EdgeUse {
     bool forward;  // traversed from the smaller to the larger vertex index
 };
 
+// A fixed direction along no axis or diagonal, for parity rays.
+Eigen::Vector3d parityDirection()
+{
+    return Eigen::Vector3d(0.5773502691896257, 0.5773502691896258, 0.5773502691896259)
+        .cross(Eigen::Vector3d(0.1234, -0.9876, 0.0321))
+        .normalized();
+}
+
 // Ray parity from `point` along a fixed generic direction (Möller–Trumbore hits).
 bool rayParityInside(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Triangle>& triangles,
                      const Eigen::Vector3d& point)
 {
-    const Eigen::Vector3d direction = Eigen::Vector3d(0.5773502691896257, 0.5773502691896258, 0.5773502691896259)
-                                          .cross(Eigen::Vector3d(0.1234, -0.9876, 0.0321))
-                                          .normalized();
+    const Eigen::Vector3d direction = parityDirection();
     int crossings = 0;
     for (const Triangle& t : triangles) {
         const Eigen::Vector3d& a = vertices[t[0]];
@@ -352,13 +360,48 @@ PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions
 
     // Closed shells face outward, cavities (inside an odd number of other shells) inward. Open
     // shells keep the orientation most of their triangles had in the file.
-    std::vector<BoundingBox> shellBoxes(shells.size());
     std::vector<std::vector<Triangle>> shellTriangles(shells.size());
-    for (std::size_t s = 0; s < shells.size(); ++s) {
-        for (std::uint32_t t : shells[s]) {
+    for (std::size_t s = 0; s < shells.size(); ++s)
+        for (std::uint32_t t : shells[s])
             shellTriangles[s].push_back(orientedTriangle(t));
-            for (std::uint32_t v : kept[t])
-                shellBoxes[s].extend(mesh.vertices[v]);
+    // Nesting depth of each closed shell: a parity ray from a point of the shell, through a BVH
+    // of all closed shells' triangles, crosses each enclosing shell an odd number of times.
+    std::vector<int> nestingDepth(shells.size(), 0);
+    {
+        TriangleMesh closedSurface{mesh.vertices, {}};
+        std::vector<std::uint32_t> shellOfTriangle;
+        for (std::size_t s = 0; s < shells.size(); ++s)
+            if (shellClosed[s])
+                for (const Triangle& t : shellTriangles[s]) {
+                    closedSurface.triangles.push_back(t);
+                    shellOfTriangle.push_back(std::uint32_t(s));
+                }
+        const std::size_t closedShells = std::size_t(std::count(shellClosed.begin(), shellClosed.end(), true));
+        if (closedShells > 1) {
+            const TriangleBvh bvh(closedSurface);
+            const Eigen::Vector3d direction = parityDirection();
+            std::vector<int> crossings(shells.size(), 0);
+            std::vector<std::uint32_t> touched;
+            for (std::size_t s = 0; s < shells.size(); ++s) {
+                if (!shellClosed[s])
+                    continue;
+                const Triangle& probeTriangle = shellTriangles[s].front();
+                const Eigen::Vector3d probe = (mesh.vertices[probeTriangle[0]] + mesh.vertices[probeTriangle[1]] +
+                                               mesh.vertices[probeTriangle[2]]) /
+                                              3.0;
+                bvh.forEachRayHit(probe, direction, [&](std::uint32_t t) {
+                    const std::uint32_t o = shellOfTriangle[t];
+                    if (o == s)
+                        return;
+                    if (crossings[o]++ == 0)
+                        touched.push_back(o);
+                });
+                for (std::uint32_t o : touched) {
+                    nestingDepth[s] += crossings[o] % 2;
+                    crossings[o] = 0;
+                }
+                touched.clear();
+            }
         }
     }
     for (std::size_t s = 0; s < shells.size(); ++s) {
@@ -367,21 +410,7 @@ PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions
             double volume = 0;
             for (const Triangle& t : shellTriangles[s])
                 volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
-            const Triangle& probeTriangle = shellTriangles[s].front();
-            const Eigen::Vector3d probe =
-                (mesh.vertices[probeTriangle[0]] + mesh.vertices[probeTriangle[1]] + mesh.vertices[probeTriangle[2]]) /
-                3.0;
-            int depth = 0;
-            for (std::size_t o = 0; o < shells.size(); ++o) {
-                if (o == s || !shellClosed[o])
-                    continue;
-                const BoundingBox& outer = shellBoxes[o];
-                if (!((outer.min.array() <= shellBoxes[s].min.array()).all() &&
-                      (shellBoxes[s].max.array() <= outer.max.array()).all()))
-                    continue;
-                if (rayParityInside(mesh.vertices, shellTriangles[o], probe))
-                    ++depth;
-            }
+            const int depth = nestingDepth[s];
             const bool wantPositive = depth % 2 == 0;
             reverse = (volume > 0) != wantPositive;
         } else {

@@ -1,6 +1,8 @@
 // Features of prepared geometries (see prepared_geometry.h).
 #include "unbolt/gpu/prepared_geometry.h"
 
+#include "unbolt/gpu/gauss_map_index.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -80,6 +82,7 @@ PreparedGeometry prepareGeometry(const TriangleMesh& mesh, bool closed, double e
         for (const Eigen::Vector3d& v : m.vertices)
             g.boundingRadius = std::max(g.boundingRadius, (v - g.boundingCentre).norm());
     }
+    g.gaussMap = std::make_shared<const GaussMapIndex>(g);
     return g;
 }
 

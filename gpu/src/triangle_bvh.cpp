@@ -69,6 +69,43 @@ void TriangleBvh::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
     build(left + 1, middle, end, centroids, depth + 1);
 }
 
+bool TriangleBvh::rayMeetsBox(const BoundingBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction)
+{
+    double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+        if (direction[k] == 0) {
+            if (origin[k] < box.min[k] || origin[k] > box.max[k])
+                return false;
+            continue;
+        }
+        double a = (box.min[k] - origin[k]) / direction[k], b = (box.max[k] - origin[k]) / direction[k];
+        if (a > b)
+            std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    return t0 <= t1 * (1 + 1e-12) + 1e-300;
+}
+
+bool TriangleBvh::rayCrossesTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                     const TriangleVertices& v)
+{
+    const Eigen::Vector3d e1 = v.b - v.a, e2 = v.c - v.a, p = direction.cross(e2);
+    const double det = e1.dot(p);
+    if (det == 0)
+        return false;
+    const double inverse = 1.0 / det;
+    const Eigen::Vector3d s = origin - v.a;
+    const double u = s.dot(p) * inverse;
+    if (u < 0 || u > 1)
+        return false;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double w = direction.dot(q) * inverse;
+    if (w < 0 || u + w > 1)
+        return false;
+    return e2.dot(q) * inverse > 0;
+}
+
 double TriangleBvh::distanceTo(const Eigen::Vector3d& p, Eigen::Vector3d* closest) const
 {
     double best = std::numeric_limits<double>::infinity();

@@ -217,6 +217,9 @@ BlockingData blockingData(const gpu::BlockingModel& model)
     data.epsilon = model.epsilon;
     data.contactDelta = model.contactDelta;
     data.broadResolution = model.settings.broadResolution;
+    data.denseResolution = model.settings.denseResolution;
+    data.coneAngle = model.settings.coneAngle;
+    data.dualMidpoints = model.settings.dualMidpoints;
     data.catalog = model.settings.catalog;
     data.filter = model.settings.primitives.filter;
     data.statistics = model.statistics;
@@ -297,6 +300,9 @@ void writeProjectFile(const QString& path, const ProjectContents& contents)
             const QJsonObject settings{{QStringLiteral("epsilon"), b.epsilon},
                                        {QStringLiteral("contact_delta"), b.contactDelta},
                                        {QStringLiteral("broad_resolution"), b.broadResolution},
+                                       {QStringLiteral("dense_resolution"), b.denseResolution},
+                                       {QStringLiteral("cone_angle"), b.coneAngle},
+                                       {QStringLiteral("dual_midpoints"), b.dualMidpoints},
                                        {QStringLiteral("catalog"), b.catalog},
                                        {QStringLiteral("filter"), b.filter}};
             QJsonArray reports;
@@ -483,6 +489,9 @@ ProjectContents readProjectFile(const QString& path)
         b.epsilon = settings[QStringLiteral("epsilon")].toDouble();
         b.contactDelta = settings[QStringLiteral("contact_delta")].toDouble();
         b.broadResolution = settings[QStringLiteral("broad_resolution")].toInt();
+        b.denseResolution = settings[QStringLiteral("dense_resolution")].toInt();
+        b.coneAngle = settings[QStringLiteral("cone_angle")].toDouble();
+        b.dualMidpoints = settings[QStringLiteral("dual_midpoints")].toInt();
         b.catalog = settings[QStringLiteral("catalog")].toBool(true);
         b.filter = settings[QStringLiteral("filter")].toBool(true);
         b.statistics = statisticsFromJson(QJsonDocument::fromJson(query.value(1).toString().toUtf8()).object());

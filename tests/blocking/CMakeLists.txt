@@ -13,3 +13,10 @@ add_executable(unbolt_blocking_tests
 target_link_libraries(unbolt_blocking_tests PRIVATE unbolt::blocking GTest::gtest_main)
 unbolt_target_defaults(unbolt_blocking_tests)
 gtest_discover_tests(unbolt_blocking_tests DISCOVERY_TIMEOUT 60)
+# The generators' assemblies through erosion and contact detection.
+target_sources(unbolt_blocking_tests PRIVATE generated_examples_test.cpp)
+target_link_libraries(unbolt_blocking_tests PRIVATE unbolt::examples)
+# Dense cones, depths, dual translations, cascaded paths and fused partitions.
+target_sources(unbolt_blocking_tests PRIVATE motion_sampling_test.cpp motion_examples_test.cpp)
+# Gauss-map index of generatePrimitives() against its brute-force loops.
+target_sources(unbolt_blocking_tests PRIVATE gauss_map_index_test.cpp)

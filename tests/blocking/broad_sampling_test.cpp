@@ -119,7 +119,7 @@ TEST(BroadSampling, CatalogOnAndOffGiveIdenticalStores)
     const BlockingModel withCatalog = preprocess(scene, on);
     const BlockingModel without = preprocess(scene, off);
     EXPECT_LT(withCatalog.statistics.catalogEntries, without.statistics.catalogEntries);
-    EXPECT_EQ(withCatalog.store, without.store);
+    EXPECT_TRUE(withCatalog.store.equivalent(without.store));
 }
 
 TEST(BroadSampling, OverlappingPartsAreReportedWithTheirDepth)

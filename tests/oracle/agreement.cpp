@@ -19,12 +19,13 @@ std::vector<OracleSolid> placedSolids(const gpu::Scene& scene, const gpu::Blocki
 std::string Agreement::summary() const
 {
     std::ostringstream out;
-    out << pairs << " ordered pairs, " << samples << " samples: oracle blocked " << oracleBlocked << ", engine blocked "
-        << engineBlocked << ", mismatches " << mismatches;
+    out << pairs << " ordered pairs, " << samples << " samples: oracle blocked " << oracleBlocked << " (" << edgeOnly
+        << " by edge sweeps alone), engine blocked " << engineBlocked << ", mismatches " << mismatches;
     return out.str();
 }
 
-Agreement compareStoreWithOracle(const gpu::Scene& scene, const gpu::BlockingModel& model, std::size_t reportedMismatches)
+Agreement compareStoreWithOracle(const gpu::Scene& scene, const gpu::BlockingModel& model,
+                                 std::size_t reportedMismatches)
 {
     Agreement agreement;
     const gpu::CubeMapSampler& sampler = model.store.broadSampler();
@@ -38,13 +39,15 @@ Agreement compareStoreWithOracle(const gpu::Scene& scene, const gpu::BlockingMod
                 continue;
             ++agreement.pairs;
             const gpu::SampleMask engine = model.store.broadMask(a, b);
-            const std::vector<char> oracle = blockedDirections(solids[a], solids[b], sampler.directions());
+            const std::vector<WitnessKind> kinds = blockedDirections(solids[a], solids[b], sampler.directions());
             gpu::SampleMask unfiltered;
             for (std::uint32_t s = 0; s < sampler.sampleCount(); ++s) {
+                const bool oracle = kinds[s] != WitnessKind::None;
                 ++agreement.samples;
-                agreement.oracleBlocked += oracle[s] ? 1 : 0;
+                agreement.oracleBlocked += oracle ? 1 : 0;
+                agreement.edgeOnly += kinds[s] == WitnessKind::EdgeEdge ? 1 : 0;
                 agreement.engineBlocked += engine.test(s) ? 1 : 0;
-                if (engine.test(s) == bool(oracle[s]))
+                if (engine.test(s) == oracle)
                     continue;
                 ++agreement.mismatches;
                 if (reported++ >= reportedMismatches)
@@ -55,8 +58,8 @@ Agreement compareStoreWithOracle(const gpu::Scene& scene, const gpu::BlockingMod
                 report << "  moving " << a << " against " << b << ", sample " << s << ", d = (" << d.x() << ", "
                        << d.y() << ", " << d.z() << "): engine " << (engine.test(s) ? "blocked" : "free")
                        << " (unfiltered primitives: " << (unfiltered.test(s) ? "blocked" : "free") << "), oracle "
-                       << (oracle[s] ? "blocked" : "free") << "; cases: "
-                       << describe(movingVertexRays(solids[a], solids[b], d)) << "; "
+                       << (oracle ? "blocked" : "free")
+                       << "; cases: " << describe(movingVertexRays(solids[a], solids[b], d)) << "; "
                        << describe(staticVertexRays(solids[a], solids[b], d)) << "; "
                        << describe(edgeSweeps(solids[a], solids[b], d)) << "\n";
             }

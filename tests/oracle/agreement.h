@@ -19,6 +19,7 @@ struct Agreement {
     std::size_t pairs = 0;          // ordered pairs compared
     std::size_t samples = 0;        // (pair, sample) comparisons
     std::size_t oracleBlocked = 0;  // of those, blocked according to the oracle
+    std::size_t edgeOnly = 0;       // … seen by the edge sweeps alone (no vertex ray hits)
     std::size_t engineBlocked = 0;
     std::size_t mismatches = 0;
     std::string report;  // the first mismatches: pair, sample, direction, the oracle's cases

@@ -23,7 +23,8 @@ using Segment = Kernel::Segment_3;
 using Triangle = Kernel::Triangle_3;
 using TriangleIterator = std::vector<Triangle>::const_iterator;
 using SegmentIterator = std::vector<Segment>::const_iterator;
-using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>>>;
+using TriangleTree =
+    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>>>;
 using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, SegmentIterator>>>;
 
 struct OracleSolid::Trees {
@@ -50,15 +51,20 @@ double sweepLength(const OracleSolid& a, const OracleSolid& b)
     return std::exp2(std::ceil(std::log2(2 * extent)) + 1);
 }
 
-Witness vertexRays(const OracleSolid& from, const OracleSolid& to, const Eigen::Vector3d& d, WitnessKind kind)
+Witness vertexRays(const OracleSolid& from, const OracleSolid& to, const Eigen::Vector3d& d, WitnessKind kind,
+                   double length)
 {
     const OracleSolid::Trees& source = from.trees();
     const OracleSolid::Trees& target = to.trees();
-    const Eigen::Vector3d step = sweepLength(from, to) * d;
+    const bool bounded = std::isfinite(length);
+    const Eigen::Vector3d step = (bounded ? length : sweepLength(from, to)) * d;
     const Vector offset(step.x(), step.y(), step.z());
     for (std::size_t v = 0; v < source.points.size(); ++v) {
-        const Ray ray(source.points[v], source.points[v] + offset);
-        if (const auto hit = target.triangleTree.any_intersected_primitive(ray))
+        const auto hit =
+            bounded
+                ? target.triangleTree.any_intersected_primitive(Segment(source.points[v], source.points[v] + offset))
+                : target.triangleTree.any_intersected_primitive(Ray(source.points[v], source.points[v] + offset));
+        if (hit)
             return {kind, std::uint32_t(v), std::uint32_t(*hit - target.triangles.cbegin())};
     }
     return {};
@@ -108,6 +114,10 @@ OracleSolid::OracleSolid(WorldMesh mesh) : m_mesh(std::move(mesh)), m_trees(std:
         for (int k = 0; k < 3; ++k)
             m_edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
     }
+    m_centre = 0.5 * (m_min + m_max);
+    for (const Eigen::Vector3d& v : m_mesh.vertices)
+        m_radius = std::max(m_radius, (v - m_centre).norm());
+    m_radius = m_radius * (1 + 1e-9) + 1e-12 * m_centre.norm();
     std::sort(m_edges.begin(), m_edges.end());
     m_edges.erase(std::unique(m_edges.begin(), m_edges.end()), m_edges.end());
     for (const auto& e : m_edges)
@@ -123,23 +133,23 @@ OracleSolid::~OracleSolid() = default;
 OracleSolid::OracleSolid(OracleSolid&&) noexcept = default;
 OracleSolid& OracleSolid::operator=(OracleSolid&&) noexcept = default;
 
-Witness movingVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d)
+Witness movingVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d, double length)
 {
-    return vertexRays(moving, fixed, d, WitnessKind::VertexOfMoving);
+    return vertexRays(moving, fixed, d, WitnessKind::VertexOfMoving, length);
 }
 
-Witness staticVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d)
+Witness staticVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d, double length)
 {
-    Witness w = vertexRays(fixed, moving, -d, WitnessKind::VertexOfStatic);
+    Witness w = vertexRays(fixed, moving, -d, WitnessKind::VertexOfStatic, length);
     std::swap(w.movingFeature, w.staticFeature);
     return w;
 }
 
-Witness edgeSweeps(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d)
+Witness edgeSweeps(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d, double length)
 {
     const OracleSolid::Trees& m = moving.trees();
     const OracleSolid::Trees& f = fixed.trees();
-    const Eigen::Vector3d step = sweepLength(moving, fixed) * d;
+    const Eigen::Vector3d step = (std::isfinite(length) ? length : sweepLength(moving, fixed)) * d;
     const Vector offset(step.x(), step.y(), step.z());
     for (std::size_t e = 0; e < moving.edges().size(); ++e) {
         const Point& p0 = m.points[moving.edges()[e][0]];
@@ -156,23 +166,30 @@ Witness edgeSweeps(const OracleSolid& moving, const OracleSolid& fixed, const Ei
     return {};
 }
 
-Witness translationCollision(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d)
+Witness translationCollision(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d,
+                             double length)
 {
-    if (Witness w = movingVertexRays(moving, fixed, d))
+    // Only a shortcut, with a wide margin: the exact cases below decide everything near.
+    const Eigen::Vector3d apart = fixed.centre() - moving.centre();
+    const double along = std::max(0.0, apart.dot(d));
+    const double reach = moving.radius() + fixed.radius();
+    if ((apart - along * d).norm() > reach * (1 + 1e-6) + 1e-9 * apart.norm())
+        return {};
+    if (Witness w = movingVertexRays(moving, fixed, d, length))
         return w;
-    if (Witness w = staticVertexRays(moving, fixed, d))
+    if (Witness w = staticVertexRays(moving, fixed, d, length))
         return w;
-    return edgeSweeps(moving, fixed, d);
+    return edgeSweeps(moving, fixed, d, length);
 }
 
-std::vector<char> blockedDirections(const OracleSolid& moving, const OracleSolid& fixed,
-                                    const std::vector<Eigen::Vector3d>& directions)
+std::vector<WitnessKind> blockedDirections(const OracleSolid& moving, const OracleSolid& fixed,
+                                           const std::vector<Eigen::Vector3d>& directions)
 {
-    std::vector<char> blocked(directions.size(), 0);
+    std::vector<WitnessKind> blocked(directions.size(), WitnessKind::None);
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i; (i = next.fetch_add(1)) < directions.size();)
-            blocked[i] = translationCollision(moving, fixed, directions[i]) ? 1 : 0;
+            blocked[i] = translationCollision(moving, fixed, directions[i]).kind;
     };
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;

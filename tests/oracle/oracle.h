@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -55,6 +56,9 @@ public:
     const std::vector<std::array<std::uint32_t, 2>>& edges() const { return m_edges; }
     const Eigen::Vector3d& boxMin() const { return m_min; }
     const Eigen::Vector3d& boxMax() const { return m_max; }
+    // A ball around every vertex: centre of the box, radius slightly enlarged.
+    const Eigen::Vector3d& centre() const { return m_centre; }
+    double radius() const { return m_radius; }
 
     struct Trees;
     const Trees& trees() const { return *m_trees; }
@@ -62,20 +66,30 @@ public:
 private:
     WorldMesh m_mesh;
     std::vector<std::array<std::uint32_t, 2>> m_edges;
-    Eigen::Vector3d m_min, m_max;
+    Eigen::Vector3d m_min, m_max, m_centre;
+    double m_radius = 0;
     std::unique_ptr<Trees> m_trees;
 };
 
-// The three cases separately (for diagnosis); each returns its first witness or None.
-Witness movingVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d);
-Witness staticVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d);
-Witness edgeSweeps(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d);
+inline constexpr double kToInfinity = HUGE_VAL;
 
-// Does `moving`, translated by s·d for some s > 0, meet `fixed`? The first witness of (1), (2), (3).
-Witness translationCollision(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d);
+// The three cases separately (for diagnosis); each returns its first witness or None. A
+// finite `length` limits the translation to s ≤ length (segments instead of rays).
+Witness movingVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d,
+                         double length = kToInfinity);
+Witness staticVertexRays(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d,
+                         double length = kToInfinity);
+Witness edgeSweeps(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d,
+                   double length = kToInfinity);
 
-// translationCollision(...) != None for every direction, spread over the machine's cores.
-std::vector<char> blockedDirections(const OracleSolid& moving, const OracleSolid& fixed,
-                                    const std::vector<Eigen::Vector3d>& directions);
+// Does `moving`, translated by s·d for some 0 < s (≤ length), meet `fixed`? The first witness
+// of (1), (2), (3); None at once when the swept bounding ball of `moving` clearly misses that
+// of `fixed`. `d` is a unit vector.
+Witness translationCollision(const OracleSolid& moving, const OracleSolid& fixed, const Eigen::Vector3d& d,
+                             double length = kToInfinity);
+
+// translationCollision(...).kind for every direction (None: free), spread over the machine's cores.
+std::vector<WitnessKind> blockedDirections(const OracleSolid& moving, const OracleSolid& fixed,
+                                           const std::vector<Eigen::Vector3d>& directions);
 
 }  // namespace unbolt::oracle

@@ -56,9 +56,9 @@ TEST(Oracle, PinInAHoleIsFreeOnlyAlongTheAxis)
 
 TEST(Oracle, ShapesAreClosedAndOutward)
 {
-    for (const gpu::TriangleMesh& mesh : {shapes::lBlock(), shapes::holedBox(), shapes::slotBlock(),
-                                          shapes::box({0, 0, 0}, {1, 2, 3}), shapes::prism(7, 1, 0, 1),
-                                          shapes::tube(9, 1, 0.5, 0, 1)}) {
+    for (const gpu::TriangleMesh& mesh :
+         {shapes::lBlock(), shapes::holedBox(), shapes::slotBlock(), shapes::box({0, 0, 0}, {1, 2, 3}),
+          shapes::prism(7, 1, 0, 1), shapes::tube(9, 1, 0.5, 0, 1)}) {
         EXPECT_TRUE(gpu::isClosedManifold(mesh));
         EXPECT_GT(gpu::signedVolume(mesh), 0);
     }

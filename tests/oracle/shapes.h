@@ -32,8 +32,8 @@ inline void addQuad(TriangleMesh& mesh, std::array<std::uint32_t, 4> c, const Ei
 // The union of the cells [xs[i], xs[i+1]] × [ys[j], ys[j+1]] × [zs[k], zs[k+1]] with
 // filled(i, j, k). Cells that touch only along an edge or at a corner would be non-manifold:
 // the shapes below avoid them.
-inline TriangleMesh cellSolid(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& zs,
-                              const std::function<bool(int, int, int)>& filled)
+inline TriangleMesh cellSolid(const std::vector<double>& xs, const std::vector<double>& ys,
+                              const std::vector<double>& zs, const std::function<bool(int, int, int)>& filled)
 {
     TriangleMesh mesh;
     std::map<std::tuple<int, int, int>, std::uint32_t> index;
@@ -93,7 +93,8 @@ inline TriangleMesh holedBox()
 // A U: a block with a slot open towards +y.
 inline TriangleMesh slotBlock()
 {
-    return cellSolid({0, 0.4, 1.2, 1.6}, {0, 0.45, 1.0}, {0, 0.9}, [](int i, int j, int) { return !(i == 1 && j == 1); });
+    return cellSolid({0, 0.4, 1.2, 1.6}, {0, 0.45, 1.0}, {0, 0.9},
+                     [](int i, int j, int) { return !(i == 1 && j == 1); });
 }
 
 // A box [lo, hi] (as cells: the faces are split into two triangles each).
@@ -141,8 +142,8 @@ inline TriangleMesh tube(int sides, double outer, double inner, double z0, doubl
         const auto a = std::uint32_t(4 * i), b = std::uint32_t(4 * ((i + 1) % sides));
         const Eigen::Vector3d radial = 0.5 * (mesh.vertices[a] + mesh.vertices[b]);
         const Eigen::Vector3d out(radial.x(), radial.y(), 0);
-        addQuad(mesh, {a, b, b + 1, a + 1}, out);              // outer wall
-        addQuad(mesh, {a + 2, b + 2, b + 3, a + 3}, -out);     // inner wall faces the axis
+        addQuad(mesh, {a, b, b + 1, a + 1}, out);           // outer wall
+        addQuad(mesh, {a + 2, b + 2, b + 3, a + 3}, -out);  // inner wall faces the axis
         addQuad(mesh, {a, b, b + 2, a + 2}, -Eigen::Vector3d::UnitZ());
         addQuad(mesh, {a + 1, b + 1, b + 3, a + 3}, Eigen::Vector3d::UnitZ());
     }
@@ -152,7 +153,8 @@ inline TriangleMesh tube(int sides, double outer, double inner, double z0, doubl
 inline Eigen::Matrix3d randomRotation(std::mt19937& random)
 {
     std::normal_distribution<double> normal;
-    return Eigen::Quaterniond(Eigen::Vector4d(normal(random), normal(random), normal(random), normal(random)).normalized())
+    return Eigen::Quaterniond(
+               Eigen::Vector4d(normal(random), normal(random), normal(random), normal(random)).normalized())
         .toRotationMatrix();
 }
 

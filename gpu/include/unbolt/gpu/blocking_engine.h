@@ -11,6 +11,7 @@
 #include "unbolt/gpu/scene.h"
 #include "unbolt/gpu/task_control.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,13 +21,26 @@ namespace unbolt::gpu {
 struct BlockingSettings {
     std::optional<double> epsilon;  // absolute; default from ErosionDefaults
     ErosionDefaults erosion;
-    int broadResolution = 45;  // 0: broad sampling off
+    int broadResolution = 45;               // 0: broad sampling off
+    int denseResolution = 33;               // r_d, odd ≥ 1: the centre sample is the principal axis
+    double coneAngle = 2.0 * M_PI / 180.0;  // α in radians, in (0, π/2)
+    int dualMidpoints = 64;                 // N; 0: dual sampling off
     bool catalog = true;
     PrimitiveOptions primitives;
     std::optional<double> contactDelta;    // absolute; default 2ε + 1e-4·diagonal
     double catalogToleranceFactor = 1e-3;  // catalog tolerance = factor · ε
     BackendRequest backend = BackendRequest::Auto;
 };
+
+// Why `settings` cannot be used (one sentence), or empty when they can. preprocess() throws
+// std::invalid_argument with this sentence.
+std::string settingsProblem(const BlockingSettings& settings);
+
+// The dense and dual layout for `scene` (diameter: its world bounding-box diagonal).
+MotionLayout motionLayout(const BlockingSettings& settings, const Scene& scene);
+
+// Part `part`'s principal directions in the world frame: R·(its geometry's frame).
+MotionAxes partAxes(const Scene& scene, const std::vector<PreparedGeometry>& geometries, std::uint32_t part);
 
 // Two parts that overlap by more than the erosion: every direction reads blocked.
 struct OverlapReport {

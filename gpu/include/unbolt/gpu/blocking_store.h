@@ -1,41 +1,23 @@
 // The compact blocking store: per pair of parts, which sampled motions of one are blocked by
 // the other. Only pairs that block something are kept. Broad samples are stored for the lower
-// part index moving; the other order is the antipodal remap (C_BA = −C_AB).
+// part index moving; the other order is the antipodal remap (C_BA = −C_AB). Dense cones, depths
+// and dual midpoints depend on the moving part's own principal frame, so they are stored per
+// ordered pair (DirectedBlocking) and answered through MotionQueries.
 #pragma once
 
 #include "unbolt/gpu/direction_samplers.h"
+#include "unbolt/gpu/motion_queries.h"
+#include "unbolt/gpu/sample_mask.h"
 
 #include <cstdint>
 #include <span>
-#include <stdexcept>
 #include <vector>
 
 namespace unbolt::gpu {
 
-// A fixed-size bit set over the samples of one sampler.
-class SampleMask {
-public:
-    SampleMask() = default;
-    explicit SampleMask(std::uint32_t size) : m_size(size), m_words((size + 63) / 64, 0) {}
-    std::uint32_t size() const { return m_size; }
-    bool test(std::uint32_t i) const { return (m_words[i >> 6] >> (i & 63)) & 1u; }
-    void set(std::uint32_t i) { m_words[i >> 6] |= std::uint64_t(1) << (i & 63); }
-    bool any() const;
-    std::uint32_t count() const;
-    SampleMask& operator|=(const SampleMask& other);
-    bool operator==(const SampleMask&) const = default;
-    const std::vector<std::uint64_t>& words() const { return m_words; }
-    std::vector<std::uint64_t>& words() { return m_words; }
-
-private:
-    std::uint32_t m_size = 0;
-    std::vector<std::uint64_t> m_words;
-};
-
-// Thrown when a serialized store is truncated, corrupt or of an unknown version.
-class StoreFormatError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
+// Bytes the store spends on each kind of sample (in memory).
+struct StoreSizes {
+    std::size_t broad = 0, dense = 0, depth = 0, dual = 0, total = 0;
 };
 
 class BlockingStore {
@@ -48,7 +30,11 @@ public:
 
     // Records the broad mask of `lower` moving against `higher` (lower < higher), if non-empty.
     void setBroad(std::uint32_t lower, std::uint32_t higher, SampleMask mask);
-    // Call once after the last setBroad: builds the per-part index.
+    // The layout of dense and dual samples and every part's principal axes (world frame).
+    void setMotionLayout(MotionLayout layout, std::vector<MotionAxes> axes);
+    // Records the dense, depth and dual blocking of `moving` against blocking.blocker, if any.
+    void setDirected(std::uint32_t moving, DirectedBlocking blocking);
+    // Call once after the last set*: sorts and builds the per-part index.
     void finish();
 
     bool broadBlocked(std::uint32_t moving, std::uint32_t blocker, std::uint32_t sample) const;
@@ -59,14 +45,33 @@ public:
     SampleMask freeBroadSamples(std::uint32_t moving, const std::vector<char>& present = {}) const;
     // The broad mask of `moving` against `blocker` (empty mask when nothing is blocked).
     SampleMask broadMask(std::uint32_t moving, std::uint32_t blocker) const;
+    // The same for a group of parts moving as one (a fused partition): the OR over members,
+    // members never block each other.
+    std::vector<std::uint32_t> broadBlockers(std::span<const std::uint32_t> members, std::uint32_t sample,
+                                             const std::vector<char>& present = {}) const;
+    SampleMask freeBroadSamples(std::span<const std::uint32_t> members, const std::vector<char>& present = {}) const;
+
+    // Dense, depth and dual queries for one part (see motion_queries.h).
+    const MotionLayout& motionLayout() const { return m_layout; }
+    bool hasMotionSamples() const { return !m_axes.empty(); }
+    const MotionAxes& axes(std::uint32_t part) const { return m_axes[part]; }
+    MotionQueries motions(std::uint32_t moving) const;
+    // The directed record of `moving` against `blocker`, or nullptr when it blocks nothing.
+    const DirectedBlocking* directed(std::uint32_t moving, std::uint32_t blocker) const;
 
     std::size_t storedPairs() const { return m_pairs.size(); }
-    std::size_t byteSize() const;
+    std::size_t storedDirectedPairs() const;
+    std::size_t byteSize() const { return sizes().total; }
+    StoreSizes sizes() const;
 
     std::vector<std::uint8_t> serialize() const;
     static BlockingStore deserialize(std::span<const std::uint8_t> bytes);
 
     bool operator==(const BlockingStore& other) const;
+    // Equal up to depths within `depthTolerance` (relative to the assembly diameter): stores
+    // built with and without the catalog sample each pair against differently rounded
+    // primitives, so first-hit distances may differ in their last bits.
+    bool equivalent(const BlockingStore& other, double depthTolerance = 1e-9) const;
 
 private:
     struct PairEntry {
@@ -83,6 +88,9 @@ private:
     CubeMapSampler m_broad{0};
     std::vector<PairEntry> m_pairs;  // sorted by (lower, higher) after finish()
     std::vector<std::vector<Neighbour>> m_neighbours;
+    MotionLayout m_layout;
+    std::vector<MotionAxes> m_axes;                         // per part; empty: no motion samples
+    std::vector<std::vector<DirectedBlocking>> m_directed;  // per moving part, sorted by blocker
 };
 
 }  // namespace unbolt::gpu

@@ -6,6 +6,7 @@
 #include "unbolt/gpu/task_control.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace unbolt::gpu {
@@ -36,6 +37,11 @@ struct ContactGraph {
     bool locallyBlocks(std::uint32_t moving, std::uint32_t blocker, const Eigen::Vector3d& d,
                        double tolerance = 1e-9) const;
 };
+
+// The present non-members that locally block `members` (moving as one) along d: the OR of
+// locallyBlocks over members, for the statistics of paper §5 (all parts when present is empty).
+std::vector<std::uint32_t> localBlockers(const ContactGraph& graph, std::span<const std::uint32_t> members,
+                                         const Eigen::Vector3d& d, const std::vector<char>& present = {});
 
 // The default δ: 2ε plus 1e-4 of the assembly diagonal.
 double defaultContactDelta(double epsilon, double assemblyDiagonal);

@@ -1,15 +1,18 @@
 // Everything the C-space obstacles of one geometry are built from: the eroded mesh, its face
 // normals, its edges with their in-face directions and convexity, vertex neighbourhoods, the
-// principal frame and a bounding sphere.
+// principal frame, a bounding sphere and the Gauss-map index of its features.
 #pragma once
 
 #include "unbolt/gpu/erosion.h"
 #include "unbolt/gpu/principal_frame.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace unbolt::gpu {
+
+class GaussMapIndex;
 
 struct EdgeFeature {
     std::uint32_t v0 = 0, v1 = 0;
@@ -30,6 +33,8 @@ struct PreparedGeometry {
     bool closed = false;
     Eigen::Vector3d boundingCentre = Eigen::Vector3d::Zero();  // sphere around the eroded mesh
     double boundingRadius = 0;
+    // Built once by prepareGeometry() for generatePrimitives(); shared by copies (immutable).
+    std::shared_ptr<const GaussMapIndex> gaussMap;
 };
 
 // Erodes `mesh` (from prepareMesh) by `epsilon` (0: no erosion) and derives its features.

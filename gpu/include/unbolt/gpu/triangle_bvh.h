@@ -51,8 +51,37 @@ public:
     // Distance from p to the surface (infinity for an empty mesh), and the closest point.
     double distanceTo(const Eigen::Vector3d& p, Eigen::Vector3d* closest = nullptr) const;
 
+    // Calls visit(triangle) for every triangle the ray origin + t·direction crosses at t > 0
+    // (Möller–Trumbore, for parity counts).
+    template <typename Visit>
+    void forEachRayHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Visit&& visit) const
+    {
+        if (m_nodes.empty())
+            return;
+        std::uint32_t stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            const Node& node = m_nodes[stack[--top]];
+            if (!rayMeetsBox(node.box, origin, direction))
+                continue;
+            if (node.count > 0) {
+                for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                    if (rayCrossesTriangle(origin, direction, triangle(m_order[i])))
+                        visit(m_order[i]);
+            } else {
+                stack[top++] = node.first;
+                stack[top++] = node.first + 1;
+            }
+        }
+    }
+
     // Nearest ray hit t in (0, maxT] of origin + t·direction, or a negative value for none.
     double raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT) const;
+
+    static bool rayMeetsBox(const BoundingBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);
+    static bool rayCrossesTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                   const TriangleVertices& t);
 
     static bool overlaps(const BoundingBox& a, const BoundingBox& b)
     {

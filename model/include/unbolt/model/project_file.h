@@ -26,6 +26,9 @@ struct BlockingData {
     double epsilon = 0;
     double contactDelta = 0;
     int broadResolution = 0;
+    int denseResolution = 0;  // r_d of the dense cones
+    double coneAngle = 0;     // α in radians
+    int dualMidpoints = 0;    // N; 0: dual sampling off
     bool catalog = true;
     bool filter = true;
     gpu::PreprocessStatistics statistics;

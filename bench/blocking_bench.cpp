@@ -1,0 +1,168 @@
+// unbolt-bench blocking: preprocessing of every example (and given models) with and without the
+// constellation catalog, as the table of issue 7 asks.
+#include "bench_table.h"
+#include "example_scene.h"
+
+#include "unbolt/examples/generators.h"
+#include "unbolt/gpu/blocking_engine.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <optional>
+#include <string>
+
+#ifdef UNBOLT_BENCH_MODEL
+#include "unbolt/model/assembly_import.h"
+#include "unbolt/model/blocking_scene.h"
+#endif
+
+namespace unbolt::bench {
+namespace {
+
+struct Case {
+    std::string label;
+    std::function<gpu::Scene()> scene;
+};
+
+struct Options {
+    gpu::BlockingSettings settings;
+    std::vector<Case> cases;
+    bool withoutCatalog = true;
+    double withoutCatalogPartLimit = 1200;  // the uncatalogued run of bigger cases takes too long
+};
+
+void usage()
+{
+    std::fprintf(stderr,
+                 "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--catalog-only]\n"
+                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]...\n"
+                 "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
+}
+
+examples::Parameters parseParameters(const std::string& text)
+{
+    examples::Parameters parameters;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::size_t equals = item.find('=');
+        if (equals != std::string::npos)
+            parameters[item.substr(0, equals)] = std::atof(item.c_str() + equals + 1);
+        start = comma == std::string::npos ? text.size() : comma + 1;
+    }
+    return parameters;
+}
+
+Case exampleCase(const std::string& kind, const examples::Parameters& parameters, const std::string& label)
+{
+    return {label, [kind, parameters] { return sceneFromExample(examples::generate(kind, parameters)); }};
+}
+
+std::vector<Case> defaultCases()
+{
+    std::vector<Case> cases;
+    for (const examples::GeneratorSpec& spec : examples::generatorSpecs())
+        if (spec.kind != "studs" && spec.kind != "tower")
+            cases.push_back(exampleCase(spec.kind, {}, spec.kind));
+    for (double layers : {5.0, 25.0})
+        cases.push_back(exampleCase("studs", {{"layers", layers}}, "studs layers=" + std::to_string(int(layers))));
+    for (double levels : {1.0, 3.0, 10.0})
+        cases.push_back(exampleCase("tower", {{"levels", levels}}, "tower levels=" + std::to_string(int(levels))));
+    return cases;
+}
+
+int runBlocking(const std::vector<std::string>& arguments)
+{
+    Options options;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& a = arguments[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= arguments.size()) {
+                usage();
+                std::exit(2);
+            }
+            return arguments[++i];
+        };
+        if (a == "--backend") {
+            const auto request = gpu::parseBackendRequest(value());
+            if (!request)
+                return usage(), 2;
+            options.settings.backend = *request;
+        } else if (a == "--broad") {
+            const std::string v = value();
+            options.settings.broadResolution = v == "off" ? 0 : std::atoi(v.c_str());
+        } else if (a == "--catalog-only") {
+            options.withoutCatalog = false;
+        } else if (a == "--case") {
+            const std::string v = value();
+            const std::size_t colon = v.find(':');
+            const std::string kind = v.substr(0, colon);
+            options.cases.push_back(exampleCase(
+                kind, colon == std::string::npos ? examples::Parameters{} : parseParameters(v.substr(colon + 1)), v));
+#ifdef UNBOLT_BENCH_MODEL
+        } else if (a == "--model") {
+            const std::string file = value();
+            options.cases.push_back(
+                {file.substr(file.find_last_of('/') + 1),
+                 [file] { return model::blockingScene(model::importAssembly(QString::fromStdString(file))); }});
+#endif
+        } else {
+            return usage(), 2;
+        }
+    }
+    if (options.cases.empty())
+        options.cases = defaultCases();
+
+    Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
+                 "T_prep", "T_prep no catalog", "ratio", "store", "peak MiB"});
+    for (const Case& c : options.cases) {
+        gpu::Scene scene;
+        try {
+            scene = c.scene();
+        } catch (const std::exception& error) {
+            std::fprintf(stderr, "%s: %s\n", c.label.c_str(), error.what());
+            continue;
+        }
+        resetPeakMemory();
+        const gpu::BlockingModel model = gpu::preprocess(scene, options.settings);
+        const double peak = peakMemoryMiB();
+        if (!model.backendNotice.empty())
+            std::fprintf(stderr, "%s\n", model.backendNotice.c_str());
+        const gpu::PreprocessStatistics& s = model.statistics;
+        std::string without = "-", ratio = "-";
+        if (options.withoutCatalog && double(s.parts) <= options.withoutCatalogPartLimit) {
+            gpu::BlockingSettings off = options.settings;
+            off.catalog = false;
+            const gpu::BlockingModel uncatalogued = gpu::preprocess(scene, off);
+            without = formatSeconds(uncatalogued.statistics.secondsTotal);
+            char text[32];
+            std::snprintf(text, sizeof text, "%.2fx", uncatalogued.statistics.secondsTotal / s.secondsTotal);
+            ratio = text;
+            if (!(uncatalogued.store == model.store))
+                std::fprintf(stderr, "%s: catalog on and off disagree!\n", c.label.c_str());
+        }
+        char exhaustion[32], reduction[32];
+        std::snprintf(exhaustion, sizeof exhaustion, "%.3f%%", 100 * s.exhaustion);
+        std::snprintf(
+            reduction, sizeof reduction, "%.1fx",
+            s.primitivesKept.total() ? double(s.primitivesCandidates.total()) / double(s.primitivesKept.total()) : 0.0);
+        table.addRow({c.label, std::to_string(s.parts), formatCount(double(s.placedTriangles)),
+                      formatCount(double(s.catalogEntries)), exhaustion,
+                      formatCount(double(s.primitivesCandidates.total())),
+                      formatCount(double(s.primitivesKept.total())), reduction, formatSeconds(s.secondsTotal), without,
+                      ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
+        std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
+    }
+    std::printf("%s", table.toString().c_str());
+    return 0;
+}
+
+const bool registered = [] {
+    benchmarks().push_back({"blocking", "[options]  preprocessing table of every example (see --help)", &runBlocking});
+    return true;
+}();
+
+}  // namespace
+}  // namespace unbolt::bench

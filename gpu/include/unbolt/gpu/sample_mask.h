@@ -1,0 +1,65 @@
+// Bit sets over the samples of one sampler: SampleMask (plain words, for queries that OR many
+// masks) and CompactMask (the stored form: empty, full, raw bits or runs, whichever is smallest;
+// dense cones and dual midpoints are mostly all-free or all-blocked).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace unbolt::gpu {
+
+// Thrown when a serialized store is truncated, corrupt or of an unknown version.
+class StoreFormatError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A fixed-size bit set over the samples of one sampler.
+class SampleMask {
+public:
+    SampleMask() = default;
+    explicit SampleMask(std::uint32_t size) : m_size(size), m_words((size + 63) / 64, 0) {}
+    std::uint32_t size() const { return m_size; }
+    bool test(std::uint32_t i) const { return (m_words[i >> 6] >> (i & 63)) & 1u; }
+    void set(std::uint32_t i) { m_words[i >> 6] |= std::uint64_t(1) << (i & 63); }
+    bool any() const;
+    std::uint32_t count() const;
+    SampleMask& operator|=(const SampleMask& other);
+    bool operator==(const SampleMask&) const = default;
+    const std::vector<std::uint64_t>& words() const { return m_words; }
+    std::vector<std::uint64_t>& words() { return m_words; }
+
+private:
+    std::uint32_t m_size = 0;
+    std::vector<std::uint64_t> m_words;
+};
+
+class CompactMask {
+public:
+    // Runs: data holds (first, length) of each run of set bits, ascending. Bits: 32-bit words.
+    enum class Encoding : std::uint8_t { Empty, Full, Bits, Runs };
+
+    CompactMask() = default;
+    explicit CompactMask(const SampleMask& mask);
+    // Validates what a reader found; throws StoreFormatError when it is inconsistent.
+    static CompactMask fromParts(Encoding encoding, std::uint32_t size, std::vector<std::uint32_t> data);
+
+    Encoding encoding() const { return m_encoding; }
+    std::uint32_t size() const { return m_size; }
+    const std::vector<std::uint32_t>& data() const { return m_data; }
+    bool any() const { return m_encoding != Encoding::Empty; }
+    bool test(std::uint32_t i) const;
+    // mask |= this (mask.size() == size()).
+    void orInto(SampleMask& mask) const;
+    SampleMask expand() const;
+    std::size_t byteSize() const { return sizeof(*this) + m_data.size() * sizeof(std::uint32_t); }
+    bool operator==(const CompactMask&) const = default;
+
+private:
+    Encoding m_encoding = Encoding::Empty;
+    std::uint32_t m_size = 0;
+    std::vector<std::uint32_t> m_data;
+};
+
+}  // namespace unbolt::gpu

@@ -1,0 +1,66 @@
+// Dense, depth and dual sampling of one ordered pair against one BVH of C-space primitives,
+// with the silhouette tests that skip samples outside the obstacle's bounding sphere. Shared by
+// preprocessing (grouped by catalog entry) and on-demand sampling of fused groups.
+#pragma once
+
+#include "unbolt/gpu/motion_queries.h"
+#include "unbolt/gpu/prepared_geometry.h"
+#include "unbolt/gpu/primitive_bvh.h"
+#include "unbolt/gpu/scene.h"
+
+#include <limits>
+
+namespace unbolt::gpu {
+
+// Rays of a moving part against a static one in a catalog entry's frame (the local frame of
+// the part the entry was built moving). A world displacement p + t·d of the moving part is the
+// entry ray origin + toEntry·p + t·toEntry·d; toEntry = R_mᵀ, or −R_mᵀ when the moving part is
+// the entry's static one (C_BA = −C_AB).
+struct PairFrame {
+    Eigen::Vector3d origin;
+    Eigen::Matrix3d toEntry;
+};
+
+// entryMoving/entryFixed: the parts in the roles the entry was built for; asFixed: the part
+// that actually moves is entryFixed.
+PairFrame pairFrame(const Scene& scene, std::uint32_t entryMoving, std::uint32_t entryFixed, bool asFixed = false);
+
+// A sphere around C_K = K·G_B ⊖ G_A in the entry frame.
+struct Sphere {
+    Eigen::Vector3d centre;
+    double radius;
+};
+
+Sphere obstacleSphere(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k);
+
+// Conservative silhouette tests (unit directions): false only when nothing can meet the sphere.
+bool coneMeetsSphere(const Sphere& sphere, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
+                     double halfAngle);
+bool rayMeetsSphere(const Sphere& sphere, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                    double maxT = std::numeric_limits<double>::infinity());
+// The half-strip {origin + s·a + t·b : s ∈ [s0, s1], t ≥ 0} (a ⊥ b).
+bool stripMeetsSphere(const Sphere& sphere, const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b, double s0, double s1);
+
+// Uncompressed dense, depth and dual results of one moving unit against one blocker.
+struct MotionMasks {
+    std::array<SampleMask, 6> dense;
+    std::array<double, 6> depth;
+    SampleMask dual;
+
+    explicit MotionMasks(const MotionLayout& layout);
+    void merge(const MotionMasks& other);  // OR the masks, min the depths
+    DirectedBlocking compact(std::uint32_t blocker) const;
+};
+
+// Whether any dense, depth or dual sample of a unit with `axes` can meet the sphere.
+bool motionCandidates(const Sphere& sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes);
+
+// ORs the blocked dense and dual samples into `masks` and mins the depths: dense samples and
+// dual rays with Coverage culling from their own origins; the depth along the exact axis is
+// the first Entering hit (0 when the ray only leaves M: the origin lies inside it). With a
+// sphere, rays that cannot meet it are skipped.
+void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout,
+                   const MotionAxes& axes, MotionMasks& masks);
+
+}  // namespace unbolt::gpu

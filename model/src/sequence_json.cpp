@@ -1,0 +1,111 @@
+// Sequence JSON writer (see sequence_json.h).
+#include "unbolt/model/sequence_json.h"
+
+#include "unbolt/model/project_file.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace unbolt::model {
+namespace {
+
+QJsonArray vectorJson(const Eigen::Vector3d& v)
+{
+    return {v.x(), v.y(), v.z()};
+}
+
+QJsonArray partsJson(const std::vector<std::uint32_t>& parts)
+{
+    QJsonArray list;
+    for (std::uint32_t p : parts)
+        list.append(qint64(p));
+    return list;
+}
+
+QJsonObject motionJson(const Motion& motion)
+{
+    QJsonObject m;
+    if (motion.isTranslation()) {
+        m[QStringLiteral("kind")] = QStringLiteral("translate");
+        m[QStringLiteral("direction")] = vectorJson(motion.segments.front().direction);
+    } else {
+        m[QStringLiteral("kind")] = QStringLiteral("path");
+        QJsonArray segments;
+        for (const gpu::PathSegment& s : motion.segments)
+            segments.append(
+                QJsonObject{{QStringLiteral("direction"), vectorJson(s.direction)},
+                            {QStringLiteral("length"), std::isinf(s.length) ? QJsonValue() : QJsonValue(s.length)}});
+        m[QStringLiteral("segments")] = segments;
+    }
+    m[QStringLiteral("source")] = QString::fromLatin1(motionSourceName(motion.source));
+    if (motion.sample >= 0)
+        m[QStringLiteral("sample")] = qint64(motion.sample);
+    return m;
+}
+
+}  // namespace
+
+QJsonObject sequenceJson(const Assembly& assembly, const PlanResult& result)
+{
+    QJsonArray parts;
+    for (std::size_t i = 0; i < assembly.parts.size(); ++i) {
+        const gpu::BoundingBox box = worldBoundingBox(assembly, assembly.parts[i]);
+        parts.append(QJsonObject{{QStringLiteral("index"), qint64(i)},
+                                 {QStringLiteral("name"), assembly.parts[i].name},
+                                 {QStringLiteral("bbox_min"), vectorJson(box.min)},
+                                 {QStringLiteral("bbox_max"), vectorJson(box.max)}});
+    }
+    QJsonArray steps;
+    for (const PlanStep& step : result.steps) {
+        QJsonObject s{{QStringLiteral("parts"), partsJson(step.parts)},
+                      {QStringLiteral("motion"), motionJson(step.motion)},
+                      {QStringLiteral("blocked_by"), partsJson(step.blockers)}};
+        if (step.parent >= 0) {
+            s[QStringLiteral("subassembly_of_step")] = step.parent;
+            s[QStringLiteral("depth")] = step.depth;
+        }
+        steps.append(s);
+    }
+    QJsonArray stuck;
+    for (const StuckUnit& u : result.stuck) {
+        QJsonObject s{{QStringLiteral("parts"), partsJson(u.parts)},
+                      {QStringLiteral("blocked_by"), partsJson(u.blockedBy)},
+                      {QStringLiteral("reason"), u.reason == StuckReason::Blocked
+                                                     ? QStringLiteral("blocked")
+                                                     : QStringLiteral("would-leave-floating")}};
+        if (u.best)
+            s[QStringLiteral("best_motion")] = motionJson(u.best->motion);
+        if (u.parent >= 0)
+            s[QStringLiteral("subassembly_of_step")] = u.parent;
+        stuck.append(s);
+    }
+    QJsonObject json{{QStringLiteral("format"), QStringLiteral("unbolt-sequence")},
+                     {QStringLiteral("version"), 1},
+                     {QStringLiteral("units"), assembly.units},
+                     {QStringLiteral("parts"), parts},
+                     {QStringLiteral("steps"), steps},
+                     {QStringLiteral("remaining"), partsJson(result.remaining)},
+                     {QStringLiteral("stuck"), stuck}};
+    if (result.interlocking)
+        json[QStringLiteral("interlocking")] =
+            QJsonObject{{QStringLiteral("parts"), partsJson(result.interlocking->parts)},
+                        {QStringLiteral("verified"), result.interlocking->verified}};
+    if (!result.addedForStability.empty())
+        json[QStringLiteral("added_for_stability")] = partsJson(result.addedForStability);
+    return json;
+}
+
+void writeSequenceJson(const QString& path, const Assembly& assembly, const PlanResult& result)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw ProjectFileError(QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()).toStdString());
+    file.write(QJsonDocument(sequenceJson(assembly, result)).toJson(QJsonDocument::Indented));
+    if (!file.commit())
+        throw ProjectFileError(QStringLiteral("%1: cannot write: %2").arg(path, file.errorString()).toStdString());
+}
+
+}  // namespace unbolt::model

@@ -1,0 +1,400 @@
+// Dense cones, depths and dual translations: the store against a direct recomputation from
+// fresh per-pair BVHs (no catalog, no silhouette culling), its queries, its binary form, the
+// cone layout and the settings checks.
+#include "test_meshes.h"
+
+#include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/gpu/motion_sampling.h"
+#include "unbolt/gpu/primitive_bvh.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace unbolt::gpu {
+namespace {
+
+BlockingSettings motionSettings(int dense = 5, double alphaDegrees = 10, int dual = 6)
+{
+    BlockingSettings settings;
+    settings.broadResolution = 7;
+    settings.denseResolution = dense;
+    settings.coneAngle = alphaDegrees * M_PI / 180;
+    settings.dualMidpoints = dual;
+    settings.epsilon = 0.01;
+    return settings;
+}
+
+// Boxes and cylinders at random poses, bounding spheres apart, plus a plate under them all.
+Scene randomScene(std::mt19937& random, int parts)
+{
+    Scene scene;
+    scene.geometries.push_back(test::box({-1, -0.5, -0.25}, {1, 0.5, 0.25}));
+    scene.geometries.push_back(test::cylinder(0.4, -0.6, 0.6, 8));
+    scene.geometries.push_back(test::box({-4, -4, -0.2}, {4, 4, 0.2}));
+    scene.parts.push_back({2, Eigen::Matrix3d::Identity(), {0, 0, -3.7}});
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> position(-2.5, 2.5);
+    while (int(scene.parts.size()) < parts) {
+        ScenePart part;
+        part.geometry = std::uint32_t(random() % 2);
+        part.rotation =
+            Eigen::Quaterniond(
+                Eigen::Vector4d(normal(random), normal(random), normal(random), normal(random)).normalized())
+                .toRotationMatrix();
+        part.translation = {position(random), position(random), position(random)};
+        bool clear = part.translation.z() > -2.2;
+        for (std::size_t o = 1; o < scene.parts.size(); ++o)
+            clear = clear && (scene.parts[o].translation - part.translation).norm() > 2.3;
+        if (clear)
+            scene.parts.push_back(part);
+    }
+    return scene;
+}
+
+// The direct answer for `moving` against `blocker`: a BVH of this pair's own primitives, every
+// sample cast, depths with no culling at all.
+struct DirectPair {
+    std::array<std::vector<char>, 6> dense;
+    std::array<double, 6> depth;
+    std::vector<char> dual;
+};
+
+DirectPair directPair(const Scene& scene, const BlockingModel& model, const MotionLayout& layout, std::uint32_t moving,
+                      std::uint32_t blocker)
+{
+    const ScenePart& m = scene.parts[moving];
+    const ScenePart& b = scene.parts[blocker];
+    const Eigen::Matrix3d k = m.rotation.transpose() * b.rotation;
+    const PrimitiveBvh bvh(
+        generatePrimitives(model.geometries[m.geometry], model.geometries[b.geometry], k).primitives);
+    const Eigen::Vector3d origin = m.rotation.transpose() * (m.translation - b.translation);
+    const Eigen::Matrix3d toLocal = m.rotation.transpose();
+    const MotionAxes axes = partAxes(scene, model.geometries, moving);
+    DirectPair direct;
+    for (int a = 0; a < 6; ++a) {
+        for (std::uint32_t s = 0; s < layout.cone.sampleCount(); ++s)
+            direct.dense[std::size_t(a)].push_back(
+                bvh.anyHit(origin, toLocal * layout.cone.direction(axes, a, s), Culling::Coverage));
+        const Eigen::Vector3d v = toLocal * axes.direction(a);
+        double depth = bvh.firstHit(origin, v, Culling::All);
+        if (!(depth < DirectedBlocking::infinity()) && bvh.anyHit(origin, v, Culling::Coverage))
+            depth = 0;
+        direct.depth[std::size_t(a)] = depth;
+    }
+    for (int j = 0; j < kDualPairs; ++j) {
+        const auto [ka, kb] = dualPairAxes(j);
+        for (int i = 0; i < layout.dualMidpoints; ++i) {
+            const Eigen::Vector3d start = origin + toLocal * (layout.midpoint(axes, ka, i) * axes.direction(ka));
+            direct.dual.push_back(bvh.anyHit(start, toLocal * axes.direction(kb), Culling::Coverage));
+        }
+    }
+    return direct;
+}
+
+TEST(MotionSampling, StoreEqualsDirectRecomputation)
+{
+    std::mt19937 random(41);
+    for (int trial = 0; trial < 2; ++trial) {
+        const Scene scene = randomScene(random, 5);
+        const BlockingModel model = preprocess(scene, motionSettings());
+        const MotionLayout& layout = model.store.motionLayout();
+        const std::size_t n = scene.parts.size();
+        std::size_t denseBlocked = 0, dualBlocked = 0, finiteDepths = 0;
+        std::vector<std::vector<DirectPair>> direct(n);
+        for (std::uint32_t a = 0; a < n; ++a)
+            for (std::uint32_t b = 0; b < n; ++b) {
+                direct[a].push_back(a == b ? DirectPair{} : directPair(scene, model, layout, a, b));
+                if (a == b)
+                    continue;
+                const DirectPair& d = direct[a][b];
+                const DirectedBlocking* stored = model.store.directed(a, b);
+                const DirectedBlocking none{};
+                const DirectedBlocking& r = stored ? *stored : none;
+                for (std::size_t k = 0; k < 6; ++k) {
+                    for (std::uint32_t s = 0; s < layout.cone.sampleCount(); ++s) {
+                        EXPECT_EQ(r.dense[k].test(s), bool(d.dense[k][s]))
+                            << a << " " << b << " axis " << k << " " << s;
+                        denseBlocked += d.dense[k][s];
+                    }
+                    if (d.depth[k] < DirectedBlocking::infinity()) {
+                        EXPECT_NEAR(r.depth[k], d.depth[k], 1e-9) << a << " " << b << " axis " << k;
+                        ++finiteDepths;
+                    } else {
+                        EXPECT_EQ(r.depth[k], DirectedBlocking::infinity()) << a << " " << b << " axis " << k;
+                    }
+                }
+                for (std::uint32_t s = 0; s < layout.dualSampleCount(); ++s) {
+                    EXPECT_EQ(r.dual.test(s), bool(d.dual[s])) << a << " " << b << " dual " << s;
+                    dualBlocked += d.dual[s];
+                }
+            }
+        EXPECT_GT(denseBlocked, 0u);
+        EXPECT_GT(dualBlocked, 0u);
+        EXPECT_GT(finiteDepths, 0u);
+
+        // Queries for random sets of remaining parts follow the definitions of DESIGN.md §4.
+        for (int round = 0; round < 4; ++round) {
+            std::vector<char> present(n);
+            for (char& p : present)
+                p = char(random() % 3 != 0);
+            for (std::uint32_t a = 0; a < n; ++a) {
+                const MotionQueries q = model.store.motions(a);
+                for (int k = 0; k < 6; ++k) {
+                    const SampleMask free = q.freeConeSamples(k, present);
+                    double depth = DirectedBlocking::infinity();
+                    for (std::uint32_t b = 0; b < n; ++b)
+                        if (b != a && present[b])
+                            depth = std::min(depth, direct[a][b].depth[std::size_t(k)]);
+                    if (depth < DirectedBlocking::infinity()) {
+                        EXPECT_NEAR(q.primaryDepth(k, present), depth, 1e-9);
+                    } else {
+                        EXPECT_EQ(q.primaryDepth(k, present), depth);
+                    }
+                    std::optional<std::uint32_t> chosen;
+                    for (std::uint32_t s : layout.cone.byDistance()) {
+                        bool blocked = false;
+                        for (std::uint32_t b = 0; b < n; ++b)
+                            blocked = blocked || (b != a && present[b] && direct[a][b].dense[std::size_t(k)][s]);
+                        EXPECT_EQ(free.test(s), !blocked);
+                        if (!blocked && !chosen)
+                            chosen = s;
+                    }
+                    const auto motion = q.coneMotion(k, present);
+                    ASSERT_EQ(motion.has_value(), chosen.has_value());
+                    if (motion) {
+                        EXPECT_EQ(motion->sample, *chosen);
+                    }
+                }
+                for (int j = 0; j < kDualPairs; ++j) {
+                    const auto [ka, kb] = dualPairAxes(j);
+                    const SampleMask feasible = q.feasibleDualMidpoints(ka, kb, present);
+                    for (int i = 0; i < layout.dualMidpoints; ++i) {
+                        const double s = layout.midpoint(model.store.axes(a), ka, i);
+                        bool ok = true;
+                        for (std::uint32_t b = 0; b < n; ++b)
+                            if (b != a && present[b])
+                                ok = ok && !direct[a][b].dual[std::size_t(j * layout.dualMidpoints + i)] &&
+                                     s < direct[a][b].depth[std::size_t(ka)] - 1e-9;
+                        EXPECT_EQ(feasible.test(std::uint32_t(i)), ok) << a << " pair " << j << " midpoint " << i;
+                        EXPECT_EQ(q.dualBlockers(ka, kb, i, present).empty(), ok);
+                    }
+                }
+            }
+        }
+
+        // On-demand sampling of a single part gives what the store has.
+        for (std::uint32_t a = 0; a < n; ++a) {
+            const std::uint32_t members[] = {a};
+            const UnitBlocking unit = sampleUnit(scene, model.geometries, layout, members);
+            for (std::uint32_t b = 0; b < n; ++b) {
+                if (b == a)
+                    continue;
+                const DirectedBlocking* stored = model.store.directed(a, b);
+                auto it = std::find_if(unit.records.begin(), unit.records.end(),
+                                       [b](const DirectedBlocking& r) { return r.blocker == b; });
+                ASSERT_EQ(stored != nullptr, it != unit.records.end()) << a << " " << b;
+                if (!stored)
+                    continue;
+                EXPECT_EQ(stored->dense, it->dense);
+                EXPECT_EQ(stored->dual, it->dual);
+                for (std::size_t k = 0; k < 6; ++k) {
+                    if (stored->depth[k] < DirectedBlocking::infinity()) {
+                        EXPECT_NEAR(stored->depth[k], it->depth[k], 1e-9);
+                    } else {
+                        EXPECT_EQ(stored->depth[k], it->depth[k]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+// A block resting on a plate under a floating lid.
+Scene stackScene()
+{
+    Scene scene;
+    scene.geometries.push_back(test::box({0, 0, 0}, {10, 10, 1}));
+    scene.geometries.push_back(test::box({0, 0, 0}, {2, 2, 2}));
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {4, 4, 1}});
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 5}});
+    return scene;
+}
+
+int axisAlong(const MotionAxes& axes, const Eigen::Vector3d& d)
+{
+    for (int k = 0; k < 6; ++k)
+        if (axes.direction(k).dot(d) > 0.999)
+            return k;
+    return -1;
+}
+
+TEST(MotionSampling, DepthsAndConesOfABlockOnAPlate)
+{
+    const Scene scene = stackScene();
+    const BlockingModel model = preprocess(scene, motionSettings(7, 2, 8));
+    const MotionQueries block = model.store.motions(1);
+    const int up = axisAlong(block.axes(), Eigen::Vector3d::UnitZ());
+    const int down = axisAlong(block.axes(), -Eigen::Vector3d::UnitZ());
+    const int side = axisAlong(block.axes(), Eigen::Vector3d::UnitX());
+    ASSERT_GE(up, 0);
+    ASSERT_GE(down, 0);
+    ASSERT_GE(side, 0);
+    // Eroded by ε = 0.01 each: the gaps are 2ε below and 2 + 2ε above.
+    EXPECT_NEAR(block.primaryDepth(down), 0.02, 1e-9);
+    EXPECT_NEAR(block.primaryDepth(up), 2.02, 1e-9);
+    EXPECT_EQ(block.primaryDepth(side), DirectedBlocking::infinity());
+    EXPECT_FALSE(block.coneMotion(down));
+    EXPECT_FALSE(block.coneMotion(up));
+    EXPECT_TRUE(block.coneMotion(up, {1, 1, 0}));  // without the lid
+    const auto sideways = block.coneMotion(side);
+    ASSERT_TRUE(sideways);
+    EXPECT_EQ(sideways->sample, model.store.motionLayout().cone.centre());
+    EXPECT_EQ(sideways->direction, block.axes().direction(side));
+    EXPECT_EQ(block.coneBlockers(up, 0), (std::vector<std::uint32_t>{2}));
+    // Up a little, then sideways: the lid is 2 above, so every midpoint below 2.02 is feasible.
+    const SampleMask feasible = block.feasibleDualMidpoints(up, side);
+    ASSERT_TRUE(feasible.any());
+    for (std::uint32_t i = 0; i < feasible.size(); ++i)
+        EXPECT_EQ(feasible.test(i), model.store.motionLayout().midpoint(block.axes(), up, int(i)) < 2.02) << i;
+    // Down first is blocked by the plate at once.
+    EXPECT_FALSE(block.feasibleDualMidpoints(down, side).any());
+    EXPECT_EQ(block.dualBlockers(down, side, 0), (std::vector<std::uint32_t>{0}));
+}
+
+TEST(MotionSampling, PreprocessingIsDeterministic)
+{
+    std::mt19937 random(43);
+    const Scene scene = randomScene(random, 6);
+    const BlockingModel first = preprocess(scene, motionSettings());
+    const BlockingModel second = preprocess(scene, motionSettings());
+    EXPECT_EQ(first.store, second.store);
+    EXPECT_EQ(first.store.serialize(), second.store.serialize());
+}
+
+TEST(MotionSampling, StoreSerializesAndRejectsDamage)
+{
+    std::mt19937 random(47);
+    const BlockingModel model = preprocess(randomScene(random, 5), motionSettings());
+    ASSERT_GT(model.store.storedDirectedPairs(), 0u);
+    const std::vector<std::uint8_t> bytes = model.store.serialize();
+    const BlockingStore back = BlockingStore::deserialize(bytes);
+    EXPECT_EQ(back, model.store);
+    EXPECT_EQ(back.motions(1).primaryDepth(0), model.store.motions(1).primaryDepth(0));
+    for (std::size_t cut : {std::size_t(0), std::size_t(7), bytes.size() / 3, bytes.size() / 2, bytes.size() - 1})
+        EXPECT_THROW(BlockingStore::deserialize(std::span(bytes.data(), cut)), StoreFormatError) << cut;
+    // Flipping bytes anywhere in the directed records is caught or reads as different data;
+    // it never crashes. A bad mask encoding and a bad depth flag are caught.
+    int caught = 0;
+    for (std::size_t at = bytes.size() / 2; at < bytes.size(); at += 97) {
+        std::vector<std::uint8_t> damaged = bytes;
+        damaged[at] = 0xFF;
+        try {
+            (void)BlockingStore::deserialize(damaged);
+        } catch (const StoreFormatError&) {
+            ++caught;
+        }
+    }
+    EXPECT_GT(caught, 0);
+    std::vector<std::uint8_t> trailing = bytes;
+    trailing.push_back(0);
+    EXPECT_THROW(BlockingStore::deserialize(trailing), StoreFormatError);
+    const StoreSizes sizes = model.store.sizes();
+    EXPECT_GT(sizes.dense, 0u);
+    EXPECT_GT(sizes.dual, 0u);
+    EXPECT_EQ(sizes.total, model.store.byteSize());
+}
+
+TEST(CompactMask, EncodingsRoundTrip)
+{
+    std::mt19937 random(5);
+    for (int pattern = 0; pattern < 5; ++pattern) {
+        SampleMask mask(300);
+        for (std::uint32_t i = 0; i < 300; ++i)
+            if ((pattern == 1) || (pattern == 2 && i >= 40 && i < 90) || (pattern == 3 && random() % 2) ||
+                (pattern == 4 && (i == 0 || i == 299)))
+                mask.set(i);
+        const CompactMask compact(mask);
+        EXPECT_EQ(compact.expand(), mask) << pattern;
+        for (std::uint32_t i = 0; i < 300; ++i)
+            EXPECT_EQ(compact.test(i), mask.test(i)) << pattern << " " << i;
+        const CompactMask::Encoding expected[] = {CompactMask::Encoding::Empty, CompactMask::Encoding::Full,
+                                                  CompactMask::Encoding::Runs, CompactMask::Encoding::Bits,
+                                                  CompactMask::Encoding::Runs};
+        EXPECT_EQ(compact.encoding(), expected[pattern]);
+    }
+    EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding::Runs, 10, {5, 6}), StoreFormatError);
+    EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding::Bits, 100, {1}), StoreFormatError);
+    EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding(9), 10, {}), StoreFormatError);
+}
+
+TEST(ConeSampler, LayoutCentreAndCone)
+{
+    const double alpha = 2 * M_PI / 180;
+    const ConeSampler cone(33, alpha);
+    EXPECT_EQ(cone.resolution(), 33);
+    EXPECT_GT(cone.sampleCount(), 800u);
+    EXPECT_LT(cone.sampleCount(), 33u * 33u);
+    EXPECT_EQ(cone.gridCell(cone.centre()), 16u * 33u + 16u);
+    EXPECT_EQ(cone.byDistance().front(), cone.centre());
+    MotionAxes axes;
+    axes.axes = Eigen::Quaterniond(Eigen::Vector4d(0.2, 0.4, -0.1, 0.9).normalized()).toRotationMatrix();
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_EQ(cone.direction(axes, k, cone.centre()), axes.direction(k)) << k;
+        for (std::uint32_t s = 0; s < cone.sampleCount(); ++s) {
+            EXPECT_LE(std::acos(std::min(1.0, cone.direction(axes, k, s).dot(axes.direction(k)))), alpha + 1e-12);
+            if (s > 0) {
+                EXPECT_GT(cone.gridCell(s), cone.gridCell(s - 1));  // row-major, absent cells skipped
+            }
+        }
+    }
+    // The dual pair index covers the 24 perpendicular pairs once each.
+    for (int j = 0; j < kDualPairs; ++j) {
+        const auto [a, b] = dualPairAxes(j);
+        EXPECT_TRUE(perpendicularAxes(a, b));
+        EXPECT_EQ(dualPairIndex(a, b), j);
+    }
+    // Midpoints: half over the own extent, the rest up to the diameter, increasing, s_0 > 0.
+    EXPECT_DOUBLE_EQ(dualMidpointDistance(0, 64, 8, 100), 0.25);
+    EXPECT_DOUBLE_EQ(dualMidpointDistance(31, 64, 8, 100), 8);
+    EXPECT_DOUBLE_EQ(dualMidpointDistance(63, 64, 8, 100), 100);
+    for (int i = 1; i < 64; ++i)
+        EXPECT_GT(dualMidpointDistance(i, 64, 8, 100), dualMidpointDistance(i - 1, 64, 8, 100));
+}
+
+TEST(BlockingSettings, ValidationRejectsBadValues)
+{
+    EXPECT_TRUE(settingsProblem(BlockingSettings{}).empty());
+    BlockingSettings even;
+    even.denseResolution = 32;
+    EXPECT_FALSE(settingsProblem(even).empty());
+    EXPECT_THROW(preprocess(stackScene(), even), std::invalid_argument);
+    for (int r : {0, -1})
+        EXPECT_FALSE(settingsProblem([&] {
+                         BlockingSettings s;
+                         s.denseResolution = r;
+                         return s;
+                     }())
+                         .empty());
+    for (double alpha : {0.0, -0.1, M_PI / 2, std::nan("")}) {
+        BlockingSettings s;
+        s.coneAngle = alpha;
+        EXPECT_FALSE(settingsProblem(s).empty()) << alpha;
+    }
+    BlockingSettings dual;
+    dual.dualMidpoints = -1;
+    EXPECT_FALSE(settingsProblem(dual).empty());
+    dual.dualMidpoints = 0;  // off
+    EXPECT_TRUE(settingsProblem(dual).empty());
+    const BlockingModel off = preprocess(stackScene(), [] {
+        BlockingSettings s = motionSettings(1, 2, 0);
+        return s;
+    }());
+    EXPECT_EQ(off.store.motionLayout().cone.sampleCount(), 1u);
+    EXPECT_FALSE(off.store.motions(1).feasibleDualMidpoints(4, 0).any());
+}
+
+}  // namespace
+}  // namespace unbolt::gpu

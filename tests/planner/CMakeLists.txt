@@ -1,0 +1,15 @@
+# The planner (issue 9): sequences on the example assemblies and randomized stacks, replayed by
+# an independent validator on the exact oracle of tests/oracle (unbolt_oracle).
+include(GoogleTest)
+add_executable(unbolt_planner_tests
+  planned_example.cpp
+  planned_example.h
+  sequence_validator.cpp
+  sequence_validator.h
+  planner_examples_test.cpp
+  planner_constraints_test.cpp
+  test_main.cpp
+)
+target_link_libraries(unbolt_planner_tests PRIVATE unbolt::model unbolt_oracle GTest::gtest Qt6::Core)
+unbolt_qt_defaults(unbolt_planner_tests)
+gtest_discover_tests(unbolt_planner_tests DISCOVERY_TIMEOUT 60)

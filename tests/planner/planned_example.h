@@ -1,0 +1,43 @@
+// Test fixtures of the planner: a generated example preprocessed at coarse settings, with the
+// motion queries, planner and validator built over it.
+#pragma once
+
+#include "sequence_validator.h"
+
+#include "unbolt/examples/assembly.h"
+#include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/planner.h"
+
+#include <memory>
+#include <string>
+
+namespace unbolt::planner_tests {
+
+// Coarse enough for the tests' time budget: broad r = 15 (odd: the world axes are samples),
+// dense cones of 3 × 3 at 2°, and `dualMidpoints` dual midpoints (0: off).
+gpu::BlockingSettings coarseSettings(int dualMidpoints = 0);
+
+struct PlannedExample {
+    examples::Assembly example;
+    gpu::Scene scene;
+    gpu::BlockingModel model;
+    std::unique_ptr<model::StoreMotionQueries> global;
+    std::unique_ptr<model::LocalMotionQueries> local;
+    std::unique_ptr<model::Planner> planner, localPlanner;
+    std::unique_ptr<SequenceValidator> validator;
+
+    model::PlanResult plan(const model::PlanConstraints& constraints = {}) const { return planner->plan(constraints); }
+    model::PlanResult planLocally(const model::PlanConstraints& constraints = {}) const
+    {
+        return localPlanner->plan(constraints);
+    }
+    int partNamed(const std::string& name) const;
+};
+
+std::unique_ptr<PlannedExample> planExample(examples::Assembly example,
+                                            const gpu::BlockingSettings& settings = coarseSettings());
+
+// Human-readable sequence for failure messages.
+std::string describe(const model::PlanResult& result);
+
+}  // namespace unbolt::planner_tests
