@@ -140,7 +140,7 @@ int runBlocking(const std::vector<std::string>& arguments)
             char text[32];
             std::snprintf(text, sizeof text, "%.2fx", uncatalogued.statistics.secondsTotal / s.secondsTotal);
             ratio = text;
-            if (!(uncatalogued.store == model.store))
+            if (!uncatalogued.store.equivalent(model.store))
                 std::fprintf(stderr, "%s: catalog on and off disagree!\n", c.label.c_str());
         }
         char exhaustion[32], reduction[32];
