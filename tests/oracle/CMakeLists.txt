@@ -20,6 +20,7 @@ add_executable(unbolt_oracle_tests
   oracle_self_test.cpp
   engine_agreement_test.cpp
   example_facts_test.cpp
+  motion_agreement_test.cpp
 )
 target_link_libraries(unbolt_oracle_tests PRIVATE unbolt_oracle GTest::gtest_main)
 unbolt_target_defaults(unbolt_oracle_tests)
