@@ -110,10 +110,10 @@ TEST(MotionSamplesAgreeWithOracle, DenseDepthAndDualOfRandomPlacements)
                             continue;
                         for (int i = 0; i < layout.dualMidpoints; ++i) {
                             const gpu::DualMotion dual = queries.dualSample(axis, axisB, i);
-                            // Midpoints past the primary hit are never feasible, whatever their
-                            // secondary blockers; there the engine reads blocked where the oracle
-                            // (the part already through B) reads free — compared only where
-                            // reachable. See the session note.
+                            // Midpoints past the primary hit are never feasible. There the moved
+                            // part may already overlap B: the engine's ray then starts inside M and
+                            // reads blocked, while the oracle's case analysis assumes a collision-
+                            // free start. So compare only where the midpoint is reachable.
                             if (!(dual.length < depth)) {
                                 ++unreachable;
                                 continue;
