@@ -29,6 +29,20 @@ QString tr(const char* text)
 
 // Parses one preprocessing option at arguments[i]; returns false if it is not one, throws a
 // QString for a bad value.
+namespace {
+
+// "off" as 0, else an integer in [minimum, maximum]; nullopt for anything else.
+std::optional<int> countOrOff(const QString& text, int minimum, int maximum)
+{
+    if (text == QLatin1String("off"))
+        return 0;
+    bool ok = false;
+    const int n = text.toInt(&ok);
+    return ok && n >= minimum && n <= maximum ? std::optional<int>(n) : std::nullopt;
+}
+
+}  // namespace
+
 bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, PreprocessOptions& options)
 {
     const QString& a = arguments[i];
@@ -55,14 +69,10 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
         options.settings.epsilon = number(0);
     } else if (a == QLatin1String("--broad")) {
         const QString text = value();
-        bool ok = false;
-        const int r = text.toInt(&ok);
-        if (text == QLatin1String("off"))
-            options.settings.broadResolution = 0;
-        else if (ok && r >= 1 && r <= 1024)
-            options.settings.broadResolution = r;
-        else
+        const std::optional<int> r = countOrOff(text, 1, 1024);
+        if (!r)
             throw tr("--broad takes a resolution from 1 to 1024 or \"off\", not \"%1\"").arg(text);
+        options.settings.broadResolution = *r;
     } else if (a == QLatin1String("--dense")) {
         const QString text = value();
         bool ok = false;
@@ -77,14 +87,10 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
         options.settings.coneAngle = degrees * M_PI / 180.0;
     } else if (a == QLatin1String("--dual")) {
         const QString text = value();
-        bool ok = false;
-        const int n = text.toInt(&ok);
-        if (text == QLatin1String("off"))
-            options.settings.dualMidpoints = 0;
-        else if (ok && n >= 0 && n <= 65536)
-            options.settings.dualMidpoints = n;
-        else
+        const std::optional<int> n = countOrOff(text, 0, 65536);
+        if (!n)
             throw tr("--dual takes a number of midpoints from 0 to 65536 or \"off\", not \"%1\"").arg(text);
+        options.settings.dualMidpoints = *n;
     } else if (a == QLatin1String("--no-catalog")) {
         options.settings.catalog = false;
     } else if (a == QLatin1String("--no-filter")) {
@@ -123,6 +129,18 @@ model::ProjectContents openModelOrProject(const QString& path, const PreprocessO
         return contents;
     }
     return preprocessModel(path, options);
+}
+
+std::optional<model::ProjectContents> openForCommand(const QString& path, const PreprocessOptions& options)
+{
+    try {
+        return openModelOrProject(path, options);
+    } catch (const model::ImportError& error) {
+        badInput(QString::fromUtf8(error.what()));
+    } catch (const model::ProjectFileError& error) {
+        badInput(QString::fromUtf8(error.what()));
+    }
+    return std::nullopt;
 }
 
 namespace {
@@ -282,14 +300,10 @@ int runBlockersCommand(const QStringList& arguments)
         return badInput(tr("blockers: usage: unbolt-cli blockers MODEL|PROJECT --part I "
                            "[--direction X,Y,Z | --axis K | --dual KA,KB,I] [--json]"));
 
-    model::ProjectContents contents;
-    try {
-        contents = openModelOrProject(path, options);
-    } catch (const model::ImportError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    } catch (const model::ProjectFileError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    }
+    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    if (!opened)
+        return ExitBadInput;
+    model::ProjectContents& contents = *opened;
     const model::Assembly& assembly = contents.assembly;
     if (*part >= long(assembly.parts.size()))
         return badInput(
@@ -393,14 +407,10 @@ int runStatsCommand(const QStringList& arguments)
     }
     if (path.isEmpty())
         return badInput(tr("stats: usage: unbolt-cli stats MODEL|PROJECT"));
-    model::ProjectContents contents;
-    try {
-        contents = openModelOrProject(path, options);
-    } catch (const model::ImportError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    } catch (const model::ProjectFileError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    }
+    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    if (!opened)
+        return ExitBadInput;
+    model::ProjectContents& contents = *opened;
     const model::BlockingData& b = *contents.blocking;
     const gpu::PreprocessStatistics& s = b.statistics;
     const gpu::StoreSizes sizes = b.store.sizes();

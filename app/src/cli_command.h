@@ -7,6 +7,8 @@
 
 #include <QStringList>
 
+#include <optional>
+
 namespace unbolt::app {
 
 enum ExitStatus { ExitSuccess = 0, ExitFailure = 1, ExitBadInput = 2, ExitTargetUnreachable = 3 };
@@ -28,6 +30,8 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
 // A project as given, or a model preprocessed on the fly with `options`; throws
 // model::ImportError or model::ProjectFileError.
 model::ProjectContents openModelOrProject(const QString& path, const PreprocessOptions& options);
+// The same, but a bad file is reported on stderr (one line, as badInput) and gives nullopt.
+std::optional<model::ProjectContents> openForCommand(const QString& path, const PreprocessOptions& options);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

@@ -111,14 +111,10 @@ int runPlanCommand(const QStringList& arguments)
         return badInput(tr("plan: usage: unbolt-cli plan MODEL|PROJECT [--targets IDS] [--base I] [--local-only] "
                            "[--json FILE]"));
 
-    model::ProjectContents contents;
-    try {
-        contents = openModelOrProject(path, options);
-    } catch (const model::ImportError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    } catch (const model::ProjectFileError& error) {
-        return badInput(QString::fromUtf8(error.what()));
-    }
+    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    if (!opened)
+        return ExitBadInput;
+    model::ProjectContents& contents = *opened;
     const model::Assembly& assembly = contents.assembly;
     const model::BlockingData& blocking = *contents.blocking;
     const gpu::Scene scene = model::blockingScene(assembly);
