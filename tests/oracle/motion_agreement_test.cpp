@@ -1,6 +1,6 @@
 // The exact oracle against every dense, depth and dual sample of randomized cases (issue 6):
 // cone samples are straight translations, a depth is where a finite translation starts to
-// collide, a dual sample is the translation along vβ of the part already moved to its midpoint.
+// collide, a dual sample is the translation to its midpoint along vα followed by the one along vβ.
 #include "agreement.h"
 #include "oracle.h"
 #include "shapes.h"
@@ -48,7 +48,7 @@ bool contains(const std::vector<std::uint32_t>& list, std::uint32_t x)
 
 TEST(MotionSamplesAgreeWithOracle, DenseDepthAndDualOfRandomPlacements)
 {
-    std::size_t compared = 0, mismatches = 0, unreachable = 0;
+    std::size_t compared = 0, mismatches = 0, firstLegBlocked = 0;
     for (unsigned seed : {3u, 8u}) {
         std::mt19937 random(seed);
         const gpu::Scene scene = randomScene(random, 5);
@@ -110,19 +110,20 @@ TEST(MotionSamplesAgreeWithOracle, DenseDepthAndDualOfRandomPlacements)
                             continue;
                         for (int i = 0; i < layout.dualMidpoints; ++i) {
                             const gpu::DualMotion dual = queries.dualSample(axis, axisB, i);
-                            // Midpoints past the primary hit are never feasible. There the moved
-                            // part may already overlap B: the engine's ray then starts inside M and
-                            // reads blocked, while the oracle's case analysis assumes a collision-
-                            // free start. So compare only where the midpoint is reachable.
-                            if (!(dual.length < depth)) {
-                                ++unreachable;
-                                continue;
-                            }
-                            const gpu::ScenePart& part = scene.parts[a];
-                            const OracleSolid shifted(placeMesh(model.geometries[part.geometry].mesh, part.rotation,
-                                                                part.translation + dual.length * dual.first));
+                            // The motion is blocked by B when its first leg (a segment up to
+                            // the midpoint) or its second leg collides; the store answers for
+                            // the whole motion (primary depth and secondary mask).
                             const bool engine = contains(queries.dualBlockers(axis, axisB, i, present), b);
-                            const bool exact = bool(translationCollision(shifted, solids[b], dual.second.normalized()));
+                            bool exact =
+                                bool(translationCollision(solids[a], solids[b], dual.first.normalized(), dual.length));
+                            if (exact) {
+                                ++firstLegBlocked;
+                            } else {
+                                const gpu::ScenePart& part = scene.parts[a];
+                                const OracleSolid shifted(placeMesh(model.geometries[part.geometry].mesh, part.rotation,
+                                                                    part.translation + dual.length * dual.first));
+                                exact = bool(translationCollision(shifted, solids[b], dual.second.normalized()));
+                            }
                             ++compared;
                             if (engine != exact) {
                                 ++mismatches;
@@ -137,9 +138,10 @@ TEST(MotionSamplesAgreeWithOracle, DenseDepthAndDualOfRandomPlacements)
         }
     }
     RecordProperty("compared", int(compared));
-    RecordProperty("unreachable_dual_midpoints", int(unreachable));
+    RecordProperty("dual_first_leg_blocked", int(firstLegBlocked));
     EXPECT_EQ(mismatches, 0u) << "of " << compared;
     EXPECT_GT(compared, 1000u);
+    EXPECT_GT(firstLegBlocked, 0u);  // both kinds of dual blocking are exercised
 }
 
 }  // namespace
