@@ -6,6 +6,7 @@
 #include "unbolt/examples/generators.h"
 #include "unbolt/gpu/blocking_engine.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -35,7 +36,8 @@ struct Options {
 void usage()
 {
     std::fprintf(stderr,
-                 "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--catalog-only]\n"
+                 "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
+                 "                      [--dual N|off] [--no-grouping] [--catalog-only]\n"
                  "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]...\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
@@ -93,6 +95,15 @@ int runBlocking(const std::vector<std::string>& arguments)
         } else if (a == "--broad") {
             const std::string v = value();
             options.settings.broadResolution = v == "off" ? 0 : std::atoi(v.c_str());
+        } else if (a == "--dense") {
+            options.settings.denseResolution = std::atoi(value().c_str());
+        } else if (a == "--alpha") {
+            options.settings.coneAngle = std::atof(value().c_str()) * M_PI / 180.0;
+        } else if (a == "--dual") {
+            const std::string v = value();
+            options.settings.dualMidpoints = v == "off" ? 0 : std::atoi(v.c_str());
+        } else if (a == "--no-grouping") {
+            options.settings.primitives.groupCoplanar = false;
         } else if (a == "--catalog-only") {
             options.withoutCatalog = false;
         } else if (a == "--case") {
@@ -115,8 +126,12 @@ int runBlocking(const std::vector<std::string>& arguments)
     if (options.cases.empty())
         options.cases = defaultCases();
 
+    if (const std::string problem = gpu::settingsProblem(options.settings); !problem.empty()) {
+        std::fprintf(stderr, "%s\n", problem.c_str());
+        return 2;
+    }
     Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
-                 "T_prep", "T_prep no catalog", "ratio", "store", "peak MiB"});
+                 "tied faces", "T_prep", "gen / rays (thread-s)", "T_prep no catalog", "ratio", "store", "peak MiB"});
     for (const Case& c : options.cases) {
         gpu::Scene scene;
         try {
@@ -143,7 +158,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             if (!uncatalogued.store.equivalent(model.store))
                 std::fprintf(stderr, "%s: catalog on and off disagree!\n", c.label.c_str());
         }
-        char exhaustion[32], reduction[32];
+        char exhaustion[32], reduction[32], split[64];
+        std::snprintf(split, sizeof split, "%.1f / %.1f", s.threadSecondsGeneration, s.threadSecondsRays);
         std::snprintf(exhaustion, sizeof exhaustion, "%.3f%%", 100 * s.exhaustion);
         std::snprintf(
             reduction, sizeof reduction, "%.1fx",
@@ -151,8 +167,9 @@ int runBlocking(const std::vector<std::string>& arguments)
         table.addRow({c.label, std::to_string(s.parts), formatCount(double(s.placedTriangles)),
                       formatCount(double(s.catalogEntries)), exhaustion,
                       formatCount(double(s.primitivesCandidates.total())),
-                      formatCount(double(s.primitivesKept.total())), reduction, formatSeconds(s.secondsTotal), without,
-                      ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
+                      formatCount(double(s.primitivesKept.total())), reduction, formatCount(double(s.tiedFacePairs)),
+                      formatSeconds(s.secondsTotal), split, without, ratio,
+                      formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
         std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
     }
     std::printf("%s", table.toString().c_str());

@@ -38,6 +38,7 @@ add_library(unbolt_blocking STATIC
   src/pair_sampling.cpp
   src/prepared_geometry.cpp
   src/primitive_bvh.cpp
+  src/planar_faces.cpp
   src/principal_frame.cpp
   src/sample_mask.cpp
   src/scene.cpp

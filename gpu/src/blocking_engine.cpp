@@ -286,6 +286,8 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                     std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> broad;
                     std::vector<std::pair<std::uint32_t, DirectedBlocking>> directed;
                     std::size_t sampledPairs = 0;
+                    double generationSeconds = 0;
+                    const auto entryStart = std::chrono::steady_clock::now();
                     for (const auto& [lower, higher] : groups[e]) {
                         const bool entryMovesHigher = model.catalog.constellationOf(lower, higher).reversed;
                         const std::uint32_t moving = entryMovesHigher ? higher : lower;
@@ -310,8 +312,11 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                         if (!broadCandidates && !forwardCandidates && !reverseCandidates)
                             continue;
                         if (!bvh) {
+                            const auto generationStart = std::chrono::steady_clock::now();
                             primitives = generatePrimitives(ga, gb, entry.relativeRotation, settings.primitives);
                             bvh.emplace(primitives->primitives);
+                            primitives->primitives = {};  // the BVH holds its own packed copy
+                            generationSeconds += secondsSince(generationStart);
                         }
                         ++sampledPairs;
                         if (broadCandidates) {
@@ -336,7 +341,10 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                                 directed.emplace_back(a, std::move(record));
                         }
                     }
+                    const double entrySeconds = secondsSince(entryStart);
                     std::lock_guard lock(merge);
+                    stats.threadSecondsGeneration += generationSeconds;
+                    stats.threadSecondsRays += entrySeconds - generationSeconds;
                     for (auto& [lower, higher, mask] : broad)
                         model.store.setBroad(lower, higher, std::move(mask));
                     for (auto& [a, record] : directed)
@@ -346,6 +354,8 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                         ++stats.entriesWithPrimitives;
                         stats.primitivesCandidates += primitives->candidates;
                         stats.primitivesKept += primitives->kept;
+                        stats.tiedFacePairs += primitives->tiedFacePairs;
+                        stats.coverPrimitives += primitives->coverPrimitives;
                     }
                     ++done;
                     if (control)

@@ -83,6 +83,23 @@ public:
         return p;
     }
 
+    // The parallelogram (p0, p1) − (q0, q1) of a boundary edge of B's face and one of A's, in
+    // their tied plane with its normal; false for parallel edges.
+    bool boundaryParallelogram(const std::array<std::uint32_t, 2>& edgeB, const std::array<std::uint32_t, 2>& edgeA,
+                               const Eigen::Vector3d& normal, CSpacePrimitive& p) const
+    {
+        const Eigen::Vector3d p0 = m_bVertices[edgeB[0]], p1 = m_bVertices[edgeB[1]];
+        const Eigen::Vector3d q0 = m_a.mesh.vertices[edgeA[0]], q1 = m_a.mesh.vertices[edgeA[1]];
+        const Eigen::Vector3d dirB = p1 - p0, dirA = q1 - q0;
+        if (!(dirB.cross(dirA).norm() > 1e-12 * dirB.norm() * dirA.norm()))
+            return false;
+        p.kind = PrimitiveKind::EdgeEdge;
+        p.corners = {p0 - q0, p1 - q0, p1 - q1, p0 - q1};
+        p.normal = normal;
+        p.twoSided = false;
+        return true;
+    }
+
     bool parallel(std::size_t eb, std::size_t ea) const
     {
         const Eigen::Vector3d dirB = m_bVertices[m_b.edges[eb].v1] - m_bVertices[m_b.edges[eb].v0];
@@ -162,6 +179,127 @@ void everyIndex(std::uint32_t count, std::vector<std::uint32_t>& out)
         out[i] = i;
 }
 
+// Tied planar faces of one entry: B's face P (rotated by K) antiparallel to A's face Q. Every
+// FV, VF and EE pair between P's and Q's features lies in one plane, inside P ⊕ (−Q).
+struct PlanarTies {
+    std::vector<std::vector<std::uint32_t>> ofB;      // per planar face of B: tied faces of A, ascending
+    std::vector<std::vector<std::uint32_t>> ofA;      // per planar face of A: tied faces of B, ascending
+    std::vector<std::array<std::uint32_t, 2>> pairs;  // (P of B, Q of A)
+
+    bool tied(std::uint32_t p, std::uint32_t q) const
+    {
+        if (p == kNoPlanarFace || q == kNoPlanarFace)
+            return false;
+        const std::vector<std::uint32_t>& list = ofB[p];
+        return std::binary_search(list.begin(), list.end(), q);
+    }
+};
+
+inline constexpr double kTieAngle = 1e-9;  // radians between K·n_P and −n_Q
+
+PlanarTies findTies(const PlanarFaces& facesA, const PlanarFaces& facesB, const Eigen::Matrix3d& k)
+{
+    PlanarTies ties;
+    ties.ofB.resize(facesB.faces.size());
+    ties.ofA.resize(facesA.faces.size());
+    std::vector<std::pair<double, std::uint32_t>> byX;  // A's faces sorted by normal.x
+    for (std::uint32_t q = 0; q < facesA.faces.size(); ++q)
+        byX.emplace_back(facesA.faces[q].normal.x(), q);
+    std::sort(byX.begin(), byX.end());
+    for (std::uint32_t p = 0; p < facesB.faces.size(); ++p) {
+        const Eigen::Vector3d target = -(k * facesB.faces[p].normal);
+        auto it = std::lower_bound(byX.begin(), byX.end(), std::make_pair(target.x() - 4 * kTieAngle, 0u));
+        for (; it != byX.end() && it->first <= target.x() + 4 * kTieAngle; ++it) {
+            const Eigen::Vector3d& n = facesA.faces[it->second].normal;
+            if (n.dot(target) > 0 && n.cross(target).norm() <= kTieAngle)
+                ties.pairs.push_back({p, it->second});
+        }
+    }
+    std::sort(ties.pairs.begin(), ties.pairs.end());
+    for (const auto& [p, q] : ties.pairs) {
+        ties.ofB[p].push_back(q);
+        ties.ofA[q].push_back(p);
+    }
+    for (std::vector<std::uint32_t>& list : ties.ofA)
+        std::sort(list.begin(), list.end());
+    return ties;
+}
+
+// Marks the vertices of the faces tied to one face of the other geometry, remarking only when
+// that face changes (a face's triangles are mostly consecutive).
+class TiedVertexMarks {
+public:
+    explicit TiedVertexMarks(std::size_t vertexCount) : m_marks(vertexCount, 0) {}
+
+    // Selects the faces tied to `face` (kNoPlanarFace or none tied: nothing is skipped).
+    void select(std::uint32_t face, const std::vector<std::vector<std::uint32_t>>& tiedOf, const PlanarFaces& other)
+    {
+        if (face == m_face)
+            return;
+        m_face = face;
+        m_active = face != kNoPlanarFace && !tiedOf[face].empty();
+        if (!m_active)
+            return;
+        ++m_stamp;
+        for (std::uint32_t t : tiedOf[face])
+            for (std::uint32_t v : other.faces[t].vertices)
+                m_marks[v] = m_stamp;
+    }
+    bool skip(std::uint32_t v) const { return m_active && m_marks[v] == m_stamp; }
+
+private:
+    std::vector<std::uint32_t> m_marks;
+    std::uint32_t m_stamp = 0;
+    std::uint32_t m_face = kNoPlanarFace;
+    bool m_active = false;
+};
+
+// Covers P ⊕ (−Q) of a tied pair with (∂P ⊕ ∂(−Q)) ∪ (P − q₀) ∪ ⋃_C (c − Q), c one vertex of
+// each boundary component C of P, or with the roles of the faces swapped, whichever is smaller.
+// Why that is all of it (faces are connected): for x = p − q, if x + Q ⊆ P then x ∈ P − q₀;
+// otherwise the connected x + Q leaves P, so x ∈ ∂P − Q. Likewise for x ∈ C − Q with C
+// connected: either x − C ⊆ −Q, then x ∈ c − Q, or x − C crosses ∂(−Q). Each piece is a
+// genuine FV, VF or EE primitive, so the cover stays inside M.
+void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFace& q, const Eigen::Vector3d& normal,
+                  EntryPrimitives& out)
+{
+    const std::size_t before = out.primitives.size();
+    for (const auto& edgeB : p.boundary)
+        for (const auto& edgeA : q.boundary) {
+            CSpacePrimitive prim;
+            if (filter.boundaryParallelogram(edgeB, edgeA, normal, prim)) {
+                out.primitives.push_back(prim);
+                ++out.kept.edgeEdge;
+            }
+        }
+    const auto faceVertex = [&](std::uint32_t f, std::uint32_t v) {
+        out.primitives.push_back(filter.faceVertex(f, normal, v));
+        ++out.kept.faceVertex;
+    };
+    const auto vertexFace = [&](std::uint32_t f, std::uint32_t w) {
+        CSpacePrimitive prim = filter.vertexFace(f, w);
+        prim.normal = normal;
+        out.primitives.push_back(prim);
+        ++out.kept.vertexFace;
+    };
+    const std::size_t costP = p.triangles.size() + p.boundaryComponents.size() * q.triangles.size();
+    const std::size_t costQ = q.triangles.size() + q.boundaryComponents.size() * p.triangles.size();
+    if (costP <= costQ) {
+        for (std::uint32_t f : p.triangles)
+            faceVertex(f, q.vertices.front());
+        for (std::uint32_t c : p.boundaryComponents)
+            for (std::uint32_t f : q.triangles)
+                vertexFace(f, c);
+    } else {
+        for (std::uint32_t f : q.triangles)
+            vertexFace(f, p.vertices.front());
+        for (std::uint32_t c : q.boundaryComponents)
+            for (std::uint32_t f : p.triangles)
+                faceVertex(f, c);
+    }
+    out.coverPrimitives += out.primitives.size() - before;
+}
+
 // The filtered generation through the Gauss-map indexes. Kept pairs are listed first and their
 // primitives built afterwards into storage of the exact size: at millions of primitives the
 // growth of the output vector costs more than the filter.
@@ -176,27 +314,39 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
     std::vector<std::uint32_t> candidates;
 
+    const bool grouping = options.groupCoplanar;
+    const PlanarTies ties = grouping ? findTies(a.planarFaces, b.planarFaces, k) : PlanarTies{};
+    const bool anyTie = !ties.pairs.empty();
+    const std::vector<std::uint32_t>& faceOfA = a.planarFaces.faceOfTriangle;
+    const std::vector<std::uint32_t>& faceOfB = b.planarFaces.faceOfTriangle;
+
+    TiedVertexMarks tiedInA(anyTie ? aVertexCount : 0);
     for (std::uint32_t f = 0; f < b.mesh.triangles.size(); ++f) {
         const Eigen::Vector3d normal = filter.faceNormalB(f);
         if (indexable(normal))
             indexA.vertexCandidates(normal, candidates);
         else
             everyIndex(aVertexCount, candidates);
+        if (anyTie)
+            tiedInA.select(faceOfB[f], ties.ofB, a.planarFaces);
         for (std::uint32_t v : candidates)
-            if (filter.keepsFaceVertex(normal, v))
+            if (!tiedInA.skip(v) && filter.keepsFaceVertex(normal, v))
                 keptFaceVertex.push_back({f, v});
     }
 
     // The filter tests B's rotated edges against n^A_f, that is B's own edges against Kᵀ·n^A_f.
     const Eigen::Matrix3d kt = k.transpose();
+    TiedVertexMarks tiedInB(anyTie ? bVertexCount : 0);
     for (std::uint32_t f = 0; f < a.mesh.triangles.size(); ++f) {
         const Eigen::Vector3d query = kt * a.faceNormals[f];
         if (indexable(query))
             indexB.vertexCandidates(query, candidates);
         else
             everyIndex(bVertexCount, candidates);
+        if (anyTie)
+            tiedInB.select(faceOfA[f], ties.ofA, b.planarFaces);
         for (std::uint32_t w : candidates)
-            if (filter.keepsVertexFace(f, w))
+            if (!tiedInB.skip(w) && filter.keepsVertexFace(f, w))
                 keptVertexFace.push_back({f, w});
     }
 
@@ -206,6 +356,8 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     std::vector<std::uint32_t> stamps(a.edges.size(), 0);
     std::uint32_t stamp = 0;
     std::size_t parallelPairs = 0;
+    const std::vector<char>& flatA = a.planarFaces.interiorEdge;
+    const std::vector<char>& flatB = b.planarFaces.interiorEdge;
     for (std::uint32_t eb = 0; eb < b.edges.size(); ++eb) {
         const double slack = indexB.directionSlack(eb);
         if (slack < 0) {  // degenerate direction: compare with every edge
@@ -221,6 +373,8 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
         indexA.parallelCandidates(k * indexB.edgeDirection(eb), slack + 2e-9, candidates, stamps, ++stamp);
         for (std::uint32_t ea : candidates)
             parallelPairs += filter.parallel(eb, ea) ? 1 : 0;
+        if (grouping && flatB[eb])
+            continue;  // a flat edge inside a planar face pairs with nothing
 
         std::optional<GaussArc> query;
         if (indexB.edgeRole(eb) == EdgeRole::Arc)
@@ -232,8 +386,17 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
         candidates.clear();
         indexA.arcCandidates(*query, candidates, stamps, ++stamp);
         std::sort(candidates.begin(), candidates.end());
+        const auto tiedEdges = [&](std::uint32_t ea) {
+            if (!anyTie)
+                return false;
+            for (std::uint32_t fb : b.edges[eb].faces)
+                for (std::uint32_t fa : a.edges[ea].faces)
+                    if (fb != kNoFace && fa != kNoFace && ties.tied(faceOfB[fb], faceOfA[fa]))
+                        return true;
+            return false;
+        };
         for (std::uint32_t ea : candidates)
-            if (filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
+            if (!(grouping && flatA[ea]) && !tiedEdges(ea) && filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
                 keptEdgeEdge.push_back({eb, ea});
     }
 
@@ -249,6 +412,12 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
         out.primitives.push_back(filter.vertexFace(f, w));
     for (const auto& [eb, ea] : keptEdgeEdge)
         filter.edgeEdge(eb, ea, &out.primitives.emplace_back());
+    for (const auto& [p, q] : ties.pairs) {
+        const PlanarFace& faceB = b.planarFaces.faces[p];
+        const PlanarFace& faceA = a.planarFaces.faces[q];
+        ++out.tiedFacePairs;
+        emitTieCover(filter, faceB, faceA, k * faceB.normal, out);
+    }
     return out;
 }
 

@@ -57,6 +57,7 @@ PreparedGeometry prepareGeometry(const TriangleMesh& mesh, bool closed, double e
         const std::size_t count = j - i;
         edge.irregular = count != 2;
         for (std::size_t k = 0; k < std::min<std::size_t>(count, 2); ++k) {
+            edge.faces[k] = uses[i + k].triangle;
             const Triangle& tri = m.triangles[uses[i + k].triangle];
             const Eigen::Vector3d r = m.vertices[tri[(uses[i + k].corner + 2) % 3]] - p;
             edge.inFace[k] = (r - r.dot(axis) * axis).normalized();
@@ -82,6 +83,7 @@ PreparedGeometry prepareGeometry(const TriangleMesh& mesh, bool closed, double e
         for (const Eigen::Vector3d& v : m.vertices)
             g.boundingRadius = std::max(g.boundingRadius, (v - g.boundingCentre).norm());
     }
+    g.planarFaces = findPlanarFaces(m, g.faceNormals, g.edges);
     g.gaussMap = std::make_shared<const GaussMapIndex>(g);
     return g;
 }

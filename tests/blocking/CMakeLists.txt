@@ -20,3 +20,5 @@ target_link_libraries(unbolt_blocking_tests PRIVATE unbolt::examples)
 target_sources(unbolt_blocking_tests PRIVATE motion_sampling_test.cpp motion_examples_test.cpp)
 # Gauss-map index of generatePrimitives() against its brute-force loops.
 target_sources(unbolt_blocking_tests PRIVATE gauss_map_index_test.cpp)
+# Coplanar grouping of tied planar faces against the ungrouped primitives.
+target_sources(unbolt_blocking_tests PRIVATE coplanar_grouping_test.cpp)

@@ -46,10 +46,19 @@ void expectIdentical(const EntryPrimitives& expected, const EntryPrimitives& act
     }
 }
 
+// The index path without coplanar grouping (which changes the primitives, not the samples:
+// coplanar_grouping_test.cpp) reproduces the loops exactly.
+PrimitiveOptions ungrouped(PrimitiveOptions options = {})
+{
+    options.groupCoplanar = false;
+    return options;
+}
+
 void expectSameAsBruteForce(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
                             const std::string& context, const PrimitiveOptions& options = {})
 {
-    expectIdentical(generatePrimitivesBruteForce(a, b, k, options), generatePrimitives(a, b, k, options), context);
+    expectIdentical(generatePrimitivesBruteForce(a, b, k, options), generatePrimitives(a, b, k, ungrouped(options)),
+                    context);
 }
 
 // The 24 proper rotations that map the axes onto signed axes.
@@ -300,7 +309,7 @@ TEST(GaussMapBenchmark, DISABLED_ValveCatalogEntries)
         const auto t0 = Clock::now();
         const EntryPrimitives brute = generatePrimitivesBruteForce(a, b, entry.relativeRotation);
         const auto t1 = Clock::now();
-        const EntryPrimitives indexed = generatePrimitives(a, b, entry.relativeRotation);
+        const EntryPrimitives indexed = generatePrimitives(a, b, entry.relativeRotation, ungrouped());
         const auto t2 = Clock::now();
         expectIdentical(brute, indexed, "valve entry " + std::to_string(e));
         const double tb = std::chrono::duration<double>(t1 - t0).count();

@@ -65,7 +65,11 @@ struct PreprocessStatistics {
     std::size_t entriesWithPrimitives = 0;  // entries whose pairs needed their primitives
     std::size_t pairsSampled = 0;           // pairs with at least one candidate sample
     PrimitiveCounts primitivesCandidates;   // all feature pairs, over generated entries
-    PrimitiveCounts primitivesKept;         // after the conservative filter
+    PrimitiveCounts primitivesKept;         // after the conservative filter and coplanar grouping
+    std::size_t tiedFacePairs = 0;          // coplanar grouping: tied planar face pairs
+    std::size_t coverPrimitives = 0;        // their cover primitives (in primitivesKept)
+    // Summed over worker threads: primitive generation with its BVH, and ray casting.
+    double threadSecondsGeneration = 0, threadSecondsRays = 0;
     double secondsPreparation = 0, secondsCatalog = 0, secondsContacts = 0, secondsSampling = 0, secondsTotal = 0;
     Backend backend = Backend::Cpu;
 };

@@ -36,12 +36,19 @@ struct PrimitiveCounts {
 struct PrimitiveOptions {
     bool filter = true;
     double tolerance = 1e-7;  // inclusive sign tests on unit vectors
+    // Replace the feature pairs of tied planar faces by a cover of their planar Minkowski sum
+    // (filtered generation only; see planar_faces.h).
+    bool groupCoplanar = true;
 };
 
 struct EntryPrimitives {
     std::vector<CSpacePrimitive> primitives;
     PrimitiveCounts candidates;  // all feature pairs (non-degenerate)
-    PrimitiveCounts kept;
+    PrimitiveCounts kept;        // what `primitives` holds, by kind
+    // Coplanar grouping: the tied face pairs, and the cover primitives emitted for their feature
+    // pairs (counted in `kept` too).
+    std::size_t tiedFacePairs = 0;
+    std::size_t coverPrimitives = 0;
 };
 
 // The primitives of C_K = K·G_B ⊖ G_A (A moving, B static) in A's local frame.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "unbolt/gpu/erosion.h"
+#include "unbolt/gpu/planar_faces.h"
 #include "unbolt/gpu/principal_frame.h"
 
 #include <cstdint>
@@ -14,8 +15,11 @@ namespace unbolt::gpu {
 
 class GaussMapIndex;
 
+inline constexpr std::uint32_t kNoFace = 0xffffffffu;
+
 struct EdgeFeature {
     std::uint32_t v0 = 0, v1 = 0;
+    std::uint32_t faces[2] = {kNoFace, kNoFace};  // the first two adjacent triangles
     // Unit directions in each adjacent face, perpendicular to the edge, pointing into the face.
     Eigen::Vector3d inFace[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     bool reflex = false;     // the faces meet at an interior angle above 180°
@@ -33,6 +37,7 @@ struct PreparedGeometry {
     bool closed = false;
     Eigen::Vector3d boundingCentre = Eigen::Vector3d::Zero();  // sphere around the eroded mesh
     double boundingRadius = 0;
+    PlanarFaces planarFaces;  // tied coplanar triangles, grouped (DESIGN.md §3)
     // Built once by prepareGeometry() for generatePrimitives(); shared by copies (immutable).
     std::shared_ptr<const GaussMapIndex> gaussMap;
 };
