@@ -131,7 +131,8 @@ int runBlocking(const std::vector<std::string>& arguments)
         return 2;
     }
     Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
-                 "tied faces", "T_prep", "gen / rays (thread-s)", "T_prep no catalog", "ratio", "store", "peak MiB"});
+                 "tied faces", "T_prep", "gen / rays (thread-s)", "GPU kernels / copies", "T_prep no catalog", "ratio",
+                 "store", "peak MiB"});
     for (const Case& c : options.cases) {
         gpu::Scene scene;
         try {
@@ -158,7 +159,9 @@ int runBlocking(const std::vector<std::string>& arguments)
             if (!uncatalogued.store.equivalent(model.store))
                 std::fprintf(stderr, "%s: catalog on and off disagree!\n", c.label.c_str());
         }
-        char exhaustion[32], reduction[32], split[64];
+        char exhaustion[32], reduction[32], split[64], gpuSplit[64] = "-";
+        if (s.backend == gpu::Backend::Cuda)
+            std::snprintf(gpuSplit, sizeof gpuSplit, "%.2f / %.2f s", s.gpuSecondsKernels, s.gpuSecondsTransfer);
         std::snprintf(split, sizeof split, "%.1f / %.1f", s.threadSecondsGeneration, s.threadSecondsRays);
         std::snprintf(exhaustion, sizeof exhaustion, "%.3f%%", 100 * s.exhaustion);
         std::snprintf(
@@ -168,7 +171,7 @@ int runBlocking(const std::vector<std::string>& arguments)
                       formatCount(double(s.catalogEntries)), exhaustion,
                       formatCount(double(s.primitivesCandidates.total())),
                       formatCount(double(s.primitivesKept.total())), reduction, formatCount(double(s.tiedFacePairs)),
-                      formatSeconds(s.secondsTotal), split, without, ratio,
+                      formatSeconds(s.secondsTotal), split, gpuSplit, without, ratio,
                       formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
         std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
     }

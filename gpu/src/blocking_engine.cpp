@@ -1,7 +1,8 @@
-// Preprocessing on the CPU backend (see blocking_engine.h).
+// Preprocessing (see blocking_engine.h); rays are answered by the chosen backend's executors.
 #include "unbolt/gpu/blocking_engine.h"
 
 #include "pair_sampling.h"
+#include "ray_executor.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/primitive_bvh.h"
@@ -19,6 +20,10 @@
 namespace unbolt::gpu {
 namespace {
 
+// Rays per batch: whole pairs are planned until a batch holds at least this many (≈ 60 MB of
+// queries and answers per worker).
+constexpr std::size_t kBatchRays = std::size_t(1) << 20;
+
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -26,8 +31,9 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 
 // Broad samples of one ordered pair whose obstacle lies in `sphere`: only samples inside the
 // sphere's silhouette are cast.
-void sampleBroad(const PrimitiveBvh& bvh, const Sphere& sphere, const PairFrame& frame, const CubeMapSampler& sampler,
-                 std::vector<std::uint32_t>& candidates, SampleMask& mask)
+// The broad samples inside the obstacle's silhouette, as coverage rays into broad mask `record`.
+void planBroadRays(const Sphere& sphere, const PairFrame& frame, const CubeMapSampler& sampler,
+                   std::vector<std::uint32_t>& candidates, std::uint32_t record, RayPlan& plan)
 {
     const Eigen::Vector3d offset = sphere.centre - frame.origin;
     const double distance = offset.norm();
@@ -38,8 +44,8 @@ void sampleBroad(const PrimitiveBvh& bvh, const Sphere& sphere, const PairFrame&
         sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance), std::asin(radius / distance) + 1e-9,
                               candidates);
     for (std::uint32_t s : candidates)
-        if (bvh.anyHit(frame.origin, frame.toEntry * sampler.direction(s), Culling::Coverage))
-            mask.set(s);
+        plan.add(frame.origin, frame.toEntry * sampler.direction(s), RayMode::CoverageAny,
+                 {RayTarget::Broad, 0, record, s});
 }
 
 SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
@@ -185,9 +191,7 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
         stats.placedTriangles += scene.geometries[part.geometry].triangles.size();
     const BackendChoice backend = chooseBackend(settings.backend);
     model.backendNotice = backend.notice;
-    if (backend.backend == Backend::Cuda)
-        model.backendNotice = "the CUDA backend does not sample yet; using the CPU backend";
-    stats.backend = Backend::Cpu;
+    stats.backend = backend.backend;
     ThreadPool& pool = ThreadPool::shared();
 
     // Geometries: erode by ε (capped per part), derive features.
@@ -270,6 +274,7 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
     const CubeMapSampler& sampler = model.store.broadSampler();
     if (scene.parts.size() > 1) {
         const auto groups = model.catalog.pairsByEntry();
+        RayExecutorPool executors(backend.backend);
         std::mutex merge;
         std::size_t done = 0;
         pool.parallelFor(
@@ -283,11 +288,52 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                     const Sphere sphere = obstacleSphere(ga, gb, entry.relativeRotation);
                     std::optional<EntryPrimitives> primitives;
                     std::optional<PrimitiveBvh> bvh;
+                    std::unique_ptr<RayExecutor> executor;
                     std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> broad;
                     std::vector<std::pair<std::uint32_t, DirectedBlocking>> directed;
                     std::size_t sampledPairs = 0;
                     double generationSeconds = 0;
                     const auto entryStart = std::chrono::steady_clock::now();
+
+                    // The rays of whole pairs, cast in batches of about kBatchRays.
+                    RayPlan plan;
+                    std::vector<double> answers;
+                    std::vector<SampleMask> broadMasks;
+                    std::vector<MotionMasks> motionMasks;
+                    struct BroadPair {
+                        std::uint32_t lower, higher;
+                        bool remap;
+                    };
+                    struct MotionPair {
+                        std::uint32_t moving, blocker;
+                        bool overlap;
+                    };
+                    std::vector<BroadPair> broadPairs;
+                    std::vector<MotionPair> motionPairs;
+                    const auto flush = [&] {
+                        if (plan.size() > 0) {
+                            executor->cast(plan, answers);
+                            applyRays(plan, answers, broadMasks, motionMasks);
+                        }
+                        for (std::size_t i = 0; i < broadPairs.size(); ++i)
+                            if (broadMasks[i].any())
+                                broad.emplace_back(broadPairs[i].lower, broadPairs[i].higher,
+                                                   broadPairs[i].remap ? antipodalRemap(broadMasks[i], sampler)
+                                                                       : std::move(broadMasks[i]));
+                        for (std::size_t i = 0; i < motionPairs.size(); ++i) {
+                            if (motionPairs[i].overlap)
+                                motionMasks[i].depth.fill(0.0);  // the origin lies inside M
+                            DirectedBlocking record = motionMasks[i].compact(motionPairs[i].blocker);
+                            if (!record.empty())
+                                directed.emplace_back(motionPairs[i].moving, std::move(record));
+                        }
+                        plan.clear();
+                        broadMasks.clear();
+                        motionMasks.clear();
+                        broadPairs.clear();
+                        motionPairs.clear();
+                    };
+
                     for (const auto& [lower, higher] : groups[e]) {
                         const bool entryMovesHigher = model.catalog.constellationOf(lower, higher).reversed;
                         const std::uint32_t moving = entryMovesHigher ? higher : lower;
@@ -317,14 +363,15 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                             bvh.emplace(primitives->primitives);
                             primitives->primitives = {};  // the BVH holds its own packed copy
                             generationSeconds += secondsSince(generationStart);
+                            executor = executors.take();
+                            executor->bind(*bvh);
                         }
                         ++sampledPairs;
                         if (broadCandidates) {
-                            SampleMask mask(sampler.sampleCount());
-                            sampleBroad(*bvh, sphere, frame, sampler, candidates, mask);
-                            if (mask.any())
-                                broad.emplace_back(lower, higher,
-                                                   entryMovesHigher ? antipodalRemap(mask, sampler) : std::move(mask));
+                            broadMasks.emplace_back(sampler.sampleCount());
+                            broadPairs.push_back({lower, higher, entryMovesHigher});
+                            planBroadRays(sphere, frame, sampler, candidates, std::uint32_t(broadMasks.size() - 1),
+                                          plan);
                         }
                         const bool overlap =
                             std::binary_search(overlapping.begin(), overlapping.end(), std::make_pair(lower, higher));
@@ -332,14 +379,17 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                             if (!(forward ? forwardCandidates : reverseCandidates) && !overlap)
                                 continue;
                             const std::uint32_t a = forward ? moving : fixed, b = forward ? fixed : moving;
-                            MotionMasks masks(layout);
-                            sampleMotions(*bvh, &sphere, forward ? frame : reverse, layout, axes[a], masks);
-                            if (overlap)
-                                masks.depth.fill(0.0);  // the origin lies inside M
-                            DirectedBlocking record = masks.compact(b);
-                            if (!record.empty())
-                                directed.emplace_back(a, std::move(record));
+                            motionMasks.emplace_back(layout);
+                            motionPairs.push_back({a, b, overlap});
+                            planMotionRays(&sphere, forward ? frame : reverse, layout, axes[a],
+                                           std::uint32_t(motionMasks.size() - 1), plan);
                         }
+                        if (plan.size() >= kBatchRays)
+                            flush();
+                    }
+                    if (executor) {
+                        flush();
+                        executors.give(std::move(executor));
                     }
                     const double entrySeconds = secondsSince(entryStart);
                     std::lock_guard lock(merge);
@@ -363,6 +413,15 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                 }
             },
             1, control);
+        const GpuTimes gpuTimes = executors.times();
+        stats.gpuSecondsTransfer = gpuTimes.transferSeconds;
+        stats.gpuSecondsKernels = gpuTimes.kernelSeconds;
+        stats.gpuRays = gpuTimes.rays;
+        if (gpuTimes.batchesOnCpu > 0) {
+            const std::string why = executors.problem();
+            model.backendNotice += (model.backendNotice.empty() ? "" : "; ") + std::to_string(gpuTimes.batchesOnCpu) +
+                                   " ray batches answered on the CPU (" + why + ")";
+        }
     }
     model.store.finish();
     stats.secondsSampling = secondsSince(stageStart);

@@ -428,4 +428,68 @@ bool BlockingStore::equivalent(const BlockingStore& other, double depthTolerance
     return a == b;
 }
 
+namespace {
+
+// Bits set in either mask, and bits set in exactly one.
+void compareMasks(const SampleMask& x, const SampleMask& y, std::size_t& compared, std::size_t& differing)
+{
+    const std::vector<std::uint64_t>& a = x.words();
+    const std::vector<std::uint64_t>& b = y.words();
+    for (std::size_t w = 0; w < std::max(a.size(), b.size()); ++w) {
+        const std::uint64_t u = w < a.size() ? a[w] : 0, v = w < b.size() ? b[w] : 0;
+        compared += std::size_t(__builtin_popcountll(u | v));
+        differing += std::size_t(__builtin_popcountll(u ^ v));
+    }
+}
+
+// Walks two lists sorted by `key`, calling both(x, y), left(x) or right(y).
+template <typename T, typename Key, typename Both, typename One>
+void mergeWalk(const std::vector<T>& xs, const std::vector<T>& ys, Key key, Both both, One one)
+{
+    std::size_t i = 0, j = 0;
+    while (i < xs.size() || j < ys.size()) {
+        if (j == ys.size() || (i < xs.size() && key(xs[i]) < key(ys[j])))
+            one(xs[i++]);
+        else if (i == xs.size() || key(ys[j]) < key(xs[i]))
+            one(ys[j++]);
+        else
+            both(xs[i++], ys[j++]);
+    }
+}
+
+}  // namespace
+
+StoreDifferences BlockingStore::differences(const BlockingStore& other) const
+{
+    StoreDifferences d;
+    const SampleMask noBroad(m_broad.sampleCount());
+    mergeWalk(
+        m_pairs, other.m_pairs, [](const PairEntry& p) { return std::make_pair(p.lower, p.higher); },
+        [&](const PairEntry& x, const PairEntry& y) { compareMasks(x.broad, y.broad, d.compared, d.broad); },
+        [&](const PairEntry& x) { compareMasks(x.broad, noBroad, d.compared, d.broad); });
+    const MotionLayout& layout = m_layout;
+    const DirectedBlocking none;
+    const auto compareRecords = [&](const DirectedBlocking& x, const DirectedBlocking& y) {
+        for (std::size_t k = 0; k < 6; ++k) {
+            const SampleMask empty(layout.cone.sampleCount());
+            compareMasks(x.dense[k].any() ? x.dense[k].expand() : empty, y.dense[k].any() ? y.dense[k].expand() : empty,
+                         d.compared, d.dense);
+            ++d.compared;
+            d.depth += std::memcmp(&x.depth[k], &y.depth[k], sizeof(double)) != 0 ? 1 : 0;
+        }
+        const SampleMask empty(layout.dualSampleCount());
+        compareMasks(x.dual.any() ? x.dual.expand() : empty, y.dual.any() ? y.dual.expand() : empty, d.compared,
+                     d.dual);
+    };
+    for (std::size_t p = 0; p < std::max(m_directed.size(), other.m_directed.size()); ++p) {
+        static const std::vector<DirectedBlocking> nothing;
+        const auto& xs = p < m_directed.size() ? m_directed[p] : nothing;
+        const auto& ys = p < other.m_directed.size() ? other.m_directed[p] : nothing;
+        mergeWalk(
+            xs, ys, [](const DirectedBlocking& r) { return r.blocker; }, compareRecords,
+            [&](const DirectedBlocking& r) { compareRecords(r, none); });
+    }
+    return d;
+}
+
 }  // namespace unbolt::gpu

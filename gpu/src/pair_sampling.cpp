@@ -100,28 +100,43 @@ bool motionCandidates(const Sphere& sphere, const PairFrame& frame, const Motion
     return false;
 }
 
-void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout,
-                   const MotionAxes& axes, MotionMasks& masks)
+void RayPlan::add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, RayMode mode, RayTarget target)
+{
+    RayQuery& q = queries.emplace_back();
+    for (int k = 0; k < 3; ++k) {
+        q.origin[k] = origin[k];
+        q.direction[k] = direction[k];
+    }
+    q.mode = mode;
+    targets.push_back(target);
+}
+
+void RayPlan::clear()
+{
+    queries.clear();
+    targets.clear();
+}
+
+void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
+                    std::uint32_t record, RayPlan& plan)
 {
     const ConeSampler& cone = layout.cone;
     for (int k = 0; k < 6; ++k) {
         const Eigen::Vector3d axis = frame.toEntry * axes.direction(k);
         if (sphere && !coneMeetsSphere(*sphere, frame.origin, axis, cone.halfAngle()))
             continue;
-        SampleMask& dense = masks.dense[std::size_t(k)];
+        const auto axisIndex = std::uint8_t(k);
         for (std::uint32_t s = 0; s < cone.sampleCount(); ++s) {
             const Eigen::Vector3d d = frame.toEntry * cone.direction(axes, k, s);
-            if ((!sphere || rayMeetsSphere(*sphere, frame.origin, d)) && bvh.anyHit(frame.origin, d, Culling::Coverage))
-                dense.set(s);
+            if (!sphere || rayMeetsSphere(*sphere, frame.origin, d))
+                plan.add(frame.origin, d, RayMode::CoverageAny, {RayTarget::Dense, axisIndex, record, s});
         }
         if (sphere && !rayMeetsSphere(*sphere, frame.origin, axis))
             continue;
-        // A ray from outside M enters it first through a primitive facing the origin.
-        double depth = bvh.firstHit(frame.origin, axis, Culling::Entering);
-        if (!(depth < DirectedBlocking::infinity()) && bvh.anyHit(frame.origin, axis, Culling::Coverage))
-            depth = 0;
-        double& stored = masks.depth[std::size_t(k)];
-        stored = std::min(stored, depth);
+        // A ray from outside M enters it first through a primitive facing the origin; with no
+        // such hit but a hit leaving M, the origin lies inside (depth 0). Always planned as a pair.
+        plan.add(frame.origin, axis, RayMode::EnteringFirst, {RayTarget::DepthFirst, axisIndex, record, 0});
+        plan.add(frame.origin, axis, RayMode::CoverageAny, {RayTarget::DepthAny, axisIndex, record, 0});
     }
     const int n = layout.dualMidpoints;
     for (int j = 0; j < kDualPairs && n > 0; ++j) {
@@ -132,10 +147,56 @@ void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFram
             continue;
         for (int i = 0; i < n; ++i) {
             const Eigen::Vector3d origin = frame.origin + layout.midpoint(axes, ka, i) * a;
-            if ((!sphere || rayMeetsSphere(*sphere, origin, b)) && bvh.anyHit(origin, b, Culling::Coverage))
-                masks.dual.set(std::uint32_t(j * n + i));
+            if (!sphere || rayMeetsSphere(*sphere, origin, b))
+                plan.add(origin, b, RayMode::CoverageAny, {RayTarget::Dual, 0, record, std::uint32_t(j * n + i)});
         }
     }
+}
+
+void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
+               std::vector<MotionMasks>& motions)
+{
+    for (std::size_t i = 0; i < plan.targets.size(); ++i) {
+        const RayTarget& t = plan.targets[i];
+        const bool hit = answers[i] != 0;
+        switch (t.kind) {
+        case RayTarget::Broad:
+            if (hit)
+                broad[t.record].set(t.sample);
+            break;
+        case RayTarget::Dense:
+            if (hit)
+                motions[t.record].dense[t.axis].set(t.sample);
+            break;
+        case RayTarget::DepthFirst:
+            break;  // read with its DepthAny partner, which follows it
+        case RayTarget::DepthAny: {
+            double depth = answers[i - 1];
+            if (!(depth < DirectedBlocking::infinity()) && hit)
+                depth = 0;
+            double& stored = motions[t.record].depth[t.axis];
+            stored = std::min(stored, depth);
+            break;
+        }
+        case RayTarget::Dual:
+            if (hit)
+                motions[t.record].dual.set(t.sample);
+            break;
+        }
+    }
+}
+
+void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout,
+                   const MotionAxes& axes, MotionMasks& masks)
+{
+    RayPlan plan;
+    planMotionRays(sphere, frame, layout, axes, 0, plan);
+    std::vector<double> answers(plan.size());
+    bvh.answer(plan.queries.data(), plan.size(), answers.data());
+    std::vector<SampleMask> noBroad;
+    std::vector<MotionMasks> motions{masks};
+    applyRays(plan, answers, noBroad, motions);
+    masks = std::move(motions.front());
 }
 
 }  // namespace unbolt::gpu

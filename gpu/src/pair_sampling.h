@@ -56,10 +56,37 @@ struct MotionMasks {
 // Whether any dense, depth or dual sample of a unit with `axes` can meet the sphere.
 bool motionCandidates(const Sphere& sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes);
 
-// ORs the blocked dense and dual samples into `masks` and mins the depths: dense samples and
+// The rays of one catalog entry's pairs, cast in batches by either backend (both run
+// answerRay() of bvh_traversal.h) and then applied to the masks they were planned for.
+struct RayTarget {
+    enum Kind : std::uint8_t { Broad, Dense, DepthFirst, DepthAny, Dual };
+    Kind kind;
+    std::uint8_t axis;     // Dense, DepthFirst, DepthAny
+    std::uint32_t record;  // index of the broad mask or of the MotionMasks
+    std::uint32_t sample;  // Broad, Dense: the sample; Dual: the dual sample id
+};
+
+struct RayPlan {
+    std::vector<RayQuery> queries;
+    std::vector<RayTarget> targets;
+
+    void add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, RayMode mode, RayTarget target);
+    std::size_t size() const { return queries.size(); }
+    void clear();
+};
+
+// Plans the dense, depth and dual rays of one moving unit into masks `record`: dense samples and
 // dual rays with Coverage culling from their own origins; the depth along the exact axis is
 // the first Entering hit (0 when the ray only leaves M: the origin lies inside it). With a
 // sphere, rays that cannot meet it are skipped.
+void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
+                    std::uint32_t record, RayPlan& plan);
+
+// ORs the answers into the masks they were planned for and mins the depths.
+void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
+               std::vector<MotionMasks>& motions);
+
+// planMotionRays, cast on the CPU and applied, for one pair (on-demand queries and tests).
 void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout,
                    const MotionAxes& axes, MotionMasks& masks);
 

@@ -105,63 +105,29 @@ PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
     }
 }
 
-template <bool First>
 double PrimitiveBvh::traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT,
-                              Culling culling) const
+                              Culling culling, bool first) const
 {
     const double o[3] = {origin.x(), origin.y(), origin.z()};
     const double d[3] = {direction.x(), direction.y(), direction.z()};
-    const WatertightRay ray = makeWatertightRay(o, d);
-    double inverse[3];
-    for (int k = 0; k < 3; ++k)
-        inverse[k] = 1.0 / d[k];
-    double best = std::numeric_limits<double>::infinity();
-    double limit = maxT;
-    std::uint32_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const PrimitiveBvhNode& node = m_nodes[stack[--top]];
-        double t0 = 0, t1 = limit;
-        bool inside = true;
-        for (int k = 0; k < 3 && inside; ++k) {
-            if (d[k] == 0) {
-                inside = o[k] >= node.lo[k] && o[k] <= node.hi[k];
-                continue;
-            }
-            double a = (node.lo[k] - o[k]) * inverse[k], b = (node.hi[k] - o[k]) * inverse[k];
-            if (a > b)
-                std::swap(a, b);
-            t0 = std::max(t0, a);
-            t1 = std::min(t1, b);
-            inside = t0 <= t1;
-        }
-        if (!inside)
-            continue;
-        if (node.count == 0) {
-            stack[top++] = node.first;
-            stack[top++] = node.first + 1;
-            continue;
-        }
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const PackedPrimitive& p = m_primitives[i];
-            if (!keepPrimitive(p, o, culling))
-                continue;
-            const double t = primitiveHit(ray, p.corners, p.cornerCount);
-            if (t > 0 && t <= limit) {
-                if (!First)
-                    return t;
-                best = t;
-                limit = t;
-            }
-        }
+    return traverseBvh(m_nodes.data(), m_primitives.data(), o, d, maxT, culling, first,
+                       std::numeric_limits<double>::infinity());
+}
+
+void PrimitiveBvh::answer(const RayQuery* queries, std::size_t count, double* results) const
+{
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i) {
+        if (empty())
+            results[i] = queries[i].mode == RayMode::CoverageAny ? 0.0 : infinity;
+        else
+            results[i] = answerRay(m_nodes.data(), m_primitives.data(), queries[i], infinity);
     }
-    return best;
 }
 
 bool PrimitiveBvh::anyHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Culling culling) const
 {
-    return !empty() && traverse<false>(origin, direction, std::numeric_limits<double>::infinity(), culling) <
+    return !empty() && traverse(origin, direction, std::numeric_limits<double>::infinity(), culling, false) <
                            std::numeric_limits<double>::infinity();
 }
 
@@ -169,13 +135,13 @@ double PrimitiveBvh::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector
 {
     if (empty())
         return std::numeric_limits<double>::infinity();
-    return traverse<true>(origin, direction, std::numeric_limits<double>::infinity(), culling);
+    return traverse(origin, direction, std::numeric_limits<double>::infinity(), culling, true);
 }
 
 bool PrimitiveBvh::hitWithin(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT,
                              Culling culling) const
 {
-    return !empty() && traverse<false>(origin, direction, maxT, culling) < std::numeric_limits<double>::infinity();
+    return !empty() && traverse(origin, direction, maxT, culling, false) < std::numeric_limits<double>::infinity();
 }
 
 }  // namespace unbolt::gpu

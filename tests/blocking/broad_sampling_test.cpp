@@ -166,3 +166,28 @@ TEST(CubeMapSampler, AntipodesAndNearest)
 
 }  // namespace
 }  // namespace unbolt::gpu
+
+namespace unbolt::gpu {
+namespace {
+
+TEST(BlockingStoreDifferences, CountEverySampleThatDiffers)
+{
+    const Scene scene = stackScene();
+    BlockingSettings settings = smallSettings();
+    settings.denseResolution = 5;
+    settings.dualMidpoints = 4;
+    const BlockingModel model = preprocess(scene, settings);
+    const StoreDifferences same = model.store.differences(model.store);
+    EXPECT_EQ(same.total(), 0u);
+    EXPECT_GT(same.compared, 0u);
+    Scene moved = scene;
+    moved.parts[1].translation.x() += 3;  // the block slides off the middle, under the lid's edge
+    const BlockingModel other = preprocess(moved, settings);
+    const StoreDifferences d = model.store.differences(other.store);
+    EXPECT_GT(d.broad, 0u);
+    EXPECT_GT(d.depth + d.dense + d.dual, 0u);
+    EXPECT_EQ(other.store.differences(model.store).total(), d.total());
+}
+
+}  // namespace
+}  // namespace unbolt::gpu

@@ -70,6 +70,9 @@ struct PreprocessStatistics {
     std::size_t coverPrimitives = 0;        // their cover primitives (in primitivesKept)
     // Summed over worker threads: primitive generation with its BVH, and ray casting.
     double threadSecondsGeneration = 0, threadSecondsRays = 0;
+    // CUDA backend: copies and kernels summed over its streams, rays it answered.
+    double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
+    std::size_t gpuRays = 0;
     double secondsPreparation = 0, secondsCatalog = 0, secondsContacts = 0, secondsSampling = 0, secondsTotal = 0;
     Backend backend = Backend::Cpu;
 };

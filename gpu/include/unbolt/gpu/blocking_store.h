@@ -20,6 +20,14 @@ struct StoreSizes {
     std::size_t broad = 0, dense = 0, depth = 0, dual = 0, total = 0;
 };
 
+// Samples on which two stores of the same scene and layout disagree (depths compared bit for
+// bit): what the CUDA backend must never differ in from the CPU backend.
+struct StoreDifferences {
+    std::size_t broad = 0, dense = 0, depth = 0, dual = 0;
+    std::size_t compared = 0;  // samples looked at (set in either store), depths included
+    std::size_t total() const { return broad + dense + depth + dual; }
+};
+
 class BlockingStore {
 public:
     BlockingStore() = default;
@@ -72,6 +80,7 @@ public:
     // built with and without the catalog sample each pair against differently rounded
     // primitives, so first-hit distances may differ in their last bits.
     bool equivalent(const BlockingStore& other, double depthTolerance = 1e-9) const;
+    StoreDifferences differences(const BlockingStore& other) const;
 
 private:
     struct PairEntry {

@@ -1,10 +1,8 @@
 // The watertight ray test of DESIGN.md §3 (Woop, Benthin and Wald 2013): a fixed order of
 // double operations, inclusive on edges, no FMA (the build sets -ffp-contract=off and nvcc
 // --fmad=false), so the CPU and CUDA backends agree bit for bit and shared edges leave no
-// cracks. Header-only so the CUDA backend compiles the very same code.
+// cracks. Header-only and free of Eigen so the CUDA backend compiles the very same code.
 #pragma once
-
-#include "unbolt/gpu/cspace_primitives.h"
 
 #ifdef __CUDACC__
 #define UNBOLT_HOST_DEVICE __host__ __device__

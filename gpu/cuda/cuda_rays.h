@@ -1,0 +1,38 @@
+// The CUDA side of ray batches: one context per host thread (its own stream and device
+// buffers), a BVH bound to it, batches of RayQuery answered by answerRay() on the device. Plain
+// C++17 and no Eigen, so nvcc compiles it; ray_executor.cpp is its only caller.
+#pragma once
+
+#include "unbolt/gpu/bvh_traversal.h"
+
+#include <cstddef>
+#include <string>
+
+namespace unbolt::gpu::cuda {
+
+struct RayContext;
+
+struct RayTimes {
+    double transferSeconds = 0;  // host ↔ device copies (BVHs, queries, answers)
+    double kernelSeconds = 0;    // the traversal kernel
+    std::size_t rays = 0;
+};
+
+// Device memory this process may hold at most: half of the card's.
+std::size_t deviceMemoryBudget();
+
+// nullptr with `problem` set when no context can be made.
+RayContext* createRayContext(std::string& problem);
+void destroyRayContext(RayContext* context);
+
+// Copies the BVH's arrays to the device for the following casts. False (with `problem`) when
+// the memory budget or the device refuses; the caller then answers on the CPU.
+bool bindBvh(RayContext* context, const PrimitiveBvhNode* nodes, std::size_t nodeCount,
+             const PackedPrimitive* primitives, std::size_t primitiveCount, std::string& problem);
+
+// answers[i] = answerRay(bound BVH, queries[i]) for i < count.
+bool castRays(RayContext* context, const RayQuery* queries, std::size_t count, double* answers, std::string& problem);
+
+const RayTimes& rayTimes(const RayContext* context);
+
+}  // namespace unbolt::gpu::cuda

@@ -1,0 +1,51 @@
+// Who answers the ray batches of preprocessing: the CPU (PrimitiveBvh::answer) or the CUDA
+// device (cuda_rays.h). Both run answerRay(), so the choice never changes a result. A CUDA
+// executor that cannot take a batch (memory budget, device error) answers it on the CPU.
+#pragma once
+
+#include "pair_sampling.h"
+
+#include "unbolt/gpu/backend.h"
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace unbolt::gpu {
+
+struct GpuTimes {
+    double transferSeconds = 0, kernelSeconds = 0;
+    std::size_t rays = 0, batchesOnCpu = 0;
+    GpuTimes& operator+=(const GpuTimes& o);
+};
+
+class RayExecutor {
+public:
+    virtual ~RayExecutor() = default;
+    // The BVH the following casts use; it must outlive them.
+    virtual void bind(const PrimitiveBvh& bvh) = 0;
+    virtual void cast(const RayPlan& plan, std::vector<double>& answers) = 0;
+    virtual GpuTimes times() const { return {}; }
+    // The first problem that sent a batch back to the CPU, if any.
+    virtual std::string problem() const { return {}; }
+};
+
+std::unique_ptr<RayExecutor> makeRayExecutor(Backend backend);
+
+// Executors lent to worker threads for one preprocessing run (one CUDA stream each).
+class RayExecutorPool {
+public:
+    explicit RayExecutorPool(Backend backend) : m_backend(backend) {}
+    std::unique_ptr<RayExecutor> take();
+    void give(std::unique_ptr<RayExecutor> executor);
+    GpuTimes times() const;
+    std::string problem() const;
+
+private:
+    Backend m_backend;
+    mutable std::mutex m_mutex;
+    std::vector<std::unique_ptr<RayExecutor>> m_idle;
+};
+
+}  // namespace unbolt::gpu
