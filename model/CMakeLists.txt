@@ -1,22 +1,49 @@
 # The document, import/export, persistence and planning core: Qt Core/Gui/Sql, no widgets.
+find_package(SQLite3 REQUIRED)
 add_library(unbolt_model STATIC
   src/assembly.cpp
   src/assembly_import.cpp
   src/assembly_info.cpp
   src/blocking_scene.cpp
+  src/constraint_commands.cpp
+  src/constraint_list_model.cpp
+  src/document_commands.cpp
   src/example_assembly.cpp
   src/geometry_identity.cpp
   src/gltf_writer.cpp
+  src/part_commands.cpp
+  src/parts_tree_model.cpp
   src/planner.cpp
   src/planner_motions.cpp
   src/planner_stuck.cpp
   src/planner_stuck.h
-  src/project_file.cpp
+  src/project.cpp
+  src/project_data.cpp
   src/sequence_json.cpp
+  src/sequence_step_model.cpp
+  include/unbolt/model/constraint_list_model.h
+  include/unbolt/model/parts_tree_model.h
+  include/unbolt/model/project.h
+  include/unbolt/model/sequence_step_model.h
 )
 add_library(unbolt::model ALIAS unbolt_model)
 target_include_directories(unbolt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(unbolt_model
-  PUBLIC unbolt::blocking unbolt::examples Qt6::Core Qt6::Gui Qt6::Sql
+  PUBLIC unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
   PRIVATE assimp::assimp)
+set_target_properties(unbolt_model PROPERTIES AUTOMOC ON)
 unbolt_qt_defaults(unbolt_model)
+
+# The .unbolt reader and writer on their own, so that the corruption test can build them again
+# under AddressSanitizer (tests/model) without the rest of the model.
+set(UNBOLT_PROJECT_FILE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/project_codec.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/project_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/project_file_sections.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sqlite_database.cpp
+  CACHE INTERNAL "")
+add_library(unbolt_project_file STATIC ${UNBOLT_PROJECT_FILE_SOURCES})
+add_library(unbolt::project_file ALIAS unbolt_project_file)
+target_include_directories(unbolt_project_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(unbolt_project_file PUBLIC unbolt::blocking Qt6::Core SQLite::SQLite3)
+unbolt_qt_defaults(unbolt_project_file)

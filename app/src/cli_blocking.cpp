@@ -101,16 +101,21 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
     return true;
 }
 
-model::ProjectContents preprocessModel(const QString& path, const PreprocessOptions& options)
+model::ProjectData preprocessModel(const QString& path, const PreprocessOptions& options)
 {
     if (const std::string problem = gpu::settingsProblem(options.settings); !problem.empty())
         throw model::ImportError(problem);
-    model::ProjectContents contents;
+    model::ProjectData contents;
     contents.assembly = model::importAssembly(path);
+    contents.modelRevision = model::newRevision();
+    const gpu::BlockingSettings& s = options.settings;
+    contents.preprocessing = {s.epsilon,       s.broadResolution, s.denseResolution,   s.coneAngle,
+                              s.dualMidpoints, s.catalog,         s.primitives.filter, s.contactDelta};
     const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly), options.settings);
     if (!blocking.backendNotice.empty())
         QTextStream(stderr) << "unbolt-cli: " << QString::fromStdString(blocking.backendNotice) << '\n';
     contents.blocking = model::blockingData(blocking);
+    contents.blockingRevision = model::newRevision();
     return contents;
 }
 
@@ -120,10 +125,10 @@ bool isProjectFile(const QString& path)
 }
 
 // A project as given, or a model preprocessed on the fly with `options`.
-model::ProjectContents openModelOrProject(const QString& path, const PreprocessOptions& options)
+model::ProjectData openModelOrProject(const QString& path, const PreprocessOptions& options)
 {
     if (isProjectFile(path)) {
-        model::ProjectContents contents = model::readProjectFile(path);
+        model::ProjectData contents = model::readProjectFile(path);
         if (!contents.blocking)
             throw model::ProjectFileError(tr("%1: the project has not been preprocessed").arg(path).toStdString());
         return contents;
@@ -131,7 +136,7 @@ model::ProjectContents openModelOrProject(const QString& path, const PreprocessO
     return preprocessModel(path, options);
 }
 
-std::optional<model::ProjectContents> openForCommand(const QString& path, const PreprocessOptions& options)
+std::optional<model::ProjectData> openForCommand(const QString& path, const PreprocessOptions& options)
 {
     try {
         return openModelOrProject(path, options);
@@ -186,7 +191,7 @@ int runPreprocessCommand(const QStringList& arguments)
     if (!isProjectFile(output))
         return badInput(tr("preprocess: the output must be a .unbolt project file"));
     try {
-        const model::ProjectContents contents = preprocessModel(modelPath, options);
+        const model::ProjectData contents = preprocessModel(modelPath, options);
         model::writeProjectFile(output, contents);
         const gpu::PreprocessStatistics& s = contents.blocking->statistics;
         QTextStream(stdout) << tr("%1: %2 parts, %3 catalog entries (exhaustion %4 %), %5 blocking pairs stored "
@@ -300,10 +305,10 @@ int runBlockersCommand(const QStringList& arguments)
         return badInput(tr("blockers: usage: unbolt-cli blockers MODEL|PROJECT --part I "
                            "[--direction X,Y,Z | --axis K | --dual KA,KB,I] [--json]"));
 
-    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    std::optional<model::ProjectData> opened = openForCommand(path, options);
     if (!opened)
         return ExitBadInput;
-    model::ProjectContents& contents = *opened;
+    model::ProjectData& contents = *opened;
     const model::Assembly& assembly = contents.assembly;
     if (*part >= long(assembly.parts.size()))
         return badInput(
@@ -407,10 +412,10 @@ int runStatsCommand(const QStringList& arguments)
     }
     if (path.isEmpty())
         return badInput(tr("stats: usage: unbolt-cli stats MODEL|PROJECT"));
-    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    std::optional<model::ProjectData> opened = openForCommand(path, options);
     if (!opened)
         return ExitBadInput;
-    model::ProjectContents& contents = *opened;
+    model::ProjectData& contents = *opened;
     const model::BlockingData& b = *contents.blocking;
     const gpu::PreprocessStatistics& s = b.statistics;
     const gpu::StoreSizes sizes = b.store.sizes();

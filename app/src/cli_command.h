@@ -29,9 +29,12 @@ struct PreprocessOptions {
 bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, PreprocessOptions& options);
 // A project as given, or a model preprocessed on the fly with `options`; throws
 // model::ImportError or model::ProjectFileError.
-model::ProjectContents openModelOrProject(const QString& path, const PreprocessOptions& options);
+model::ProjectData openModelOrProject(const QString& path, const PreprocessOptions& options);
 // The same, but a bad file is reported on stderr (one line, as badInput) and gives nullopt.
-std::optional<model::ProjectContents> openForCommand(const QString& path, const PreprocessOptions& options);
+std::optional<model::ProjectData> openForCommand(const QString& path, const PreprocessOptions& options);
+
+// A path with the .unbolt suffix.
+bool isProjectFile(const QString& path);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

@@ -72,8 +72,9 @@ int runPlanCommand(const QStringList& arguments)
 {
     PreprocessOptions options;
     QString path, jsonPath;
-    model::PlanConstraints constraints;
-    bool localOnly = false;
+    std::optional<std::vector<std::uint32_t>> targets;
+    std::optional<std::uint32_t> base;
+    bool localOnly = false, save = false;
     try {
         for (qsizetype i = 0; i < arguments.size(); ++i) {
             if (parsePreprocessOption(arguments, i, options))
@@ -83,13 +84,15 @@ int runPlanCommand(const QStringList& arguments)
                 const auto ids = ++i < arguments.size() ? parseIndices(arguments[i]) : std::nullopt;
                 if (!ids)
                     return badInput(tr("plan: --targets takes part indices such as 3,5 or 3-7"));
-                constraints.targets = *ids;
+                targets = *ids;
             } else if (a == QLatin1String("--base")) {
                 bool ok = false;
-                const long base = ++i < arguments.size() ? arguments[i].toLong(&ok) : -1;
-                if (!ok || base < 0)
+                const long index = ++i < arguments.size() ? arguments[i].toLong(&ok) : -1;
+                if (!ok || index < 0)
                     return badInput(tr("plan: --base takes a part index"));
-                constraints.base = std::uint32_t(base);
+                base = std::uint32_t(index);
+            } else if (a == QLatin1String("--save")) {
+                save = true;
             } else if (a == QLatin1String("--local-only")) {
                 localOnly = true;
             } else if (a == QLatin1String("--json")) {
@@ -109,15 +112,23 @@ int runPlanCommand(const QStringList& arguments)
     }
     if (path.isEmpty())
         return badInput(tr("plan: usage: unbolt-cli plan MODEL|PROJECT [--targets IDS] [--base I] [--local-only] "
-                           "[--json FILE]"));
+                           "[--json FILE] [--save]"));
+    if (save && !isProjectFile(path))
+        return badInput(tr("plan: --save needs a PROJECT.unbolt to save the sequence in"));
 
-    std::optional<model::ProjectContents> opened = openForCommand(path, options);
+    std::optional<model::ProjectData> opened = openForCommand(path, options);
     if (!opened)
         return ExitBadInput;
-    model::ProjectContents& contents = *opened;
+    model::ProjectData& contents = *opened;
     const model::Assembly& assembly = contents.assembly;
     const model::BlockingData& blocking = *contents.blocking;
     const gpu::Scene scene = model::blockingScene(assembly);
+    // The project's own constraints and settings; --targets and --base replace theirs.
+    model::PlanConstraints constraints = contents.planConstraints();
+    if (targets)
+        constraints.targets = *targets;
+    if (base)
+        constraints.base = *base;
 
     std::unique_ptr<model::MotionQueries> queries;
     if (localOnly) {
@@ -141,6 +152,14 @@ int runPlanCommand(const QStringList& arguments)
         return badInput(QStringLiteral("plan: ") + QString::fromUtf8(error.what()));
     }
     const double seconds = double(timer.nsecsElapsed()) * 1e-9;
+    if (save) {
+        contents.sequence = result;
+        try {
+            model::saveProjectFile(path, contents);
+        } catch (const model::ProjectFileError& error) {
+            return badInput(QString::fromUtf8(error.what()));
+        }
+    }
 
     if (!jsonPath.isEmpty()) {
         if (jsonPath == QLatin1String("-")) {

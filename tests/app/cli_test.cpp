@@ -134,6 +134,15 @@ TEST(Cli, PreprocessBlockersAndStatsOnTheContainer)
          {"Catalog entries:", "C-space exhaustion:", "Primitives before:", "Primitives after:", "T_prep:"})
         EXPECT_TRUE(stats.out.contains(QLatin1String(field))) << field;
 
+    // plan --save keeps the sequence in the project (saved in place: the store is not rewritten).
+    const CliRun plan = cli({QStringLiteral("plan"), project, QStringLiteral("--targets"), QString::number(inner),
+                             QStringLiteral("--save")});
+    ASSERT_EQ(plan.status, 0) << plan.err.toStdString();
+    const CliRun again = cli({QStringLiteral("plan"), project, QStringLiteral("--targets"), QString::number(inner)});
+    ASSERT_EQ(again.status, 0) << again.err.toStdString();
+    EXPECT_EQ(again.out.section(QStringLiteral("T_plan"), 0, 0), plan.out.section(QStringLiteral("T_plan"), 0, 0));
+    EXPECT_EQ(cli({QStringLiteral("plan"), model, QStringLiteral("--save")}).status, 2);
+
     // Bad input: a part out of range, a broken project, bad option values.
     EXPECT_EQ(cli({QStringLiteral("blockers"), project, QStringLiteral("--part"), QStringLiteral("99"),
                    QStringLiteral("--direction"), QStringLiteral("0,1,0")})

@@ -35,6 +35,7 @@ struct Part {
     int geometry = -1;
     RigidTransform transform;
     std::array<float, 4> colour{0.72f, 0.72f, 0.74f, 1.0f};  // linear RGBA
+    bool visible = true;                                     // shown in the viewport
 };
 
 // A part of the file that was not imported, and why.

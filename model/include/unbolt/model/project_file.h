@@ -1,52 +1,58 @@
-// The .unbolt project file (DESIGN.md §6): one SQLite database holding the meshes, parts and
-// the blocking data, with a schema_version. Every blob carries a checksum, so damage is
-// reported rather than read as data. (The undoable document of issue 11 builds on this.)
+// The .unbolt project file (DESIGN.md §6): one SQLite database holding everything a project is
+// (meshes as blobs, parts, partitions, constraints, settings, the blocking store, the sequence
+// and the step notes) with a schema_version. It is kept in three sections, each with its own
+// revision and content checksum: the model (meshes, written once per import), the blocking
+// data (written once per preprocessing, never rewritten by an ordinary save) and the document
+// (everything the user edits, rewritten by every save).
 #pragma once
 
-#include "unbolt/gpu/blocking_engine.h"
-#include "unbolt/model/assembly.h"
+#include "unbolt/model/project_data.h"
 
 #include <QString>
 
-#include <optional>
 #include <stdexcept>
 
 namespace unbolt::model {
 
-inline constexpr int kProjectSchemaVersion = 1;
+// 1: issue 7 (assembly and blocking data only); 2: sections, the document and recovery files.
+inline constexpr int kProjectSchemaVersion = 2;
 
-// A file that cannot be read or written; what() is one sentence naming the problem.
+// A file that cannot be read or written; what() is one sentence naming the file and the problem.
 class ProjectFileError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-// What preprocessing produced, as far as planning and queries need it.
-struct BlockingData {
-    double epsilon = 0;
-    double contactDelta = 0;
-    int broadResolution = 0;
-    int denseResolution = 0;  // r_d of the dense cones
-    double coneAngle = 0;     // α in radians
-    int dualMidpoints = 0;    // N; 0: dual sampling off
-    bool catalog = true;
-    bool filter = true;
-    gpu::PreprocessStatistics statistics;
-    gpu::BlockingStore store;
-    gpu::ContactGraph contacts;
-    std::vector<gpu::OverlapReport> overlaps;
-    std::vector<gpu::GeometryReport> geometryReports;
+ProjectData readProjectFile(const QString& path);
+
+// Saves `data` at `path` in one SQLite transaction. An existing project there is updated in
+// place: the document is rewritten, the meshes and the blocking store only when their revision
+// differs from the file's. Otherwise a new file is written beside `path` and renamed over it.
+// On failure (locked, read-only, disk full) the file at `path` is left as it was.
+void saveProjectFile(const QString& path, const ProjectData& data);
+
+// Save As: copies `source` (the project's current file) through SQLite's backup API into a
+// temporary file beside `target`, saves `data` into that copy and renames it over `target`,
+// so the blocking store is copied page by page rather than encoded again.
+void saveProjectFileAs(const QString& source, const QString& target, const ProjectData& data);
+
+// Always writes a complete new file (a temporary beside `path`, renamed over it).
+void writeProjectFile(const QString& path, const ProjectData& data);
+
+// The recovery database of a project file: "<dir>/.<name>.recovery".
+QString recoveryPathFor(const QString& projectPath);
+
+// Writes the edits of `data` that `basePath` (the project's file, or empty for a project never
+// saved) does not hold: the document always, the meshes only when the model changed since the
+// file was saved, the blocking data never.
+void writeRecoveryFile(const QString& recoveryPath, const QString& basePath, const ProjectData& data);
+
+// What a recovery file restores: the base file with the recovered edits applied. Blocking data
+// computed after the last save is not in either file, so the result then has none.
+struct RecoveredProject {
+    QString basePath;  // the file the edits belong to; empty for a project never saved
+    ProjectData data;
 };
-
-BlockingData blockingData(const gpu::BlockingModel& model);
-
-struct ProjectContents {
-    Assembly assembly;
-    std::optional<BlockingData> blocking;
-};
-
-// Writes atomically: a temporary file beside `path`, renamed over it only when complete.
-void writeProjectFile(const QString& path, const ProjectContents& contents);
-ProjectContents readProjectFile(const QString& path);
+RecoveredProject readRecoveryFile(const QString& recoveryPath);
 
 }  // namespace unbolt::model

@@ -1,0 +1,145 @@
+// unbolt-bench project: saving and reopening a preprocessed project (DESIGN.md §6, §8: reopen a
+// preprocessed 4,193-part project in ≤ 2 s). The tower example is preprocessed with the
+// settings given (defaults: broad off and small dense and dual samples, which a 2-core machine
+// manages in minutes; the paper's parameters are --dense 255 --dual 9), then saved, edited and
+// saved again in place, saved as a copy, autosaved, and reopened.
+#include "bench_table.h"
+
+#include "unbolt/examples/generators.h"
+#include "unbolt/model/blocking_scene.h"
+#include "unbolt/model/example_assembly.h"
+#include "unbolt/model/project_file.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace unbolt::bench {
+namespace {
+
+void usage()
+{
+    std::fprintf(stderr, "unbolt-bench project [--levels L] [--bays B] [--broad R|off] [--dense R] [--dual N|off]\n"
+                         "                     [--keep DIR]\n"
+                         "Defaults: the 4,193-part tower (levels 10, bays 32), broad off, dense 9, dual 4.\n");
+}
+
+std::string megabytes(qint64 bytes)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MB", double(bytes) / 1e6);
+    return text;
+}
+
+int runProject(const std::vector<std::string>& arguments)
+{
+    examples::Parameters tower{{"levels", 10}, {"bays", 32}};
+    model::PreprocessingSettings settings;
+    settings.broadResolution = 0;
+    settings.denseResolution = 9;
+    settings.dualMidpoints = 4;
+    std::string keep;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& a = arguments[i];
+        if (i + 1 == arguments.size()) {
+            usage();
+            return 2;
+        }
+        const std::string& value = arguments[++i];
+        const int n = value == "off" ? 0 : std::atoi(value.c_str());
+        if (a == "--levels")
+            tower["levels"] = n;
+        else if (a == "--bays")
+            tower["bays"] = n;
+        else if (a == "--broad")
+            settings.broadResolution = n;
+        else if (a == "--dense")
+            settings.denseResolution = n;
+        else if (a == "--dual")
+            settings.dualMidpoints = n;
+        else if (a == "--keep")
+            keep = value;
+        else {
+            usage();
+            return 2;
+        }
+    }
+    QTemporaryDir temporary;
+    const QDir dir(keep.empty() ? temporary.path() : QString::fromStdString(keep));
+    const QString path = dir.filePath(QStringLiteral("tower.unbolt"));
+    const QString copyPath = dir.filePath(QStringLiteral("tower-copy.unbolt"));
+
+    Table table({"step", "time", "file", "notes"});
+    Stopwatch generateWatch;
+    model::ProjectData data;
+    data.assembly = model::assemblyFromExample(examples::generate("tower", tower));
+    data.modelRevision = model::newRevision();
+    data.preprocessing = settings;
+    table.addRow({"generate + prepare meshes", formatSeconds(generateWatch.seconds()), "",
+                  std::to_string(data.assembly.parts.size()) + " parts, " +
+                      formatCount(double(model::placedTriangleCount(data.assembly))) + " triangles"});
+
+    Stopwatch preprocessWatch;
+    gpu::BlockingSettings blocking = settings.blockingSettings();
+    data.blocking = model::blockingData(gpu::preprocess(model::blockingScene(data.assembly), blocking));
+    data.blockingRevision = model::newRevision();
+    char preprocessNote[160];
+    std::snprintf(preprocessNote, sizeof preprocessNote, "broad %s, dense %d, dual %d; store %s in memory (%zu pairs)",
+                  settings.broadResolution ? std::to_string(settings.broadResolution).c_str() : "off",
+                  settings.denseResolution, settings.dualMidpoints,
+                  megabytes(qint64(data.blocking->store.byteSize())).c_str(),
+                  data.blocking->store.storedDirectedPairs());
+    table.addRow({"preprocess (" + std::string(gpu::backendName(data.blocking->statistics.backend)) + ")",
+                  formatSeconds(preprocessWatch.seconds()), "", preprocessNote});
+
+    try {
+        Stopwatch saveWatch;
+        model::saveProjectFile(path, data);
+        table.addRow({"first save (meshes, store, document)", formatSeconds(saveWatch.seconds()),
+                      megabytes(QFileInfo(path).size()), "one transaction, temporary file renamed"});
+
+        data.assembly.parts[7].name = QStringLiteral("renamed");
+        data.annotations[{7}] = {QStringLiteral("A step"), QStringLiteral("Its notes")};
+        Stopwatch editWatch;
+        model::saveProjectFile(path, data);
+        table.addRow({"save after an edit (in place)", formatSeconds(editWatch.seconds()),
+                      megabytes(QFileInfo(path).size()), "document only; meshes and store untouched"});
+
+        Stopwatch copyWatch;
+        model::saveProjectFileAs(path, copyPath, data);
+        table.addRow(
+            {"Save As (backup API)", formatSeconds(copyWatch.seconds()), megabytes(QFileInfo(copyPath).size()), ""});
+
+        Stopwatch recoveryWatch;
+        const QString recovery = model::recoveryPathFor(path);
+        model::writeRecoveryFile(recovery, path, data);
+        table.addRow({"autosave (recovery file)", formatSeconds(recoveryWatch.seconds()),
+                      megabytes(QFileInfo(recovery).size()), "edits only"});
+
+        Stopwatch reopenWatch;
+        const model::ProjectData reopened = model::readProjectFile(path);
+        const double reopenSeconds = reopenWatch.seconds();
+        table.addRow({"reopen", formatSeconds(reopenSeconds), megabytes(QFileInfo(path).size()),
+                      std::string(model::sameProject(data, reopened) ? "equal to the saved project"
+                                                                     : "DIFFERS from the saved project") +
+                          (reopenSeconds <= 2 ? ", target ≤ 2 s met" : ", target ≤ 2 s MISSED")});
+    } catch (const model::ProjectFileError& error) {
+        std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
+        return 1;
+    }
+    std::printf("%s", table.toString().c_str());
+    std::printf("peak memory %s MiB\n", formatCount(peakMemoryMiB()).c_str());
+    return 0;
+}
+
+const bool registered = [] {
+    benchmarks().push_back(
+        {"project", "[--levels L --bays B --dense R --dual N]  save and reopen the tower project", &runProject});
+    return true;
+}();
+
+}  // namespace
+}  // namespace unbolt::bench

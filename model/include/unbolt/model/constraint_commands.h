@@ -1,0 +1,98 @@
+// Edits of the planning constraints (DESIGN.md §5): fuse and collapse partitions, designate a
+// removal action or a cascaded path, exclude a direction, set the targets, and the two edits
+// that apply a computed result in one step: propagating a constraint to recurrences and
+// splitting a stack (the searches themselves are the planner's; these take their results).
+#pragma once
+
+#include "unbolt/model/project_command.h"
+
+namespace unbolt::model {
+
+// Adds a partition; Project::partitionProblem() must have accepted its parts.
+class FusePartsCommand : public ProjectCommand {
+public:
+    FusePartsCommand(Project* project, Partition partition, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Partition m_partition;
+};
+
+// Removes a partition again: its members move on their own (or as their inner partitions).
+class CollapsePartitionCommand : public ProjectCommand {
+public:
+    CollapsePartitionCommand(Project* project, std::size_t partition, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    std::size_t m_index;
+    Partition m_partition;
+};
+
+// Gives a unit (one part or a partition's members, sorted) its removal motion, replacing the
+// one it had; a Path motion is a cascaded path the user drew.
+class DesignateMotionCommand : public ProjectCommand {
+public:
+    DesignateMotionCommand(Project* project, DesignatedMotion designated, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    DesignatedMotion m_designated;
+    std::optional<DesignatedMotion> m_replaced;
+    std::size_t m_index = 0;
+};
+
+class ExcludeDirectionCommand : public ProjectCommand {
+public:
+    ExcludeDirectionCommand(Project* project, ExcludedDirection excluded, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    ExcludedDirection m_excluded;
+};
+
+// Removes a designated motion or an excluded direction.
+class RemoveConstraintCommand : public ProjectCommand {
+public:
+    enum class Kind { Designated, Excluded };
+    RemoveConstraintCommand(Project* project, Kind kind, std::size_t index, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Kind m_kind;
+    std::size_t m_index;
+    std::optional<DesignatedMotion> m_designated;
+    std::optional<ExcludedDirection> m_excluded;
+};
+
+class SetTargetsCommand : public ChangeValueCommand<std::vector<std::uint32_t>> {
+public:
+    SetTargetsCommand(Project* project, std::vector<std::uint32_t> targets, QUndoCommand* parent = nullptr);
+
+protected:
+    std::vector<std::uint32_t> get(const ProjectData& data) const override;
+    void set(ProjectData& data, std::vector<std::uint32_t> value) const override;
+    ProjectChange change() const override;
+    bool sameTarget(const ChangeValueCommand& other) const override;
+};
+
+// Sets the constraint of one unit on every recurrence of its constellation, as one step:
+// either the same fuse on each recurrence's parts or each recurrence's designated motion.
+class PropagateConstraintCommand : public QUndoCommand {
+public:
+    PropagateConstraintCommand(Project* project, const std::vector<Partition>& recurrences);
+    PropagateConstraintCommand(Project* project, const std::vector<DesignatedMotion>& recurrences);
+};
+
+// Splits a stack assembly into the partitions the split-stack operator computed, as one step.
+class SplitStackCommand : public QUndoCommand {
+public:
+    SplitStackCommand(Project* project, const std::vector<Partition>& partitions);
+};
+
+}  // namespace unbolt::model

@@ -1,0 +1,113 @@
+// The plain data of a project document (DESIGN.md §6): the assembly with its edits, the
+// user's constraints and settings, the blocking data, the computed sequence and the author's
+// notes on its steps. No signals and no undo here: the Project (project.h) owns one of these
+// and is the only place that changes it, through commands.
+#pragma once
+
+#include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/assembly.h"
+#include "unbolt/model/planner.h"
+
+#include <QString>
+
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace unbolt::model {
+
+// What preprocessing produced, as far as planning and queries need it.
+struct BlockingData {
+    double epsilon = 0;
+    double contactDelta = 0;
+    int broadResolution = 0;
+    int denseResolution = 0;  // r_d of the dense cones
+    double coneAngle = 0;     // α in radians
+    int dualMidpoints = 0;    // N; 0: dual sampling off
+    bool catalog = true;
+    bool filter = true;
+    gpu::PreprocessStatistics statistics;
+    gpu::BlockingStore store;
+    gpu::ContactGraph contacts;
+    std::vector<gpu::OverlapReport> overlaps;
+    std::vector<gpu::GeometryReport> geometryReports;
+};
+
+BlockingData blockingData(const gpu::BlockingModel& model);
+
+// A fused group of parts (paper §4.3 "partitioning"): it moves as one until separated, then is
+// taken apart on its own. Partitions are disjoint or nested; collapsing one removes it again.
+struct Partition {
+    QString name;
+    std::vector<std::uint32_t> parts;  // sorted
+    bool operator==(const Partition&) const = default;
+};
+
+// The constraints the user adds besides partitions.
+struct PlanningConstraints {
+    std::vector<DesignatedMotion> designated;  // one per unit; a cascaded path is a Path motion
+    std::vector<ExcludedDirection> excluded;   // never used by any unit
+    std::vector<std::uint32_t> targets;        // sorted; empty: full disassembly
+};
+
+// The preprocessing settings the editor offers (the rest of gpu::BlockingSettings stays at
+// its defaults).
+struct PreprocessingSettings {
+    std::optional<double> epsilon;  // absolute; empty: relative to the model
+    int broadResolution = 45;       // 0: off
+    int denseResolution = 33;
+    double coneAngle = 2.0 * M_PI / 180.0;
+    int dualMidpoints = 64;
+    bool catalog = true;
+    bool filter = true;
+    std::optional<double> contactDelta;
+
+    gpu::BlockingSettings blockingSettings() const;
+    bool operator==(const PreprocessingSettings&) const = default;
+};
+
+struct PlanningSettings {
+    std::optional<std::uint32_t> base;  // never moves; empty: the largest component
+    bool dualMotions = true;
+    bool operator==(const PlanningSettings&) const = default;
+};
+
+// The author's words on one step of the sequence, kept by the parts the step moves so that a
+// re-plan that keeps the step keeps its title and notes.
+struct StepAnnotation {
+    QString title;
+    QString notes;
+    bool empty() const { return title.isEmpty() && notes.isEmpty(); }
+    bool operator==(const StepAnnotation&) const = default;
+};
+using StepKey = std::vector<std::uint32_t>;  // the sorted parts of a step
+
+struct ProjectData {
+    Assembly assembly;
+    QString modelRevision;  // new for every import; the file rewrites meshes only when it changes
+    std::vector<Partition> partitions;
+    PlanningConstraints constraints;
+    PreprocessingSettings preprocessing;
+    PlanningSettings planning;
+    std::optional<BlockingData> blocking;
+    QString blockingRevision;  // new for every preprocessing; the file writes the store once per revision
+    std::optional<PlanResult> sequence;
+    std::map<StepKey, StepAnnotation> annotations;
+
+    // The planner's view of the constraints and settings.
+    PlanConstraints planConstraints() const;
+};
+
+// A fresh revision id for modelRevision and blockingRevision.
+QString newRevision();
+
+// Exact equality of everything a project saves (meshes, blocking store, sequence included);
+// used by the tests and to detect that a recovery file holds no edits.
+bool sameProject(const ProjectData& a, const ProjectData& b);
+bool sameAssembly(const Assembly& a, const Assembly& b);
+bool samePlan(const PlanResult& a, const PlanResult& b);
+bool sameBlocking(const BlockingData& a, const BlockingData& b);
+bool operator==(const DesignatedMotion& a, const DesignatedMotion& b);
+bool operator==(const ExcludedDirection& a, const ExcludedDirection& b);
+
+}  // namespace unbolt::model
