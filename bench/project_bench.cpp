@@ -23,7 +23,7 @@ namespace {
 void usage()
 {
     std::fprintf(stderr, "unbolt-bench project [--levels L] [--bays B] [--broad R|off] [--dense R] [--dual N|off]\n"
-                         "                     [--keep DIR]\n"
+                         "                     [--keep DIR] | --reopen FILE\n"
                          "Defaults: the 4,193-part tower (levels 10, bays 32), broad off, dense 9, dual 4.\n");
 }
 
@@ -42,6 +42,18 @@ int runProject(const std::vector<std::string>& arguments)
     settings.denseResolution = 9;
     settings.dualMidpoints = 4;
     std::string keep;
+    if (arguments.size() == 2 && arguments[0] == "--reopen") {  // time reopening an existing file only
+        Stopwatch watch;
+        try {
+            const model::ProjectData data = model::readProjectFile(QString::fromStdString(arguments[1]));
+            std::printf("reopened %zu parts in %s\n", data.assembly.parts.size(),
+                        formatSeconds(watch.seconds()).c_str());
+        } catch (const model::ProjectFileError& error) {
+            std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
+            return 1;
+        }
+        return 0;
+    }
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
         if (i + 1 == arguments.size()) {
@@ -125,7 +137,13 @@ int runProject(const std::vector<std::string>& arguments)
         table.addRow({"reopen", formatSeconds(reopenSeconds), megabytes(QFileInfo(path).size()),
                       std::string(model::sameProject(data, reopened) ? "equal to the saved project"
                                                                      : "DIFFERS from the saved project") +
-                          (reopenSeconds <= 2 ? ", target ≤ 2 s met" : ", target ≤ 2 s MISSED")});
+                          (reopenSeconds <= 2 ? ", target <= 2 s met" : ", target <= 2 s MISSED")});
+        // What of that is building the in-memory store from its bytes (not SQLite).
+        const std::vector<std::uint8_t> bytes = data.blocking->store.serialize();
+        Stopwatch decodeWatch;
+        const gpu::BlockingStore decoded = gpu::BlockingStore::deserialize(bytes);
+        table.addRow({"  of which: decoding the store", formatSeconds(decodeWatch.seconds()),
+                      megabytes(qint64(bytes.size())), "gpu::BlockingStore::deserialize alone"});
     } catch (const model::ProjectFileError& error) {
         std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
         return 1;

@@ -355,6 +355,13 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
         if (records > in.remaining() / 44)
             throw StoreFormatError("blocking data is truncated");
         std::uint32_t previousMoving = 0, previousBlocker = 0;
+        // Records come sorted by moving part: collect each part's run in one reused buffer and
+        // move it into place with one allocation, rather than growing every part's vector.
+        std::vector<DirectedBlocking> run;
+        auto flush = [&](std::uint32_t moving) {
+            store.m_directed[moving].assign(std::make_move_iterator(run.begin()), std::make_move_iterator(run.end()));
+            run.clear();
+        };
         for (std::uint64_t i = 0; i < records; ++i) {
             const std::uint32_t moving = in.get<std::uint32_t>();
             DirectedBlocking r;
@@ -362,6 +369,8 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
             if (moving >= parts || r.blocker >= parts || moving == r.blocker ||
                 (i > 0 && std::tie(moving, r.blocker) <= std::tie(previousMoving, previousBlocker)))
                 throw StoreFormatError("blocking data is corrupt (directed pair out of order or range)");
+            if (i > 0 && moving != previousMoving)
+                flush(previousMoving);
             previousMoving = moving;
             previousBlocker = r.blocker;
             const std::uint8_t finite = in.get<std::uint8_t>();
@@ -377,8 +386,10 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
             for (CompactMask& m : r.dense)
                 m = getMask(in, coneSamples);
             r.dual = getMask(in, dualSamples);
-            store.m_directed[moving].push_back(std::move(r));
+            run.push_back(std::move(r));
         }
+        if (!run.empty())
+            flush(previousMoving);
     }
     if (in.remaining() != 0)
         throw StoreFormatError("blocking data has trailing bytes");

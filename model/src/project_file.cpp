@@ -106,13 +106,6 @@ void checkVersion(Database& db, const QString& path)
                                    .toStdString());
 }
 
-void quickCheck(Database& db, const QString& path)
-{
-    sqlite::Statement check(db, "PRAGMA quick_check");
-    if (!check.next() || check.text(0) != QLatin1String("ok"))
-        damaged(path, tr("the database is damaged"));
-}
-
 QString temporaryBeside(const QString& path)
 {
     const QFileInfo target(path);
@@ -224,8 +217,9 @@ ProjectData readProjectFile(const QString& path)
 {
     checkReadable(path);
     try {
+        // No PRAGMA quick_check (a quarter of a second on a big project): every section's
+        // checksum covers all its rows, and SQLite reports the damage it meets while reading.
         Database db(path, OpenMode::ReadOnly);
-        quickCheck(db, path);
         checkVersion(db, path);
         if (sections::metaValue(db, QStringLiteral("recovery_base")))
             damaged(path, tr("this is a recovery file, not a project"));
@@ -317,7 +311,6 @@ RecoveredProject readRecoveryFile(const QString& recoveryPath)
     RecoveredProject recovered;
     try {
         Database db(recoveryPath, OpenMode::ReadOnly);
-        quickCheck(db, recoveryPath);
         checkVersion(db, recoveryPath);
         const std::optional<QString> base = sections::metaValue(db, QStringLiteral("recovery_base"));
         if (!base)

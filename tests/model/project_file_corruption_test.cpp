@@ -47,25 +47,45 @@ TEST(ProjectFileCorruption, TruncatedFilesFailCleanly)
     EXPECT_TRUE(sameProject(original, readProjectFile(path)));
 }
 
-TEST(ProjectFileCorruption, FlippedBytesFailCleanlyOrReadEqual)
+// Flips 1–8 random bits in each of `trials` copies of the file at `path`.
+int flipTrials(const QString& path, const QString& damaged, const ProjectData& original, int trials)
 {
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("good.unbolt"));
-    const ProjectData original = test::richContainer();
-    writeProjectFile(path, original);
     const QByteArray bytes = test::fileBytes(path);
-    const QString damaged = dir.filePath(QStringLiteral("flipped.unbolt"));
     std::mt19937 random(41);
     int failures = 0;
-    for (int trial = 0; trial < 300; ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
         QByteArray copy = bytes;
         const int flips = 1 + int(random() % 8);
         for (int f = 0; f < flips; ++f)
             copy[qsizetype(random() % std::uint32_t(bytes.size()))] ^= char(1 << (random() % 8));
         opensEqual(damaged, copy, original, failures);
     }
-    EXPECT_GT(failures, 100);
+    return failures;
+}
+
+TEST(ProjectFileCorruption, FlippedBytesFailCleanlyOrReadEqual)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("good.unbolt"));
+    const ProjectData original = test::richContainer();
+    writeProjectFile(path, original);
+    EXPECT_GT(flipTrials(path, dir.filePath(QStringLiteral("flipped.unbolt")), original, 300), 100);
     EXPECT_TRUE(sameProject(original, readProjectFile(path)));
+}
+
+TEST(ProjectFileCorruption, FlippedBytesInAFileSavedInPlace)
+{
+    // A file that saves have updated in place has free pages and another layout.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("updated.unbolt"));
+    ProjectData data = test::richContainer();
+    writeProjectFile(path, data);
+    data.blockingRevision = newRevision();
+    data.partitions.clear();
+    saveProjectFile(path, data);
+    data.assembly.parts[0].name = QStringLiteral("saved again");
+    saveProjectFile(path, data);
+    EXPECT_GT(flipTrials(path, dir.filePath(QStringLiteral("flipped.unbolt")), data, 150), 50);
 }
 
 }  // namespace
