@@ -11,6 +11,7 @@
 #include "unbolt/model/project_file.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
 
@@ -23,7 +24,7 @@ namespace {
 void usage()
 {
     std::fprintf(stderr, "unbolt-bench project [--levels L] [--bays B] [--broad R|off] [--dense R] [--dual N|off]\n"
-                         "                     [--keep DIR] | --reopen FILE\n"
+                         "                     [--keep DIR] [--from FILE] | --reopen FILE\n"
                          "Defaults: the 4,193-part tower (levels 10, bays 32), broad off, dense 9, dual 4.\n");
 }
 
@@ -34,6 +35,24 @@ std::string megabytes(qint64 bytes)
     return text;
 }
 
+void generateAndPreprocess(model::ProjectData& data, const examples::Parameters& tower,
+                           const model::PreprocessingSettings& settings, Table& table)
+{
+    Stopwatch generateWatch;
+    data.assembly = model::assemblyFromExample(examples::generate("tower", tower));
+    data.modelRevision = model::newRevision();
+    data.preprocessing = settings;
+    table.addRow({"generate + prepare meshes", formatSeconds(generateWatch.seconds()), "",
+                  std::to_string(data.assembly.parts.size()) + " parts, " +
+                      formatCount(double(model::placedTriangleCount(data.assembly))) + " triangles"});
+    Stopwatch preprocessWatch;
+    data.blocking =
+        model::blockingData(gpu::preprocess(model::blockingScene(data.assembly), settings.blockingSettings()));
+    data.blockingRevision = model::newRevision();
+    table.addRow({"preprocess (" + std::string(gpu::backendName(data.blocking->statistics.backend)) + ")",
+                  formatSeconds(preprocessWatch.seconds()), "", ""});
+}
+
 int runProject(const std::vector<std::string>& arguments)
 {
     examples::Parameters tower{{"levels", 10}, {"bays", 32}};
@@ -41,7 +60,7 @@ int runProject(const std::vector<std::string>& arguments)
     settings.broadResolution = 0;
     settings.denseResolution = 9;
     settings.dualMidpoints = 4;
-    std::string keep;
+    std::string keep, from;
     if (arguments.size() == 2 && arguments[0] == "--reopen") {  // time reopening an existing file only
         Stopwatch watch;
         try {
@@ -74,6 +93,8 @@ int runProject(const std::vector<std::string>& arguments)
             settings.dualMidpoints = n;
         else if (a == "--keep")
             keep = value;
+        else if (a == "--from")
+            from = value;
         else {
             usage();
             return 2;
@@ -83,29 +104,29 @@ int runProject(const std::vector<std::string>& arguments)
     const QDir dir(keep.empty() ? temporary.path() : QString::fromStdString(keep));
     const QString path = dir.filePath(QStringLiteral("tower.unbolt"));
     const QString copyPath = dir.filePath(QStringLiteral("tower-copy.unbolt"));
+    for (const QString& old : {path, copyPath, model::recoveryPathFor(path)})
+        QFile::remove(old);  // the first save writes a new file
 
     Table table({"step", "time", "file", "notes"});
-    Stopwatch generateWatch;
     model::ProjectData data;
-    data.assembly = model::assemblyFromExample(examples::generate("tower", tower));
-    data.modelRevision = model::newRevision();
-    data.preprocessing = settings;
-    table.addRow({"generate + prepare meshes", formatSeconds(generateWatch.seconds()), "",
-                  std::to_string(data.assembly.parts.size()) + " parts, " +
-                      formatCount(double(model::placedTriangleCount(data.assembly))) + " triangles"});
-
-    Stopwatch preprocessWatch;
-    gpu::BlockingSettings blocking = settings.blockingSettings();
-    data.blocking = model::blockingData(gpu::preprocess(model::blockingScene(data.assembly), blocking));
-    data.blockingRevision = model::newRevision();
+    if (!from.empty()) {  // a project preprocessed before (--keep): skip generating and preprocessing
+        try {
+            data = model::readProjectFile(QString::fromStdString(from));
+        } catch (const model::ProjectFileError& error) {
+            std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
+            return 1;
+        }
+        settings = data.preprocessing;
+    } else {
+        generateAndPreprocess(data, tower, settings, table);
+    }
     char preprocessNote[160];
     std::snprintf(preprocessNote, sizeof preprocessNote, "broad %s, dense %d, dual %d; store %s in memory (%zu pairs)",
                   settings.broadResolution ? std::to_string(settings.broadResolution).c_str() : "off",
                   settings.denseResolution, settings.dualMidpoints,
                   megabytes(qint64(data.blocking->store.byteSize())).c_str(),
                   data.blocking->store.storedDirectedPairs());
-    table.addRow({"preprocess (" + std::string(gpu::backendName(data.blocking->statistics.backend)) + ")",
-                  formatSeconds(preprocessWatch.seconds()), "", preprocessNote});
+    table.addRow({"blocking data", "", "", preprocessNote});
 
     try {
         Stopwatch saveWatch;
