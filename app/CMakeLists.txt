@@ -17,6 +17,7 @@ if(UNBOLT_GUI)
   add_library(unbolt_editor STATIC
     src/main_window.cpp
     src/main_window.h
+    src/main_window_project.cpp
   )
   add_library(unbolt::editor ALIAS unbolt_editor)
   target_include_directories(unbolt_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

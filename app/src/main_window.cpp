@@ -3,6 +3,7 @@
 
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/assembly_info.h"
+#include "unbolt/model/document_commands.h"
 #include "unbolt/views/assembly_tree.h"
 
 #include <QAction>
@@ -31,6 +32,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("Unbolt"));
     setObjectName(QStringLiteral("MainWindow"));
+    m_project = new model::Project(this);
+    connect(m_project, &model::Project::changed, this, &MainWindow::projectChanged);
+    connect(m_project, &model::Project::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_project, &model::Project::filePathChanged, this, &MainWindow::updateTitle);
     m_viewportPlaceholder = new QLabel(tr("Import a model with File ▸ Import… to begin."), this);
     m_viewportPlaceholder->setAlignment(Qt::AlignCenter);
     m_viewportPlaceholder->setObjectName(QStringLiteral("viewport"));
@@ -54,6 +59,7 @@ void MainWindow::createActions()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* import = file->addAction(tr("&Import…"), this, &MainWindow::chooseModelToImport);
     import->setShortcut(QKeySequence(tr("Ctrl+I")));
+    createProjectActions(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -151,18 +157,23 @@ bool MainWindow::importModel(const QString& path)
         statusBar()->showMessage(cancelled ? tr("Import cancelled") : tr("Import failed"), 5000);
         return false;
     }
-    m_assembly = std::move(outcome->assembly);
-    showAssembly();
+    m_project->undoStack()->push(new model::ReplaceModelCommand(m_project, std::move(*outcome->assembly)));
     return true;
+}
+
+const model::Assembly* MainWindow::assembly() const
+{
+    return m_project->assembly().parts.empty() ? nullptr : &m_project->assembly();
 }
 
 void MainWindow::showAssembly()
 {
-    m_partsTree->showAssembly(*m_assembly);
-    const model::AssemblyInfo info = model::describeAssembly(*m_assembly);
-    setWindowTitle(tr("%1 – Unbolt").arg(QFileInfo(m_assembly->sourcePath).fileName()));
+    const model::Assembly& assembly = m_project->assembly();
+    m_partsTree->showAssembly(assembly);
+    updateTitle();
+    const model::AssemblyInfo info = model::describeAssembly(assembly);
     m_viewportPlaceholder->setText(tr("%1\n%n part(s), %2 triangles", nullptr, info.parts)
-                                       .arg(QFileInfo(m_assembly->sourcePath).fileName())
+                                       .arg(QFileInfo(assembly.sourcePath).fileName())
                                        .arg(qulonglong(info.placedTriangles)));
     statusBar()->showMessage(
         tr("Imported %n part(s)", nullptr, info.parts) +
@@ -181,6 +192,12 @@ void MainWindow::closeEvent(QCloseEvent* event)
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    // Unsaved edits of a project file stay in its recovery file, so opening it again offers
+    // them; a clean close leaves none.
+    if (m_project->isModified() && !m_project->filePath().isEmpty())
+        autosave();
+    else
+        m_project->discardRecovery();
     event->accept();
 }
 

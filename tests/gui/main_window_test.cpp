@@ -4,11 +4,14 @@
 #include "test_files.h"
 #include "test_meshes.h"
 
+#include "unbolt/model/part_commands.h"
 #include "unbolt/views/assembly_tree.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTest>
@@ -23,6 +26,21 @@ void saveScreenshot(QWidget& widget, const QString& name)
         return;
     QDir().mkpath(dir);
     widget.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
+// Four blocks in a "frame" group, written as blocks.gltf in `dir`.
+QString blocksModel(const QTemporaryDir& dir)
+{
+    unbolt::model::test::GltfBuilder gltf;
+    const int cube = gltf.addMesh(unbolt::gpu::test::box({0, 0, 0}, {1, 1, 1}), QStringLiteral("cube"),
+                                  gltf.addMaterial(0.8f, 0.3f, 0.1f));
+    const int group = gltf.addNode(QStringLiteral("frame"), -1);
+    for (int i = 0; i < 4; ++i)
+        gltf.addNode(QStringLiteral("block.%1").arg(i), cube, group,
+                     {{QStringLiteral("translation"), QJsonArray{1.5 * i, 0, 0}}});
+    const QString path = dir.filePath(QStringLiteral("blocks.gltf"));
+    gltf.write(path);
+    return path;
 }
 
 class MainWindowTest : public QObject {
@@ -55,16 +73,7 @@ private Q_SLOTS:
     void importsAModelAndListsItsParts()
     {
         QTemporaryDir dir;
-        unbolt::model::test::GltfBuilder gltf;
-        const int cube = gltf.addMesh(unbolt::gpu::test::box({0, 0, 0}, {1, 1, 1}), QStringLiteral("cube"),
-                                      gltf.addMaterial(0.8f, 0.3f, 0.1f));
-        const int group = gltf.addNode(QStringLiteral("frame"), -1);
-        for (int i = 0; i < 4; ++i)
-            gltf.addNode(QStringLiteral("block.%1").arg(i), cube, group,
-                         {{QStringLiteral("translation"), QJsonArray{1.5 * i, 0, 0}}});
-        const QString path = dir.filePath(QStringLiteral("blocks.gltf"));
-        gltf.write(path);
-
+        const QString path = blocksModel(dir);
         unbolt::app::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -92,6 +101,37 @@ private Q_SLOTS:
         });
         QVERIFY(!window.importModel(QStringLiteral("/no/such/model.glb")));
         QVERIFY(!window.assembly());
+    }
+
+    void offersToRestoreUnsavedEdits()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("blocks.unbolt"));
+        {
+            unbolt::app::MainWindow window;
+            QVERIFY(window.importModel(blocksModel(dir)));
+            QVERIFY(window.saveProjectAs(path));
+            QVERIFY(!window.isWindowModified());
+            // An edit, autosaved, then the window goes away without saving (a crash).
+            window.project()->undoStack()->push(
+                new unbolt::model::RenamePartCommand(window.project(), 1, QStringLiteral("renamed, not saved")));
+            QVERIFY(window.isWindowModified());
+            window.project()->autosave();
+        }
+        unbolt::app::MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QTimer::singleShot(200, [] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+                box->button(QMessageBox::Yes)->click();
+        });
+        QVERIFY(again.openProject(path));
+        QCOMPARE(again.assembly()->parts[1].name, QStringLiteral("renamed, not saved"));
+        QVERIFY(again.isWindowModified());
+        QVERIFY(again.saveProject());
+        QVERIFY(unbolt::model::Project::pendingRecovery(path).isEmpty());
+        again.project()->undoStack()->undo();  // nothing to undo: the restored edits are the start
+        QCOMPARE(again.assembly()->parts[1].name, QStringLiteral("renamed, not saved"));
     }
 
     void restoresItsDockLayout()
