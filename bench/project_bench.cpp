@@ -159,12 +159,12 @@ int runProject(const std::vector<std::string>& arguments)
                       std::string(model::sameProject(data, reopened) ? "equal to the saved project"
                                                                      : "DIFFERS from the saved project") +
                           (reopenSeconds <= 2 ? ", target <= 2 s met" : ", target <= 2 s MISSED")});
-        // What of that is building the in-memory store from its bytes (not SQLite).
+        // How much of a reopen is building the in-memory store from its bytes (not SQLite).
         const std::vector<std::uint8_t> bytes = data.blocking->store.serialize();
         Stopwatch decodeWatch;
         const gpu::BlockingStore decoded = gpu::BlockingStore::deserialize(bytes);
-        table.addRow({"  of which: decoding the store", formatSeconds(decodeWatch.seconds()),
-                      megabytes(qint64(bytes.size())), "gpu::BlockingStore::deserialize alone"});
+        table.addRow({"  the store decoded alone", formatSeconds(decodeWatch.seconds()),
+                      megabytes(qint64(bytes.size())), "gpu::BlockingStore::deserialize, timed on its own"});
     } catch (const model::ProjectFileError& error) {
         std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
         return 1;
