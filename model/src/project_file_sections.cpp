@@ -77,8 +77,11 @@ QJsonObject parseJson(const QString& text)
     return QJsonDocument::fromJson(text.toUtf8()).object();
 }
 
-void storeSection(Database& db, const char* name, const QString& revision, const ContentHash& hash)
+// The checksum covers the section's revision too: a damaged revision would otherwise read as
+// another preprocessing.
+void storeSection(Database& db, const char* name, const QString& revision, ContentHash hash)
 {
+    hash.add(revision);
     Statement s(db, "INSERT OR REPLACE INTO sections (name, revision, checksum) VALUES (?, ?, ?)");
     s.bind(1, QString::fromLatin1(name)).bind(2, revision).bind(3, std::int64_t(hash.value())).run();
 }
@@ -89,19 +92,15 @@ void clear(Database& db, std::initializer_list<const char*> tables)
         db.exec((std::string("DELETE FROM ") + table).c_str());
 }
 
-// The stored checksum of `section`; throws DamagedSection when the section is missing.
-std::int64_t sectionChecksum(Database& db, const char* section)
+// Compares the stored checksum of `section` (over its rows and its revision) with `hash`.
+void checkHash(Database& db, const char* section, ContentHash hash)
 {
-    Statement s(db, "SELECT checksum FROM sections WHERE name = ?");
+    Statement s(db, "SELECT revision, checksum FROM sections WHERE name = ?");
     s.bind(1, QString::fromLatin1(section));
     if (!s.next())
         throw DamagedSection{tr("the %1 section is missing").arg(QLatin1String(section))};
-    return s.integer(0);
-}
-
-void checkHash(Database& db, const char* section, const ContentHash& hash)
-{
-    if (sectionChecksum(db, section) != hash.value())
+    hash.add(s.text(0));
+    if (s.integer(1) != hash.value())
         throw DamagedSection{tr("checksum mismatch in the %1 section").arg(QLatin1String(section))};
 }
 

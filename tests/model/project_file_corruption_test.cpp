@@ -47,11 +47,13 @@ TEST(ProjectFileCorruption, TruncatedFilesFailCleanly)
     EXPECT_TRUE(sameProject(original, readProjectFile(path)));
 }
 
-// Flips 1–8 random bits in each of `trials` copies of the file at `path`.
+// Flips 1–8 random bits in each of `trials` copies of the file at `path` (times
+// $UNBOLT_CORRUPTION_SCALE, seeded by $UNBOLT_CORRUPTION_SEED, for longer runs by hand).
 int flipTrials(const QString& path, const QString& damaged, const ProjectData& original, int trials)
 {
     const QByteArray bytes = test::fileBytes(path);
-    std::mt19937 random(41);
+    trials *= std::max(1, qEnvironmentVariableIntValue("UNBOLT_CORRUPTION_SCALE"));
+    std::mt19937 random(41 + std::uint32_t(qEnvironmentVariableIntValue("UNBOLT_CORRUPTION_SEED")));
     int failures = 0;
     for (int trial = 0; trial < trials; ++trial) {
         QByteArray copy = bytes;
