@@ -3,6 +3,7 @@
 // or fails with a clear ProjectFileError; nothing else escapes and nothing reads out of bounds.
 #include "project_fixtures.h"
 
+#include "unbolt/gpu/contact_serialization.h"
 #include "unbolt/model/project_file.h"
 
 #include <QCoreApplication>
@@ -88,6 +89,38 @@ TEST(ProjectFileCorruption, FlippedBytesInAFileSavedInPlace)
     data.assembly.parts[0].name = QStringLiteral("saved again");
     saveProjectFile(path, data);
     EXPECT_GT(flipTrials(path, dir.filePath(QStringLiteral("flipped.unbolt")), data, 150), 50);
+}
+
+// The store and contact decoders behind the checksums, fed damaged bytes directly: each
+// either decodes or throws StoreFormatError, and never reads out of bounds.
+TEST(ProjectFileCorruption, BlockingDecodersRefuseDamagedBytes)
+{
+    const BlockingData& blocking = *test::preprocessedContainer().blocking;
+    const std::vector<std::uint8_t> store = blocking.store.serialize(),
+                                    contacts = gpu::serializeContacts(blocking.contacts);
+    std::mt19937 random(5);
+    int refused = 0;
+    for (const std::vector<std::uint8_t>* bytes : {&store, &contacts}) {
+        auto decode = [&](std::span<const std::uint8_t> damaged) {
+            try {
+                if (bytes == &store)
+                    (void)gpu::BlockingStore::deserialize(damaged);
+                else
+                    (void)gpu::deserializeContacts(damaged);
+            } catch (const gpu::StoreFormatError&) {
+                ++refused;
+            }
+        };
+        for (std::size_t cut = 0; cut < bytes->size(); cut += 1 + bytes->size() / 200)
+            decode(std::span(bytes->data(), cut));
+        for (int trial = 0; trial < 400; ++trial) {
+            std::vector<std::uint8_t> damaged = *bytes;
+            for (int f = 0; f < 1 + int(random() % 4); ++f)
+                damaged[random() % damaged.size()] ^= std::uint8_t(1u << (random() % 8));
+            decode(damaged);
+        }
+    }
+    EXPECT_GT(refused, 300);
 }
 
 }  // namespace
