@@ -7,7 +7,12 @@ add_library(unbolt_model STATIC
   src/example_assembly.cpp
   src/geometry_identity.cpp
   src/gltf_writer.cpp
+  src/plan_job.cpp
   src/planner.cpp
+  src/planner_cache.cpp
+  src/planner_cache.h
+  src/planner_graph.cpp
+  src/planner_graph.h
   src/planner_motions.cpp
   src/planner_stuck.cpp
   src/planner_stuck.h

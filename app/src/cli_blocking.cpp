@@ -3,9 +3,11 @@
 
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
+#include "unbolt/model/planner.h"
 #include "unbolt/model/project_file.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -463,6 +465,30 @@ int runStatsCommand(const QStringList& arguments)
                .arg(s.secondsContacts, 0, 'f', 2)
                .arg(s.secondsSampling, 0, 'f', 2)
                .arg(QLatin1String(gpu::backendName(s.backend)));
+    // The interference and runtime columns of the paper's Table 1, from a full disassembly
+    // with the project's constraints (the project file holds none yet: issue 11 adds them).
+    const model::PlanConstraints constraints;
+    const int interactions = int(constraints.partitions.size() + constraints.designated.size() +
+                                 constraints.excluded.size() + constraints.targets.size() + (constraints.base ? 1 : 0));
+    const model::StoreUnitMotions global(b.store, contents.assembly.up);
+    const std::unique_ptr<model::LocalUnitMotions> local = localMotions(contents);
+    const model::Planner planner(global, b.contacts, model::partMasses(model::blockingScene(contents.assembly)));
+    model::PlanOptions compare;
+    compare.localComparison = local.get();
+    const model::PlanResult compared = planner.plan(constraints, nullptr, compare);
+    QElapsedTimer timer;
+    timer.start();
+    const model::PlanResult plan = planner.plan(constraints);
+    const double planSeconds = double(timer.nsecsElapsed()) * 1e-9;
+    out << tr("Global:                 %1 parts locally free but globally blocked at some stage\n")
+               .arg(compared.statistics.locallyFreeGloballyBlocked.size())
+        << tr("Dual:                   %1 parts removed by a dual motion with no straight one free\n")
+               .arg(plan.statistics.neededDual.size())
+        << tr("Interaction:            %1 constraints\n").arg(interactions)
+        << tr("T_plan:                 %1 ms (full disassembly: %2 steps, %3 stuck, one thread)\n")
+               .arg(planSeconds * 1e3, 0, 'f', 2)
+               .arg(plan.steps.size())
+               .arg(plan.stuck.size());
     for (const gpu::OverlapReport& o : b.overlaps)
         out << tr("  overlap: %1 and %2 by %3\n")
                    .arg(contents.assembly.parts[o.a].name, contents.assembly.parts[o.b].name)

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/planner_motions.h"
 #include "unbolt/model/project_file.h"
 
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 
 namespace unbolt::app {
@@ -32,6 +34,10 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
 model::ProjectContents openModelOrProject(const QString& path, const PreprocessOptions& options);
 // The same, but a bad file is reported on stderr (one line, as badInput) and gives nullopt.
 std::optional<model::ProjectContents> openForCommand(const QString& path, const PreprocessOptions& options);
+
+// Local (contact-only) blocking for a preprocessed project, with the parts' principal axes
+// when the store has them (cli_plan.cpp).
+std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectContents& contents);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

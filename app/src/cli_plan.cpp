@@ -68,6 +68,18 @@ QString formatMotion(const model::Motion& motion)
 
 }  // namespace
 
+std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectContents& contents)
+{
+    const model::BlockingData& blocking = *contents.blocking;
+    std::vector<gpu::MotionAxes> axes;
+    if (blocking.store.hasMotionSamples())
+        for (std::uint32_t p = 0; p < blocking.store.partCount(); ++p)
+            axes.push_back(blocking.store.axes(p));
+    return std::make_unique<model::LocalUnitMotions>(blocking.contacts, contents.assembly.up,
+                                                     blocking.broadResolution > 0 ? blocking.broadResolution : 15,
+                                                     std::move(axes));
+}
+
 int runPlanCommand(const QStringList& arguments)
 {
     PreprocessOptions options;
@@ -119,18 +131,11 @@ int runPlanCommand(const QStringList& arguments)
     const model::BlockingData& blocking = *contents.blocking;
     const gpu::Scene scene = model::blockingScene(assembly);
 
-    std::unique_ptr<model::MotionQueries> queries;
-    if (localOnly) {
-        std::vector<gpu::MotionAxes> axes;
-        if (blocking.store.hasMotionSamples())
-            for (std::uint32_t p = 0; p < blocking.store.partCount(); ++p)
-                axes.push_back(blocking.store.axes(p));
-        queries = std::make_unique<model::LocalMotionQueries>(
-            blocking.contacts, assembly.up, blocking.broadResolution > 0 ? blocking.broadResolution : 15,
-            std::move(axes));
-    } else {
-        queries = std::make_unique<model::StoreMotionQueries>(blocking.store, assembly.up);
-    }
+    std::unique_ptr<model::UnitMotions> queries;
+    if (localOnly)
+        queries = localMotions(contents);
+    else
+        queries = std::make_unique<model::StoreUnitMotions>(blocking.store, assembly.up);
     const model::Planner planner(*queries, blocking.contacts, model::partMasses(scene));
     model::PlanResult result;
     QElapsedTimer timer;

@@ -45,6 +45,34 @@ private:
     std::size_t m_offset = 0;
 };
 
+// dst bits [to, to + length) |= src bits [from, from + length), a word at a time.
+void orBitRange(const SampleMask& src, std::uint32_t from, std::uint32_t length, SampleMask& dst, std::uint32_t to)
+{
+    const std::vector<std::uint64_t>& in = src.words();
+    std::vector<std::uint64_t>& out = dst.words();
+    for (std::uint32_t k = 0; k < length; k += 64) {
+        const std::uint32_t n = std::min<std::uint32_t>(64, length - k);
+        const std::uint32_t i = (from + k) >> 6, shift = (from + k) & 63;
+        std::uint64_t bits = in[i] >> shift;
+        if (shift && i + 1 < in.size())
+            bits |= in[i + 1] << (64 - shift);
+        if (n < 64)
+            bits &= (std::uint64_t(1) << n) - 1;
+        const std::uint32_t j = (to + k) >> 6, offset = (to + k) & 63;
+        out[j] |= bits << offset;
+        if (offset && j + 1 < out.size())
+            out[j + 1] |= bits >> (64 - offset);
+    }
+}
+
+// out |= the antipodal remap of `mask`: pixel p of face f is pixel p of face f ^ 1.
+void orAntipodal(const SampleMask& mask, const CubeMapSampler& sampler, SampleMask& out)
+{
+    const std::uint32_t perFace = std::uint32_t(sampler.resolution() * sampler.resolution());
+    for (std::uint32_t face = 0; face < 6; ++face)
+        orBitRange(mask, face * perFace, perFace, out, (face ^ 1u) * perFace);
+}
+
 }  // namespace
 
 BlockingStore::BlockingStore(std::uint32_t partCount, int broadResolution)
@@ -207,22 +235,37 @@ SampleMask BlockingStore::broadMask(std::uint32_t moving, std::uint32_t blocker)
         return mask;
     if (moving == pair->lower)
         return pair->broad;
-    for (std::uint32_t s = 0; s < mask.size(); ++s)
-        if (pair->broad.test(m_broad.antipode(s)))
-            mask.set(s);
+    orAntipodal(pair->broad, m_broad, mask);
     return mask;
+}
+
+std::vector<std::uint32_t> BlockingStore::broadPartners(std::uint32_t part) const
+{
+    std::vector<std::uint32_t> partners;
+    if (part < m_neighbours.size())
+        for (const Neighbour& n : m_neighbours[part])
+            partners.push_back(n.other);
+    std::sort(partners.begin(), partners.end());
+    return partners;
 }
 
 SampleMask BlockingStore::freeBroadSamples(std::uint32_t moving, const std::vector<char>& present) const
 {
-    SampleMask blocked(m_broad.sampleCount());
-    for (const Neighbour& n : m_neighbours[moving])
-        if (present.empty() || present[n.other])
-            blocked |= broadMask(moving, n.other);
+    // Masks stored for the other order are ORed as stored and remapped once at the end (the
+    // antipodal remap distributes over OR): a part of a big assembly has hundreds of pairs.
+    SampleMask blocked(m_broad.sampleCount()), reversed(m_broad.sampleCount());
+    for (const Neighbour& n : m_neighbours[moving]) {
+        if (!present.empty() && !present[n.other])
+            continue;
+        const PairEntry& pair = m_pairs[n.pair];
+        (moving == pair.lower ? blocked : reversed) |= pair.broad;
+    }
+    orAntipodal(reversed, m_broad, blocked);
     SampleMask free(m_broad.sampleCount());
-    for (std::uint32_t s = 0; s < free.size(); ++s)
-        if (!blocked.test(s))
-            free.set(s);
+    for (std::size_t w = 0; w < free.words().size(); ++w)
+        free.words()[w] = ~blocked.words()[w];
+    if (const std::uint32_t tail = free.size() & 63; tail != 0)
+        free.words().back() &= (std::uint64_t(1) << tail) - 1;
     return free;
 }
 

@@ -1,8 +1,12 @@
 // The planner (see planner.h): peel, prune, stabilise, order, then take separated partitions
 // apart on their own. Every choice is made in a fixed order (unit index, then preference), so
-// the same input always gives the same sequence.
+// the same input always gives the same sequence. A unit's free motion is asked again only
+// after one of its potential blockers has left (its answer cannot change before), and is
+// looked up in the PlanCache first: a re-plan gives exactly the sequence of a full plan.
 #include "unbolt/model/planner.h"
 
+#include "planner_cache.h"
+#include "planner_graph.h"
 #include "planner_stuck.h"
 
 #include <Eigen/Geometry>
@@ -41,24 +45,6 @@ std::vector<PartMass> partMasses(const gpu::Scene& scene)
     return masses;
 }
 
-// One (sub-)assembly being planned: its units, what remains, what was removed and how.
-struct Planner::Level {
-    std::vector<std::uint32_t> parts;                      // sorted
-    std::vector<std::vector<std::uint32_t>> units;         // sorted members; units ordered by first member
-    std::vector<int> unitOf;                               // per assembly part; −1 outside the level
-    std::vector<char> present;                             // per assembly part
-    std::vector<char> removed, target;                     // per unit
-    std::vector<std::optional<Motion>> motion;             // per unit, once removed
-    std::vector<std::vector<std::uint32_t>> blockerParts;  // per removed unit, in the whole level
-    std::vector<std::vector<int>> blockerUnits;
-    std::vector<const Motion*> designated;  // per unit
-    std::vector<int> component;             // initial contact component per assembly part; −1 outside
-    int baseUnit = -1;
-    // Scratch for the searches.
-    mutable std::vector<int> stamp;
-    mutable int generation = 0;
-};
-
 namespace {
 
 using PartList = std::vector<std::uint32_t>;
@@ -68,9 +54,51 @@ bool isSubset(const PartList& small, const PartList& large)
     return std::includes(large.begin(), large.end(), small.begin(), small.end());
 }
 
+// Watchers in compressed rows: for each part, the units to tell when it leaves.
+struct Watchers {
+    std::vector<int> offsets, units;
+    std::span<const int> of(std::uint32_t part) const
+    {
+        return {units.data() + offsets[part], std::size_t(offsets[part + 1] - offsets[part])};
+    }
+};
+
+Watchers buildWatchers(std::size_t partCount, const std::vector<const PartList*>& lists,
+                       const std::vector<char>& present)
+{
+    Watchers w;
+    w.offsets.assign(partCount + 1, 0);
+    for (const PartList* list : lists)
+        for (std::uint32_t p : *list)
+            if (present[p])
+                ++w.offsets[p + 1];
+    for (std::size_t p = 0; p < partCount; ++p)
+        w.offsets[p + 1] += w.offsets[p];
+    w.units.resize(std::size_t(w.offsets[partCount]));
+    std::vector<int> fill(w.offsets.begin(), w.offsets.end() - 1);
+    for (std::size_t u = 0; u < lists.size(); ++u)
+        for (std::uint32_t p : *lists[u])
+            if (present[p])
+                w.units[std::size_t(fill[p]++)] = int(u);
+    return w;
+}
+
 }  // namespace
 
-Planner::Planner(const MotionQueries& motions, const gpu::ContactGraph& contacts, std::vector<PartMass> masses)
+// What one plan() call shares between its levels.
+struct Planner::Context {
+    const PlanConstraints& constraints;
+    bool full = true;
+    std::vector<char> targetParts;
+    PlanResult& result;
+    gpu::TaskControl* control = nullptr;
+    const PlanOptions& options;
+    PlanCache::Data& cache;
+    std::vector<char> locallyFree, neededDual;      // per part, for PlanStatistics
+    std::vector<std::uint64_t> zobristA, zobristB;  // per part
+};
+
+Planner::Planner(const UnitMotions& motions, const gpu::ContactGraph& contacts, std::vector<PartMass> masses)
     : m_motions(&motions), m_contacts(&contacts), m_masses(std::move(masses)), m_partCount(motions.partCount())
 {
     if (m_masses.size() != m_partCount)
@@ -113,238 +141,251 @@ void Planner::checkConstraints(const PlanConstraints& c) const
                                   std::to_string(m_partCount) + " parts)");
 }
 
-PlanResult Planner::plan(const PlanConstraints& constraints, gpu::TaskControl* control) const
+PlanResult Planner::plan(const PlanConstraints& constraints, gpu::TaskControl* control,
+                         const PlanOptions& options) const
 {
     checkConstraints(constraints);
     PlanResult result;
+    PlanCache scratch;
+    PlanCache& cache = options.cache ? *options.cache : scratch;
+    Context context{
+        constraints,   constraints.targets.empty(),       std::vector<char>(m_partCount, 0), result, control, options,
+        *cache.m_data, std::vector<char>(m_partCount, 0), std::vector<char>(m_partCount, 0), {},     {}};
+    for (std::uint32_t t : constraints.targets)
+        context.targetParts[t] = 1;
+    for (std::uint32_t p = 0; p < m_partCount; ++p) {
+        context.zobristA.push_back(zobristA(p));
+        context.zobristB.push_back(zobristB(p));
+    }
     PartList all(m_partCount);
     std::iota(all.begin(), all.end(), 0u);
-    std::vector<char> targetParts(m_partCount, 0);
-    for (std::uint32_t t : constraints.targets)
-        targetParts[t] = 1;
-    planLevel(all, constraints, constraints.targets.empty(), targetParts, constraints.base, -1, 0, result, control);
+    planLevel(all, constraints.base, -1, 0, context);
+    for (std::uint32_t p = 0; p < m_partCount; ++p) {
+        if (context.locallyFree[p])
+            result.statistics.locallyFreeGloballyBlocked.push_back(p);
+        if (context.neededDual[p])
+            result.statistics.neededDual.push_back(p);
+    }
     return result;
 }
 
-namespace {
-
-// Components of the contact graph restricted to `inside` (per part; −1 outside).
-std::vector<int> contactComponents(const gpu::ContactGraph& contacts, const PartList& parts,
-                                   const std::vector<char>& inside)
+void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base, int parent, int depth,
+                        Context& context) const
 {
-    std::vector<int> component(inside.size(), -1);
-    int next = 0;
-    std::vector<std::uint32_t> stack;
-    for (std::uint32_t seed : parts) {
-        if (component[seed] >= 0)
-            continue;
-        component[seed] = next;
-        stack.assign(1, seed);
-        while (!stack.empty()) {
-            const std::uint32_t p = stack.back();
-            stack.pop_back();
-            if (p >= contacts.neighbours.size())
-                continue;
-            for (std::uint32_t q : contacts.neighbours[p])
-                if (inside[q] && component[q] < 0) {
-                    component[q] = next;
-                    stack.push_back(q);
-                }
-        }
-        ++next;
-    }
-    return component;
-}
+    const PlanConstraints& constraints = context.constraints;
+    PlanResult& result = context.result;
+    const bool full = context.full;
+    const std::vector<char>& targetParts = context.targetParts;
+    gpu::TaskControl* control = context.control;
 
-}  // namespace
-
-void Planner::planLevel(const PartList& parts, const PlanConstraints& constraints, bool full,
-                        const std::vector<char>& targetParts, std::optional<std::uint32_t> base, int parent, int depth,
-                        PlanResult& result, gpu::TaskControl* control) const
-{
-    Level L;
-    L.parts = parts;
-    L.unitOf.assign(m_partCount, -1);
-    L.present.assign(m_partCount, 0);
+    std::vector<int> unitOf(m_partCount, -1);
+    std::vector<char> present(m_partCount, 0);  // per part: what remains now
     for (std::uint32_t p : parts)
-        L.present[p] = 1;
+        present[p] = 1;
 
     // Units: the maximal partitions strictly inside this level, then single parts.
-    std::vector<PartList> partitions;
-    for (PartList p : constraints.partitions) {
-        std::sort(p.begin(), p.end());
-        // A sub-assembly's own partition is what it is planned without.
-        if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) && isSubset(p, parts))
-            partitions.push_back(std::move(p));
-    }
-    std::stable_sort(partitions.begin(), partitions.end(),
-                     [](const PartList& a, const PartList& b) { return a.size() > b.size(); });
-    for (const PartList& p : partitions) {
-        if (std::any_of(p.begin(), p.end(), [&](std::uint32_t q) { return L.unitOf[q] >= 0; }))
-            continue;  // nested in a larger one (or a repeat)
-        for (std::uint32_t q : p)
-            L.unitOf[q] = int(L.units.size());
-        L.units.push_back(p);
-    }
-    for (std::uint32_t p : parts)
-        if (L.unitOf[p] < 0) {
-            L.unitOf[p] = int(L.units.size());
-            L.units.push_back({p});
-        }
-    std::vector<int> order(L.units.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return L.units[a].front() < L.units[b].front(); });
+    std::vector<PartList> units;
     {
-        std::vector<PartList> sorted;
-        for (int u : order)
-            sorted.push_back(std::move(L.units[u]));
-        L.units = std::move(sorted);
-        for (int u = 0; u < int(L.units.size()); ++u)
-            for (std::uint32_t q : L.units[u])
-                L.unitOf[q] = u;
+        std::vector<PartList> partitions;
+        for (PartList p : constraints.partitions) {
+            std::sort(p.begin(), p.end());
+            // A sub-assembly's own partition is what it is planned without.
+            if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) && isSubset(p, parts))
+                partitions.push_back(std::move(p));
+        }
+        std::stable_sort(partitions.begin(), partitions.end(),
+                         [](const PartList& a, const PartList& b) { return a.size() > b.size(); });
+        for (const PartList& p : partitions) {
+            if (std::any_of(p.begin(), p.end(), [&](std::uint32_t q) { return unitOf[q] >= 0; }))
+                continue;  // nested in a larger one (or a repeat)
+            for (std::uint32_t q : p)
+                unitOf[q] = 0;
+            units.push_back(p);
+        }
+        for (std::uint32_t p : parts)
+            if (unitOf[p] < 0) {
+                unitOf[p] = 0;
+                units.push_back({p});
+            }
+        std::sort(units.begin(), units.end(),
+                  [](const PartList& a, const PartList& b) { return a.front() < b.front(); });
+        for (int u = 0; u < int(units.size()); ++u)
+            for (std::uint32_t q : units[std::size_t(u)])
+                unitOf[q] = u;
     }
-    const int unitCount = int(L.units.size());
-    L.removed.assign(unitCount, 0);
-    L.target.assign(unitCount, 0);
-    L.motion.assign(unitCount, std::nullopt);
-    L.blockerParts.assign(unitCount, {});
-    L.blockerUnits.assign(unitCount, {});
-    L.designated.assign(unitCount, nullptr);
+    const int unitCount = int(units.size());
+    std::vector<const Motion*> designated(units.size(), nullptr);
     for (const DesignatedMotion& d : constraints.designated) {
         PartList key = d.parts;
         std::sort(key.begin(), key.end());
-        if (key.empty() || L.unitOf[key.front()] < 0)
+        if (key.empty() || unitOf[key.front()] < 0)
             continue;
-        const int u = L.unitOf[key.front()];
-        if (L.units[u] == key)
-            L.designated[u] = &d.motion;
+        const int u = unitOf[key.front()];
+        if (units[std::size_t(u)] == key)
+            designated[std::size_t(u)] = &d.motion;
     }
-    L.component = contactComponents(*m_contacts, parts, L.present);
-    L.stamp.assign(m_partCount, 0);
-
-    auto unitVolume = [&](int u) {
-        double v = 0;
-        for (std::uint32_t p : L.units[u])
-            v += m_masses[p].volume;
-        return v;
+    for (const PartList& members : units)
+        if (members.size() >= 2)
+            if (std::string notice = m_motions->limitation(members); !notice.empty())
+                result.notes.push_back(std::move(notice));
+    auto rulesFor = [&](int u) {
+        return MotionRules{designated[std::size_t(u)], constraints.excluded, constraints.dualMotions};
     };
+    const UnitGraph graph(*m_contacts, units, unitOf);
+    const std::vector<int> component = graph.components(std::vector<char>(units.size(), 1));
+
     const bool volumesKnown =
         std::all_of(parts.begin(), parts.end(), [&](std::uint32_t p) { return m_masses[p].volume > 0; });
+    std::vector<double> weight(units.size(), 0);  // volume, else part count
+    std::vector<Eigen::Vector3d> centroid(units.size(), Eigen::Vector3d::Zero());
+    for (int u = 0; u < unitCount; ++u) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        double w = 0;
+        for (std::uint32_t p : units[std::size_t(u)]) {
+            const double wp = volumesKnown ? m_masses[p].volume : 1.0;
+            sum += wp * m_masses[p].centroid;
+            w += wp;
+        }
+        weight[std::size_t(u)] = w;
+        centroid[std::size_t(u)] = w > 0 ? Eigen::Vector3d(sum / w) : sum;
+    }
 
     // The base: the user's (if in this level), else for a full disassembly the heaviest unit.
-    if (base && L.present[*base])
-        L.baseUnit = L.unitOf[*base];
-    if (L.baseUnit < 0 && full && unitCount > 0) {
-        int best = 0;
-        for (int u = 1; u < unitCount; ++u) {
-            const double a = volumesKnown ? unitVolume(u) : double(L.units[u].size());
-            const double b = volumesKnown ? unitVolume(best) : double(L.units[best].size());
-            if (a > b)
-                best = u;
-        }
-        L.baseUnit = best;
+    int baseUnit = -1;
+    if (base && present[*base])
+        baseUnit = unitOf[*base];
+    if (baseUnit < 0 && full && unitCount > 0) {
+        baseUnit = 0;
+        for (int u = 1; u < unitCount; ++u)
+            if (weight[std::size_t(u)] > weight[std::size_t(baseUnit)])
+                baseUnit = u;
     }
+    std::vector<char> target(units.size(), 0), removed(units.size(), 0);
     for (int u = 0; u < unitCount; ++u) {
-        if (full)
-            L.target[u] = u != L.baseUnit;
-        else
-            L.target[u] =
-                std::any_of(L.units[u].begin(), L.units[u].end(), [&](std::uint32_t p) { return targetParts[p]; });
+        const PartList& members = units[std::size_t(u)];
+        target[std::size_t(u)] =
+            full ? u != baseUnit
+                 : std::any_of(members.begin(), members.end(), [&](std::uint32_t p) { return targetParts[p]; });
     }
-    if (L.baseUnit >= 0 && L.target[L.baseUnit]) {
-        L.target[L.baseUnit] = 0;
-        result.notes.push_back("target part " + std::to_string(L.units[L.baseUnit].front()) +
+    if (baseUnit >= 0 && target[std::size_t(baseUnit)]) {
+        target[std::size_t(baseUnit)] = 0;
+        result.notes.push_back("target part " + std::to_string(units[std::size_t(baseUnit)].front()) +
                                " is (in the unit of) the base part and stays in place");
     }
 
-    auto rulesFor = [&](int u) { return MotionRules{L.designated[u], constraints.excluded, constraints.dualMotions}; };
-
-    // Would removing unit u split a component of what remains?
-    auto splits = [&](int u) {
-        const PartList& members = L.units[u];
-        std::vector<std::uint32_t> neighbours;
-        const int mark = ++L.generation;
-        for (std::uint32_t m : members) {
-            if (m >= m_contacts->neighbours.size())
-                continue;
-            for (std::uint32_t q : m_contacts->neighbours[m])
-                if (L.present[q] && L.unitOf[q] != u && L.stamp[q] != mark) {
-                    L.stamp[q] = mark;
-                    neighbours.push_back(q);
-                }
-        }
-        if (neighbours.size() <= 1)
-            return false;
-        // Components touching u, before (with u) and after (without it).
-        auto count = [&](bool withUnit, bool stopWhenAllReached) {
-            const int seen = ++L.generation;
-            int components = 0;
-            std::size_t reached = 0;
-            std::vector<std::uint32_t> stack;
-            for (std::uint32_t seed : neighbours) {
-                if (L.stamp[seed] == seen)
-                    continue;
-                ++components;
-                L.stamp[seed] = seen;
-                stack.assign(1, seed);
-                while (!stack.empty()) {
-                    const std::uint32_t p = stack.back();
-                    stack.pop_back();
-                    if (std::binary_search(neighbours.begin(), neighbours.end(), p))
-                        ++reached;
-                    if (stopWhenAllReached && reached == neighbours.size())
-                        return components;
-                    for (std::uint32_t q : m_contacts->neighbours[p])
-                        if (L.present[q] && L.stamp[q] != seen && (withUnit || L.unitOf[q] != u)) {
-                            L.stamp[q] = seen;
-                            stack.push_back(q);
-                        }
-                }
+    // Potential blockers: who must leave before a unit's answer can change.
+    std::vector<PlanCache::Data::UnitEntry*> entries(units.size());
+    std::vector<const PartList*> globalLists(units.size()), localLists;
+    std::vector<PartList> localPotential;
+    std::vector<PlanCache::Data::AbsentKey> absent(units.size());
+    const UnitMotions* local = context.options.localComparison;
+    for (int u = 0; u < unitCount; ++u) {
+        entries[std::size_t(u)] = &context.cache.entry(*m_motions, units[std::size_t(u)], rulesFor(u));
+        globalLists[std::size_t(u)] = &entries[std::size_t(u)]->potential;
+        for (std::uint32_t p : entries[std::size_t(u)]->potential)
+            if (!present[p]) {
+                absent[std::size_t(u)].a ^= context.zobristA[p];
+                absent[std::size_t(u)].b ^= context.zobristB[p];
             }
-            return components;
-        };
-        std::sort(neighbours.begin(), neighbours.end());
-        const int before = members.size() == 1 ? 1 : count(true, false);
-        const int after = count(false, before == 1);
-        return after > before;
-    };
+    }
+    if (local) {
+        for (int u = 0; u < unitCount; ++u)
+            localPotential.push_back(local->potentialBlockers(units[std::size_t(u)], rulesFor(u)));
+        for (const PartList& list : localPotential)
+            localLists.push_back(&list);
+    }
+    const Watchers globalWatchers = buildWatchers(m_partCount, globalLists, present);
+    const Watchers localWatchers = buildWatchers(m_partCount, localLists, present);
 
     // 1. Peel, then prune and stabilise, resuming the peel until nothing new becomes a target.
-    std::vector<char> needed(unitCount, 0);
+    std::vector<std::optional<Motion>> motion(units.size());
+    std::vector<PartList> blockerParts(units.size());  // per removed unit, in the whole level
+    std::vector<std::vector<int>> blockerUnits(units.size());
+    std::vector<char> snapshot = present;  // GSD layer: free given the round's start
+    std::vector<char> alive(units.size(), 1), dirty(units.size(), 1);
+    std::vector<const std::optional<Motion>*> freeMotion(units.size(), nullptr);
     std::vector<char> whole(m_partCount, 0);  // blockers are recorded against the whole level
-    for (std::uint32_t p : L.parts)
+    for (std::uint32_t p : parts)
         whole[p] = 1;
+    SplitCheck splitCheck(unitCount);
+    std::vector<std::uint32_t> leaving;
+    std::vector<char> needed(units.size(), 0);
+    int removedCount = 0;
+    auto ask = [&](int u) {
+        PlanCache::Data::UnitEntry& e = *entries[std::size_t(u)];
+        ++result.statistics.motionQueries;
+        auto it = e.free.find(absent[std::size_t(u)]);
+        if (it != e.free.end()) {
+            ++result.statistics.cachedAnswers;
+            return &it->second;
+        }
+        it = e.free.emplace(absent[std::size_t(u)], m_motions->freeMotion(units[std::size_t(u)], snapshot, rulesFor(u)))
+                 .first;
+        ++context.cache.answers;
+        return &it->second;
+    };
     for (int fixedPoint = 0; fixedPoint <= unitCount; ++fixedPoint) {
         for (;;) {
             if (control)
                 control->throwIfCancelled();
             bool pending = false;
             for (int u = 0; u < unitCount && !pending; ++u)
-                pending = L.target[u] && !L.removed[u];
+                pending = target[std::size_t(u)] && !removed[std::size_t(u)];
             if (!pending)
                 break;
-            const std::vector<char> snapshot = L.present;  // GSD layer: free given the round's start
             bool progress = false;
+            leaving.clear();
             for (int u = 0; u < unitCount; ++u) {
-                if (L.removed[u] || u == L.baseUnit)
+                if (removed[std::size_t(u)] || u == baseUnit)
                     continue;
-                std::optional<Motion> m = m_motions->freeMotion(L.units[u], snapshot, rulesFor(u));
-                if (!m || splits(u))
+                if (dirty[std::size_t(u)]) {
+                    dirty[std::size_t(u)] = 0;
+                    freeMotion[std::size_t(u)] = ask(u);
+                    if (local && !*freeMotion[std::size_t(u)] && !context.locallyFree[units[std::size_t(u)].front()] &&
+                        local->freeMotion(units[std::size_t(u)], snapshot, rulesFor(u)))
+                        for (std::uint32_t p : units[std::size_t(u)])
+                            context.locallyFree[p] = 1;
+                }
+                const std::optional<Motion>& m = *freeMotion[std::size_t(u)];
+                if (!m || splitCheck.splits(graph, u, alive))
                     continue;
-                L.removed[u] = 1;
-                for (std::uint32_t p : L.units[u])
-                    L.present[p] = 0;
-                L.blockerParts[u] = m_motions->blockers(L.units[u], *m, whole);
-                for (std::uint32_t b : L.blockerParts[u])
-                    if (L.unitOf[b] >= 0 && L.unitOf[b] != u)
-                        L.blockerUnits[u].push_back(L.unitOf[b]);
-                std::sort(L.blockerUnits[u].begin(), L.blockerUnits[u].end());
-                L.blockerUnits[u].erase(std::unique(L.blockerUnits[u].begin(), L.blockerUnits[u].end()),
-                                        L.blockerUnits[u].end());
-                L.motion[u] = std::move(m);
+                removed[std::size_t(u)] = 1;
+                alive[std::size_t(u)] = 0;
+                ++removedCount;
+                for (std::uint32_t p : units[std::size_t(u)]) {
+                    present[p] = 0;
+                    leaving.push_back(p);
+                }
+                blockerParts[std::size_t(u)] = m_motions->blockers(units[std::size_t(u)], *m, whole);
+                std::vector<int>& by = blockerUnits[std::size_t(u)];
+                for (std::uint32_t b : blockerParts[std::size_t(u)])
+                    if (unitOf[b] >= 0 && unitOf[b] != u)
+                        by.push_back(unitOf[b]);
+                std::sort(by.begin(), by.end());
+                by.erase(std::unique(by.begin(), by.end()), by.end());
+                if (m->source == MotionSource::Dual) {
+                    MotionRules straight = rulesFor(u);
+                    straight.dual = false;
+                    if (!m_motions->freeMotion(units[std::size_t(u)], snapshot, straight))
+                        for (std::uint32_t p : units[std::size_t(u)])
+                            context.neededDual[p] = 1;
+                }
+                motion[std::size_t(u)] = m;
                 progress = true;
             }
             ++result.peelRounds;
+            for (std::uint32_t p : leaving) {
+                snapshot[p] = 0;
+                for (int w : globalWatchers.of(p)) {
+                    dirty[std::size_t(w)] = 1;
+                    absent[std::size_t(w)].a ^= context.zobristA[p];
+                    absent[std::size_t(w)].b ^= context.zobristB[p];
+                }
+                for (int w : localWatchers.of(p))
+                    dirty[std::size_t(w)] = 1;
+            }
+            if (control && parent < 0)
+                control->report(double(removedCount) / double(std::max(unitCount, 1)), "peeling");
             if (!progress)
                 break;
         }
@@ -352,61 +393,67 @@ void Planner::planLevel(const PartList& parts, const PlanConstraints& constraint
         std::fill(needed.begin(), needed.end(), 0);
         std::vector<int> stack;
         for (int u = 0; u < unitCount; ++u)
-            if (L.target[u] && L.removed[u]) {
-                needed[u] = 1;
+            if (target[std::size_t(u)] && removed[std::size_t(u)]) {
+                needed[std::size_t(u)] = 1;
                 stack.push_back(u);
             }
         while (!stack.empty()) {
             const int u = stack.back();
             stack.pop_back();
-            for (int b : L.blockerUnits[u])
-                if (!needed[b] && L.removed[b]) {
-                    needed[b] = 1;
+            for (int b : blockerUnits[std::size_t(u)])
+                if (!needed[std::size_t(b)] && removed[std::size_t(b)]) {
+                    needed[std::size_t(b)] = 1;
                     stack.push_back(b);
                 }
         }
         // Stabilise: within each initial component, what stays must hang together; the
         // smaller pieces float and become targets.
-        std::vector<char> stays(m_partCount, 0);
-        for (std::uint32_t p : L.parts)
-            stays[p] = !needed[L.unitOf[p]];
-        const std::vector<int> pieces = contactComponents(*m_contacts, L.parts, stays);
-        std::map<int, std::vector<int>> piecesOfComponent;
-        std::map<int, double> pieceWeight;
-        std::map<int, std::uint32_t> pieceFirst;
-        std::map<int, bool> pieceHasBase;
-        for (std::uint32_t p : L.parts) {
-            if (!stays[p])
+        std::vector<char> stays(units.size(), 0);
+        for (int u = 0; u < unitCount; ++u)
+            stays[std::size_t(u)] = !needed[std::size_t(u)];
+        const std::vector<int> pieces = graph.components(stays);
+        const int pieceCount = pieces.empty() ? 0 : 1 + *std::max_element(pieces.begin(), pieces.end());
+        std::vector<double> pieceWeight(std::size_t(std::max(pieceCount, 0)), 0);
+        std::vector<char> pieceHasBase(std::size_t(std::max(pieceCount, 0)), 0);
+        std::vector<std::vector<int>> piecesOf(units.size());  // per initial component
+        std::vector<int> pieceComponent(std::size_t(std::max(pieceCount, 0)), -1);
+        for (int u = 0; u < unitCount; ++u) {
+            const int piece = pieces[std::size_t(u)];
+            if (piece < 0)
                 continue;
-            const int piece = pieces[p];
-            auto& list = piecesOfComponent[L.component[p]];
-            if (std::find(list.begin(), list.end(), piece) == list.end())
-                list.push_back(piece);
-            pieceWeight[piece] += volumesKnown ? m_masses[p].volume : 1.0;
-            pieceFirst.try_emplace(piece, p);
-            if (L.unitOf[p] == L.baseUnit)
-                pieceHasBase[piece] = true;
+            if (pieceComponent[std::size_t(piece)] < 0) {
+                pieceComponent[std::size_t(piece)] = component[std::size_t(u)];
+                piecesOf[std::size_t(component[std::size_t(u)])].push_back(piece);
+            }
+            pieceWeight[std::size_t(piece)] += weight[std::size_t(u)];
+            pieceHasBase[std::size_t(piece)] |= u == baseUnit;
         }
         bool added = false;
-        for (auto& [component, list] : piecesOfComponent) {
+        std::vector<int> keep(units.size(), -1);  // per initial component split in pieces
+        for (std::size_t c = 0; c < piecesOf.size(); ++c) {
+            const std::vector<int>& list = piecesOf[c];
             if (list.size() < 2)
                 continue;
-            int keep = list.front();
+            int kept = list.front();
             for (int piece : list) {
-                if (pieceHasBase[piece]) {
-                    keep = piece;
+                if (pieceHasBase[std::size_t(piece)]) {
+                    kept = piece;
                     break;
                 }
-                if (pieceWeight[piece] > pieceWeight[keep])
-                    keep = piece;
+                if (pieceWeight[std::size_t(piece)] > pieceWeight[std::size_t(kept)])
+                    kept = piece;
             }
-            for (std::uint32_t p : L.parts)
-                if (stays[p] && L.component[p] == component && pieces[p] != keep && !L.target[L.unitOf[p]]) {
-                    L.target[L.unitOf[p]] = 1;
-                    for (std::uint32_t q : L.units[L.unitOf[p]])
-                        result.addedForStability.push_back(q);
-                    added = true;
-                }
+            keep[c] = kept;
+        }
+        for (int u = 0; u < unitCount; ++u) {
+            const int c = component[std::size_t(u)];
+            if (!stays[std::size_t(u)] || keep[std::size_t(c)] < 0 || pieces[std::size_t(u)] == keep[std::size_t(c)] ||
+                target[std::size_t(u)])
+                continue;
+            target[std::size_t(u)] = 1;
+            for (std::uint32_t q : units[std::size_t(u)])
+                result.addedForStability.push_back(q);
+            added = true;
         }
         if (!added)
             break;
@@ -416,46 +463,32 @@ void Planner::planLevel(const PartList& parts, const PlanConstraints& constraint
                                    result.addedForStability.end());
 
     // 3. Order by reverse assembly: attach to the foundation, nearest to its running centroid.
-    auto unitCentroid = [&](int u) {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        double weight = 0;
-        for (std::uint32_t p : L.units[u]) {
-            const double w = volumesKnown ? m_masses[p].volume : 1.0;
-            sum += w * m_masses[p].centroid;
-            weight += w;
-        }
-        return Eigen::Vector3d(weight > 0 ? Eigen::Vector3d(sum / weight) : sum);
-    };
-    std::vector<char> inFoundation(m_partCount, 0);
+    auto takenOut = [&](int u) { return needed[std::size_t(u)] && removed[std::size_t(u)]; };
     Eigen::Vector3d centroidSum = Eigen::Vector3d::Zero();
     std::size_t foundationParts = 0;
-    std::vector<int> pendingCount(unitCount, 0);
-    std::vector<char> touches(unitCount, 0), candidate(unitCount, 0), attached(unitCount, 0);
+    std::vector<int> pendingCount(units.size(), 0);
+    std::vector<char> touches(units.size(), 0), attached(units.size(), 0);
     int toAttach = 0;
-    for (int u = 0; u < unitCount; ++u) {
-        if (needed[u] && L.removed[u]) {
+    for (int u = 0; u < unitCount; ++u)
+        if (takenOut(u)) {
             ++toAttach;
-            for (int b : L.blockerUnits[u])
-                ++pendingCount[b];
+            for (int b : blockerUnits[std::size_t(u)])
+                ++pendingCount[std::size_t(b)];
         }
-    }
     auto addToFoundation = [&](int u) {
-        for (std::uint32_t p : L.units[u]) {
-            inFoundation[p] = 1;
+        for (std::uint32_t p : units[std::size_t(u)]) {
             centroidSum += m_masses[p].centroid;
             ++foundationParts;
-            if (p < m_contacts->neighbours.size())
-                for (std::uint32_t q : m_contacts->neighbours[p])
-                    if (L.unitOf[q] >= 0)
-                        touches[L.unitOf[q]] = 1;
         }
+        for (int v : graph.neighbours(u))
+            touches[std::size_t(v)] = 1;
     };
     for (int u = 0; u < unitCount; ++u)
-        if (!(needed[u] && L.removed[u]))
+        if (!takenOut(u))
             addToFoundation(u);
     std::vector<int> candidates;
     for (int u = 0; u < unitCount; ++u)
-        if (needed[u] && L.removed[u] && pendingCount[u] == 0)
+        if (takenOut(u) && pendingCount[std::size_t(u)] == 0)
             candidates.push_back(u);
     std::vector<int> assembly;
     while (int(assembly.size()) < toAttach && !candidates.empty()) {
@@ -463,59 +496,73 @@ void Planner::planLevel(const PartList& parts, const PlanConstraints& constraint
             control->throwIfCancelled();
         const Eigen::Vector3d mean =
             foundationParts ? Eigen::Vector3d(centroidSum / double(foundationParts)) : Eigen::Vector3d::Zero();
+        std::size_t bestIndex = 0;
         int best = -1;
         double bestKey = 0;
         bool bestTouches = false;
-        for (int x : candidates) {
-            const double key = (unitCentroid(x) - mean).squaredNorm();
-            const bool t = touches[x] != 0;
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            const int x = candidates[i];
+            const double key = (centroid[std::size_t(x)] - mean).squaredNorm();
+            const bool t = touches[std::size_t(x)] != 0;
             if (best < 0 || (t && !bestTouches) ||
                 (t == bestTouches && (key < bestKey || (key == bestKey && x < best)))) {
                 best = x;
+                bestIndex = i;
                 bestKey = key;
                 bestTouches = t;
             }
         }
-        candidates.erase(std::find(candidates.begin(), candidates.end(), best));
-        attached[best] = 1;
+        candidates[bestIndex] = candidates.back();
+        candidates.pop_back();
+        attached[std::size_t(best)] = 1;
         assembly.push_back(best);
         addToFoundation(best);
-        for (int b : L.blockerUnits[best])
-            if (--pendingCount[b] == 0 && needed[b] && L.removed[b] && !attached[b])
+        for (int b : blockerUnits[std::size_t(best)])
+            if (--pendingCount[std::size_t(b)] == 0 && takenOut(b) && !attached[std::size_t(b)])
                 candidates.push_back(b);
     }
 
     // The sequence: the attachments reversed; a separated partition is then taken apart.
     if (parent < 0)
-        for (std::uint32_t p : L.parts)
-            if (!(needed[L.unitOf[p]] && L.removed[L.unitOf[p]]))
+        for (std::uint32_t p : parts)
+            if (!takenOut(unitOf[p]))
                 result.remaining.push_back(p);
     for (auto it = assembly.rbegin(); it != assembly.rend(); ++it) {
         const int u = *it;
         PlanStep step;
-        step.parts = L.units[u];
-        step.motion = *L.motion[u];
-        step.blockers = L.blockerParts[u];
+        step.parts = units[std::size_t(u)];
+        step.motion = *motion[std::size_t(u)];
+        step.blockers = blockerParts[std::size_t(u)];
         step.parent = parent;
         step.depth = depth;
         result.steps.push_back(std::move(step));
-        if (L.units[u].size() < 2)
+        const PartList& members = units[std::size_t(u)];
+        if (members.size() < 2)
             continue;
         const bool anyTarget =
-            std::any_of(L.units[u].begin(), L.units[u].end(), [&](std::uint32_t p) { return targetParts[p]; });
+            std::any_of(members.begin(), members.end(), [&](std::uint32_t p) { return targetParts[p]; });
         if (full || anyTarget)
-            planLevel(L.units[u], constraints, full, targetParts, std::nullopt, int(result.steps.size()) - 1, depth + 1,
-                      result, control);
+            planLevel(members, std::nullopt, int(result.steps.size()) - 1, depth + 1, context);
     }
 
     // Targets out of reach: what blocks them, and the smallest interlocking group.
     std::vector<int> stuckTargets;
     for (int u = 0; u < unitCount; ++u)
-        if (L.target[u] && !L.removed[u])
+        if (target[std::size_t(u)] && !removed[std::size_t(u)])
             stuckTargets.push_back(u);
-    if (!stuckTargets.empty())
-        reportStuck(*m_motions, L.units, L.unitOf, L.present, L.designated, constraints.excluded, stuckTargets,
+    if (!stuckTargets.empty() && parent >= 0 && full) {
+        // A separated fused group that no sampled motion takes further apart stays together:
+        // the user fused it, typically because it interlocks.
+        PartList together;
+        for (int u = 0; u < unitCount; ++u)
+            if (!removed[std::size_t(u)])
+                together.insert(together.end(), units[std::size_t(u)].begin(), units[std::size_t(u)].end());
+        std::sort(together.begin(), together.end());
+        result.keptTogether.push_back({std::move(together), parent});
+    } else if (!stuckTargets.empty()) {
+        reportStuck(*m_motions, units, unitOf, present, designated, constraints.excluded, stuckTargets,
                     constraints.dualMotions, parent, result);
+    }
 }
 
 }  // namespace unbolt::model

@@ -1,7 +1,11 @@
 // Motion queries over the blocking store and over contacts alone (see planner_motions.h).
 #include "unbolt/model/planner_motions.h"
 
+#include "unbolt/gpu/mesh_preparation.h"
+
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <numeric>
 #include <stdexcept>
 
@@ -106,8 +110,8 @@ std::vector<std::uint32_t> upwardSampleOrder(const gpu::CubeMapSampler& sampler,
 
 // --- global blocking from the store --------------------------------------------------------
 
-StoreMotionQueries::StoreMotionQueries(const gpu::BlockingStore& store, const Eigen::Vector3d& up,
-                                       std::optional<OnDemandGeometry> onDemand)
+StoreUnitMotions::StoreUnitMotions(const gpu::BlockingStore& store, const Eigen::Vector3d& up,
+                                   std::optional<OnDemandGeometry> onDemand)
     : m_store(&store), m_up(up.norm() > 0 ? up.normalized() : Eigen::Vector3d::UnitY()), m_onDemand(onDemand)
 {
     if (m_onDemand && (!m_onDemand->scene || !m_onDemand->geometries))
@@ -120,7 +124,7 @@ StoreMotionQueries::StoreMotionQueries(const gpu::BlockingStore& store, const Ei
         m_isWorldAxis[s] = 1;
 }
 
-std::optional<gpu::MotionQueries> StoreMotionQueries::denseQueries(std::span<const std::uint32_t> unit) const
+std::optional<gpu::MotionQueries> StoreUnitMotions::denseQueries(std::span<const std::uint32_t> unit) const
 {
     if (!m_store->hasMotionSamples())
         return std::nullopt;
@@ -138,7 +142,7 @@ std::optional<gpu::MotionQueries> StoreMotionQueries::denseQueries(std::span<con
     return it->second.queries(m_store->motionLayout());
 }
 
-std::vector<int> StoreMotionQueries::principalOrder(const gpu::MotionAxes& axes) const
+std::vector<int> StoreUnitMotions::principalOrder(const gpu::MotionAxes& axes) const
 {
     // The most upward principal direction first: lifting reads best in instructions.
     std::vector<int> order{0, 1, 2, 3, 4, 5};
@@ -147,14 +151,14 @@ std::vector<int> StoreMotionQueries::principalOrder(const gpu::MotionAxes& axes)
     return order;
 }
 
-Motion StoreMotionQueries::coneMotion(const gpu::MotionQueries& q, int axis, std::uint32_t sample) const
+Motion StoreUnitMotions::coneMotion(const gpu::MotionQueries& q, int axis, std::uint32_t sample) const
 {
     const gpu::ConeMotion c = q.coneSample(axis, sample);
     return translationMotion(MotionSource::Principal,
                              std::int64_t(axis) * m_store->motionLayout().cone.sampleCount() + sample, c.direction);
 }
 
-Motion StoreMotionQueries::dualMotion(const gpu::MotionQueries& q, int axisA, int axisB, int midpoint) const
+Motion StoreUnitMotions::dualMotion(const gpu::MotionQueries& q, int axisA, int axisB, int midpoint) const
 {
     const gpu::DualMotion d = q.dualSample(axisA, axisB, midpoint);
     Motion m;
@@ -165,16 +169,71 @@ Motion StoreMotionQueries::dualMotion(const gpu::MotionQueries& q, int axisA, in
     return m;
 }
 
-gpu::SampleMask StoreMotionQueries::freeBroad(std::span<const std::uint32_t> unit,
-                                              const std::vector<char>& present) const
+gpu::SampleMask StoreUnitMotions::freeBroad(std::span<const std::uint32_t> unit, const std::vector<char>& present) const
 {
     if (unit.size() == 1)
         return m_store->freeBroadSamples(unit.front(), present);
     return m_store->freeBroadSamples(unit, present);
 }
 
-std::optional<Motion> StoreMotionQueries::freeMotion(std::span<const std::uint32_t> unit,
-                                                     const std::vector<char>& present, const MotionRules& rules) const
+namespace {
+
+// What the present records do to a unit, gathered in one pass over them: per principal
+// direction whether some blocker covers its whole cone or part of it, the nearest primary hit,
+// and the OR of the secondary (dual) masks.
+struct PresentBlocking {
+    std::array<bool, 6> coneFull{}, conePartial{};
+    std::array<double, 6> depth{};
+};
+
+PresentBlocking presentBlocking(const gpu::MotionQueries& q, const std::vector<char>& present)
+{
+    PresentBlocking b;
+    b.depth.fill(gpu::DirectedBlocking::infinity());
+    for (const gpu::DirectedBlocking& r : q.records()) {
+        if (!present.empty() && !present[r.blocker])
+            continue;
+        for (std::size_t k = 0; k < 6; ++k) {
+            const gpu::CompactMask::Encoding e = r.dense[k].encoding();
+            if (e == gpu::CompactMask::Encoding::Full)
+                b.coneFull[k] = true;
+            else if (e != gpu::CompactMask::Encoding::Empty)
+                b.conePartial[k] = true;
+            b.depth[k] = std::min(b.depth[k], r.depth[k]);
+        }
+    }
+    return b;
+}
+
+// The OR of the present records' secondary (dual) masks; nullopt when one blocks them all.
+std::optional<gpu::SampleMask> presentDualBlocking(const gpu::MotionQueries& q, const std::vector<char>& present)
+{
+    gpu::SampleMask blocked(std::uint32_t(gpu::kDualPairs * q.layout().dualMidpoints));
+    for (const gpu::DirectedBlocking& r : q.records()) {
+        if ((!present.empty() && !present[r.blocker]) || !r.dual.any())
+            continue;
+        if (r.dual.encoding() == gpu::CompactMask::Encoding::Full)
+            return std::nullopt;
+        r.dual.orInto(blocked);
+    }
+    return blocked;
+}
+
+}  // namespace
+
+bool StoreUnitMotions::broadFree(std::span<const std::uint32_t> unit, std::uint32_t sample,
+                                 const std::vector<char>& present) const
+{
+    if (unit.size() == 1)
+        return m_store->broadBlockers(unit.front(), sample, present).empty();
+    return m_store->broadBlockers(unit, sample, present).empty();
+}
+
+// The same preference order as always (principal cones, world axes, dual, other broad
+// samples), answered from one pass over the unit's records: a cone fully covered by one
+// present blocker is skipped and an untouched one is free without building masks.
+std::optional<Motion> StoreUnitMotions::freeMotion(std::span<const std::uint32_t> unit,
+                                                   const std::vector<char>& present, const MotionRules& rules) const
 {
     if (rules.designated) {
         if (!rules.allows(*rules.designated) || !blockers(unit, *rules.designated, present).empty())
@@ -182,12 +241,20 @@ std::optional<Motion> StoreMotionQueries::freeMotion(std::span<const std::uint32
         return *rules.designated;
     }
     const std::optional<gpu::MotionQueries> dense = denseQueries(unit);
+    const int midpoints = m_store->motionLayout().dualMidpoints;
+    const bool dual = dense && rules.dual && midpoints > 0;
+    PresentBlocking state;
     if (dense) {
+        state = presentBlocking(*dense, present);
         const gpu::ConeSampler& cone = m_store->motionLayout().cone;
         for (int axis : principalOrder(dense->axes())) {
-            const gpu::SampleMask free = dense->freeConeSamples(axis, present);
+            if (state.coneFull[std::size_t(axis)])
+                continue;
+            gpu::SampleMask free;
+            if (state.conePartial[std::size_t(axis)])
+                free = dense->freeConeSamples(axis, present);
             for (std::uint32_t s : cone.byDistance())
-                if (free.test(s)) {
+                if (free.size() == 0 || free.test(s)) {
                     Motion m = coneMotion(*dense, axis, s);
                     if (rules.allows(m))
                         return m;
@@ -195,30 +262,81 @@ std::optional<Motion> StoreMotionQueries::freeMotion(std::span<const std::uint32
         }
     }
     const gpu::CubeMapSampler& sampler = m_store->broadSampler();
-    gpu::SampleMask free;
-    if (sampler.sampleCount() > 0) {
-        free = freeBroad(unit, present);
-        for (std::uint32_t s : m_worldAxes)
-            if (free.test(s) && rules.allows(sampler.direction(s)))
-                return translationMotion(MotionSource::WorldAxis, s, sampler.direction(s));
-    }
-    if (dense && rules.dual && m_store->motionLayout().dualMidpoints > 0) {
-        for (const gpu::DualMotion& d : dense->feasibleDualMotions(present)) {
-            Motion m = dualMotion(*dense, d.axisA, d.axisB, d.midpoint);
-            if (rules.allows(m))
-                return m;
+    for (std::uint32_t s : m_worldAxes)
+        if (rules.allows(sampler.direction(s)) && broadFree(unit, s, present))
+            return translationMotion(MotionSource::WorldAxis, s, sampler.direction(s));
+    const std::optional<gpu::SampleMask> dualBlocked =
+        dual ? presentDualBlocking(*dense, present) : std::optional<gpu::SampleMask>();
+    if (dualBlocked) {
+        const gpu::MotionLayout& layout = m_store->motionLayout();
+        for (int j = 0; j < gpu::kDualPairs; ++j) {
+            const auto [a, b] = gpu::dualPairAxes(j);
+            for (int i = 0; i < midpoints; ++i) {
+                if (!(layout.midpoint(dense->axes(), a, i) < state.depth[std::size_t(a)]))
+                    break;  // s_i grows with i
+                if (dualBlocked->test(std::uint32_t(j * midpoints + i)))
+                    continue;
+                Motion m = dualMotion(*dense, a, b, i);
+                if (rules.allows(m))
+                    return m;
+            }
         }
     }
-    if (sampler.sampleCount() > 0)
+    if (sampler.sampleCount() > 0) {
+        const gpu::SampleMask free = freeBroad(unit, present);
         for (std::uint32_t s : m_broadOrder)
             if (!m_isWorldAxis[s] && free.test(s) && rules.allows(sampler.direction(s)))
                 return translationMotion(MotionSource::Broad, s, sampler.direction(s));
+    }
     return std::nullopt;
 }
 
-std::vector<CandidateMotion> StoreMotionQueries::candidates(std::span<const std::uint32_t> unit,
-                                                            const std::vector<char>& present,
-                                                            const MotionRules& rules) const
+std::vector<std::uint32_t> StoreUnitMotions::storedPotential(std::span<const std::uint32_t> unit) const
+{
+    std::vector<std::uint32_t> list;
+    if (m_store->broadSampler().sampleCount() > 0)
+        for (std::uint32_t m : unit) {
+            const std::vector<std::uint32_t> partners = m_store->broadPartners(m);
+            list.insert(list.end(), partners.begin(), partners.end());
+        }
+    if (const std::optional<gpu::MotionQueries> dense = denseQueries(unit))
+        for (const gpu::DirectedBlocking& r : dense->records())
+            list.push_back(r.blocker);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    std::erase_if(list, [&](std::uint32_t p) { return std::binary_search(unit.begin(), unit.end(), p); });
+    return list;
+}
+
+std::vector<std::uint32_t> StoreUnitMotions::potentialBlockers(std::span<const std::uint32_t> unit,
+                                                               const MotionRules& rules) const
+{
+    std::vector<std::uint32_t> list;
+    if (unit.size() == 1) {
+        // What the store says about one part never changes: work it out once.
+        if (m_partPotential.empty())
+            m_partPotential.resize(m_store->partCount());
+        std::optional<std::vector<std::uint32_t>>& known = m_partPotential[unit.front()];
+        if (!known)
+            known = storedPotential(unit);
+        list = *known;
+    } else {
+        list = storedPotential(unit);
+    }
+    if (rules.designated &&
+        (rules.designated->source == MotionSource::Path || rules.designated->source == MotionSource::Designated)) {
+        const std::vector<std::uint32_t> path = blockers(unit, *rules.designated, {});
+        const std::size_t middle = list.size();
+        list.insert(list.end(), path.begin(), path.end());
+        std::inplace_merge(list.begin(), list.begin() + std::ptrdiff_t(middle), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    return list;
+}
+
+std::vector<CandidateMotion> StoreUnitMotions::candidates(std::span<const std::uint32_t> unit,
+                                                          const std::vector<char>& present,
+                                                          const MotionRules& rules) const
 {
     std::vector<CandidateMotion> out;
     if (rules.designated) {
@@ -273,16 +391,23 @@ std::vector<CandidateMotion> StoreMotionQueries::candidates(std::span<const std:
     if (sampler.sampleCount() > 0) {
         // The least-blocked other broad sample: count present blockers per sample once.
         std::vector<std::uint32_t> counts(sampler.sampleCount(), 0);
-        for (std::uint32_t b = 0; b < m_store->partCount(); ++b) {
+        std::vector<std::uint32_t> partners;
+        for (std::uint32_t member : unit) {
+            const std::vector<std::uint32_t> own = m_store->broadPartners(member);
+            partners.insert(partners.end(), own.begin(), own.end());
+        }
+        std::sort(partners.begin(), partners.end());
+        partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+        for (std::uint32_t b : partners) {
             if ((!present.empty() && !present[b]) || std::binary_search(unit.begin(), unit.end(), b))
                 continue;
             gpu::SampleMask mask(sampler.sampleCount());
             for (std::uint32_t member : unit)
                 mask |= m_store->broadMask(member, b);
-            if (!mask.any())
-                continue;
-            for (std::uint32_t s = 0; s < sampler.sampleCount(); ++s)
-                counts[s] += mask.test(s) ? 1 : 0;
+            const std::vector<std::uint64_t>& words = mask.words();
+            for (std::size_t w = 0; w < words.size(); ++w)
+                for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
+                    ++counts[64 * w + std::size_t(std::countr_zero(bits))];
         }
         std::optional<std::uint32_t> best;
         for (std::uint32_t s : m_broadOrder)
@@ -295,8 +420,8 @@ std::vector<CandidateMotion> StoreMotionQueries::candidates(std::span<const std:
     return out;
 }
 
-std::vector<std::uint32_t> StoreMotionQueries::blockers(std::span<const std::uint32_t> unit, const Motion& motion,
-                                                        const std::vector<char>& present) const
+std::vector<std::uint32_t> StoreUnitMotions::blockers(std::span<const std::uint32_t> unit, const Motion& motion,
+                                                      const std::vector<char>& present) const
 {
     auto counts = [&](std::uint32_t p) {
         return (present.empty() || present[p]) && !std::binary_search(unit.begin(), unit.end(), p);
@@ -338,7 +463,8 @@ std::vector<std::uint32_t> StoreMotionQueries::blockers(std::span<const std::uin
         break;
     }
     if (!m_onDemand)
-        throw std::invalid_argument("custom paths are tested on demand and need the prepared geometries");
+        throw PlanConstraintError("a custom path is tested on demand and needs the project's prepared geometry, "
+                                  "which this planner was not given");
     std::vector<double> pathKey;
     for (const gpu::PathSegment& s : motion.segments)
         pathKey.insert(pathKey.end(), {s.direction.x(), s.direction.y(), s.direction.z(), s.length});
@@ -360,10 +486,46 @@ std::vector<std::uint32_t> StoreMotionQueries::blockers(std::span<const std::uin
     return list;
 }
 
+std::string StoreUnitMotions::limitation(std::span<const std::uint32_t> unit) const
+{
+    if (unit.size() < 2 || m_onDemand || !m_store->hasMotionSamples())
+        return {};
+    std::string parts;
+    for (std::uint32_t p : unit)
+        parts += (parts.empty() ? "" : ", ") + std::to_string(p);
+    return "fused group {" + parts + "} has no dense or dual samples of its own (no prepared geometry was given)" +
+           (m_store->broadSampler().sampleCount() > 0 ? ": only its members' broad samples are used"
+                                                      : " and the store has no broad samples: it cannot move");
+}
+
+std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
+                                                      const std::vector<gpu::GeometryReport>& reports)
+{
+    std::vector<gpu::PreparedGeometry> prepared(scene.geometries.size());
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g) {
+        const gpu::TriangleMesh& mesh = scene.geometries[g];
+        const gpu::GeometryReport* report = nullptr;
+        for (const gpu::GeometryReport& r : reports)
+            if (r.geometry == g)
+                report = &r;
+        // As the engine's erosion: eroded by the recorded ε, else (open, ε = 0, or failed)
+        // prepared uneroded with the recorded status.
+        const double epsilon = report && report->status == gpu::ErosionStatus::Eroded ? report->epsilon : 0.0;
+        if (epsilon > 0) {
+            prepared[g] = gpu::prepareGeometry(mesh, true, epsilon);
+        } else {
+            prepared[g] = gpu::prepareGeometry(mesh, gpu::isClosedManifold(mesh), 0);
+            if (report)
+                prepared[g].erosion.status = report->status;
+        }
+    }
+    return prepared;
+}
+
 // --- local blocking from contacts --------------------------------------------------------
 
-LocalMotionQueries::LocalMotionQueries(const gpu::ContactGraph& contacts, const Eigen::Vector3d& up,
-                                       int broadResolution, std::vector<gpu::MotionAxes> partAxes)
+LocalUnitMotions::LocalUnitMotions(const gpu::ContactGraph& contacts, const Eigen::Vector3d& up, int broadResolution,
+                                   std::vector<gpu::MotionAxes> partAxes)
     : m_contacts(&contacts), m_sampler(broadResolution), m_axes(std::move(partAxes))
 {
     const Eigen::Vector3d u = up.norm() > 0 ? up.normalized() : Eigen::Vector3d::UnitY();
@@ -371,7 +533,7 @@ LocalMotionQueries::LocalMotionQueries(const gpu::ContactGraph& contacts, const 
     m_broadOrder = upwardSampleOrder(m_sampler, u);
 }
 
-std::vector<Motion> LocalMotionQueries::orderedMotions(std::span<const std::uint32_t> unit) const
+std::vector<Motion> LocalUnitMotions::orderedMotions(std::span<const std::uint32_t> unit) const
 {
     std::vector<Motion> motions;
     if (unit.size() == 1 && unit.front() < m_axes.size())
@@ -385,8 +547,8 @@ std::vector<Motion> LocalMotionQueries::orderedMotions(std::span<const std::uint
     return motions;
 }
 
-std::optional<Motion> LocalMotionQueries::freeMotion(std::span<const std::uint32_t> unit,
-                                                     const std::vector<char>& present, const MotionRules& rules) const
+std::optional<Motion> LocalUnitMotions::freeMotion(std::span<const std::uint32_t> unit,
+                                                   const std::vector<char>& present, const MotionRules& rules) const
 {
     if (rules.designated)
         return rules.allows(*rules.designated) && blockers(unit, *rules.designated, present).empty()
@@ -398,9 +560,9 @@ std::optional<Motion> LocalMotionQueries::freeMotion(std::span<const std::uint32
     return std::nullopt;
 }
 
-std::vector<CandidateMotion> LocalMotionQueries::candidates(std::span<const std::uint32_t> unit,
-                                                            const std::vector<char>& present,
-                                                            const MotionRules& rules) const
+std::vector<CandidateMotion> LocalUnitMotions::candidates(std::span<const std::uint32_t> unit,
+                                                          const std::vector<char>& present,
+                                                          const MotionRules& rules) const
 {
     std::vector<CandidateMotion> out;
     if (rules.designated) {
@@ -422,8 +584,22 @@ std::vector<CandidateMotion> LocalMotionQueries::candidates(std::span<const std:
     return out;
 }
 
-std::vector<std::uint32_t> LocalMotionQueries::blockers(std::span<const std::uint32_t> unit, const Motion& motion,
-                                                        const std::vector<char>& present) const
+std::vector<std::uint32_t> LocalUnitMotions::potentialBlockers(std::span<const std::uint32_t> unit,
+                                                               const MotionRules&) const
+{
+    std::vector<std::uint32_t> list;
+    for (std::uint32_t member : unit)
+        if (member < m_contacts->neighbours.size())
+            for (std::uint32_t other : m_contacts->neighbours[member])
+                if (!std::binary_search(unit.begin(), unit.end(), other))
+                    list.push_back(other);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    return list;
+}
+
+std::vector<std::uint32_t> LocalUnitMotions::blockers(std::span<const std::uint32_t> unit, const Motion& motion,
+                                                      const std::vector<char>& present) const
 {
     std::vector<std::uint32_t> list;
     for (std::uint32_t member : unit) {

@@ -10,7 +10,7 @@
 
 namespace unbolt::model {
 
-void reportStuck(const MotionQueries& motions, const std::vector<std::vector<std::uint32_t>>& units,
+void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
                  const std::vector<int>& unitOf, const std::vector<char>& present,
                  const std::vector<const Motion*>& designated, std::span<const ExcludedDirection> excluded,
                  const std::vector<int>& stuckTargets, bool dual, int parent, PlanResult& result)

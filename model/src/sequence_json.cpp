@@ -93,6 +93,13 @@ QJsonObject sequenceJson(const Assembly& assembly, const PlanResult& result)
         json[QStringLiteral("interlocking")] =
             QJsonObject{{QStringLiteral("parts"), partsJson(result.interlocking->parts)},
                         {QStringLiteral("verified"), result.interlocking->verified}};
+    if (!result.keptTogether.empty()) {
+        QJsonArray together;
+        for (const KeptTogether& k : result.keptTogether)
+            together.append(QJsonObject{{QStringLiteral("parts"), partsJson(k.parts)},
+                                        {QStringLiteral("subassembly_of_step"), k.parent}});
+        json[QStringLiteral("kept_together")] = together;
+    }
     if (!result.addedForStability.empty())
         json[QStringLiteral("added_for_stability")] = partsJson(result.addedForStability);
     return json;

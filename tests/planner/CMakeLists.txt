@@ -8,8 +8,11 @@ add_executable(unbolt_planner_tests
   sequence_validator.h
   planner_examples_test.cpp
   planner_constraints_test.cpp
+  planner_incremental_test.cpp
   test_main.cpp
 )
+# The planner's own graph code (model/src/planner_graph.h) is tested directly.
+target_include_directories(unbolt_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/model/src)
 target_link_libraries(unbolt_planner_tests PRIVATE unbolt::model unbolt_oracle GTest::gtest Qt6::Core)
 unbolt_qt_defaults(unbolt_planner_tests)
 gtest_discover_tests(unbolt_planner_tests DISCOVERY_TIMEOUT 60)

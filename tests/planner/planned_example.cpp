@@ -36,14 +36,14 @@ std::unique_ptr<PlannedExample> planExample(examples::Assembly example, const gp
     planned->model = gpu::preprocess(planned->scene, settings);
     const auto t1 = std::chrono::steady_clock::now();
     const Eigen::Vector3d up = planned->example.up;
-    planned->global = std::make_unique<model::StoreMotionQueries>(
+    planned->global = std::make_unique<model::StoreUnitMotions>(
         planned->model.store, up,
         model::OnDemandGeometry{&planned->scene, &planned->model.geometries, settings.primitives});
     std::vector<gpu::MotionAxes> axes;
     for (std::uint32_t p = 0; p < planned->scene.parts.size(); ++p)
         axes.push_back(gpu::partAxes(planned->scene, planned->model.geometries, p));
-    planned->local = std::make_unique<model::LocalMotionQueries>(planned->model.contacts, up, settings.broadResolution,
-                                                                 std::move(axes));
+    planned->local = std::make_unique<model::LocalUnitMotions>(planned->model.contacts, up, settings.broadResolution,
+                                                               std::move(axes));
     const std::vector<model::PartMass> masses = model::partMasses(planned->scene);
     planned->planner = std::make_unique<model::Planner>(*planned->global, planned->model.contacts, masses);
     planned->localPlanner = std::make_unique<model::Planner>(*planned->local, planned->model.contacts, masses);
@@ -54,6 +54,14 @@ std::unique_ptr<PlannedExample> planExample(examples::Assembly example, const gp
                      std::chrono::duration<double>(t1 - t0).count(), planned->model.statistics.secondsSampling,
                      std::chrono::duration<double>(t2 - t1).count());
     return planned;
+}
+
+std::string partList(const std::vector<std::uint32_t>& parts)
+{
+    std::string text;
+    for (std::uint32_t p : parts)
+        text += ' ' + std::to_string(p);
+    return text;
 }
 
 std::string describe(const model::PlanResult& result)
@@ -70,14 +78,9 @@ std::string describe(const model::PlanResult& result)
                 << seg.length;
         if (s.parent >= 0)
             out << " [in step " << s.parent << "]";
-        out << " blocked by";
-        for (std::uint32_t b : s.blockers)
-            out << ' ' << b;
-        out << '\n';
+        out << " blocked by" << partList(s.blockers) << '\n';
     }
-    out << "  remaining:";
-    for (std::uint32_t p : result.remaining)
-        out << ' ' << p;
+    out << "  remaining:" << partList(result.remaining);
     for (const model::StuckUnit& u : result.stuck) {
         out << "\n  stuck {";
         for (std::size_t k = 0; k < u.parts.size(); ++k)

@@ -21,8 +21,8 @@ struct PlannedExample {
     examples::Assembly example;
     gpu::Scene scene;
     gpu::BlockingModel model;
-    std::unique_ptr<model::StoreMotionQueries> global;
-    std::unique_ptr<model::LocalMotionQueries> local;
+    std::unique_ptr<model::StoreUnitMotions> global;
+    std::unique_ptr<model::LocalUnitMotions> local;
     std::unique_ptr<model::Planner> planner, localPlanner;
     std::unique_ptr<SequenceValidator> validator;
 
@@ -36,6 +36,9 @@ struct PlannedExample {
 
 std::unique_ptr<PlannedExample> planExample(examples::Assembly example,
                                             const gpu::BlockingSettings& settings = coarseSettings());
+
+// " 3 5 7": part indices, each after a space.
+std::string partList(const std::vector<std::uint32_t>& parts);
 
 // Human-readable sequence for failure messages.
 std::string describe(const model::PlanResult& result);

@@ -65,6 +65,15 @@ TEST(PlannerExamples, ContainerLocalOnlySequenceFailsValidation)
                                                                       << describe(global);
     expectValid(*e, global);
 
+    // Table 1's "Global": the block was free under local blocking while the lid was on.
+    model::PlanOptions compare;
+    compare.localComparison = e->local.get();
+    const model::PlanResult compared = e->planner->plan({}, nullptr, compare);
+    EXPECT_TRUE(std::binary_search(compared.statistics.locallyFreeGloballyBlocked.begin(),
+                                   compared.statistics.locallyFreeGloballyBlocked.end(), block))
+        << describe(compared);
+    EXPECT_TRUE(compared.statistics.neededDual.empty());
+
     const model::PlanResult local = e->planLocally(c);
     EXPECT_TRUE(local.reachedTargets()) << describe(local);
     const ValidationReport v = e->validator->validate(local);
@@ -184,6 +193,9 @@ TEST(PlannerExamples, ValvePocketNutsLeaveByDualMoves)
         EXPECT_LT(stepOf(r, bolts[i]), step) << "the bolt holds the nut";
     }
     expectValid(*e, r);
+    std::vector<std::uint32_t> sortedNuts = nuts;
+    std::sort(sortedNuts.begin(), sortedNuts.end());
+    EXPECT_EQ(r.statistics.neededDual, sortedNuts) << "Table 1's \"Dual\": the nuts, and only they";
 
     // With straight translations only the nuts are stuck in their pockets, blocked by the body.
     c.dualMotions = false;

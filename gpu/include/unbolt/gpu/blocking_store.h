@@ -45,6 +45,8 @@ public:
     SampleMask freeBroadSamples(std::uint32_t moving, const std::vector<char>& present = {}) const;
     // The broad mask of `moving` against `blocker` (empty mask when nothing is blocked).
     SampleMask broadMask(std::uint32_t moving, std::uint32_t blocker) const;
+    // The parts that share a stored broad pair with `part` (either order), ascending.
+    std::vector<std::uint32_t> broadPartners(std::uint32_t part) const;
     // The same for a group of parts moving as one (a fused partition): the OR over members,
     // members never block each other.
     std::vector<std::uint32_t> broadBlockers(std::span<const std::uint32_t> members, std::uint32_t sample,

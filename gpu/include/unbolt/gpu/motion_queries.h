@@ -53,6 +53,9 @@ public:
     }
 
     const MotionAxes& axes() const { return *m_axes; }
+    const MotionLayout& layout() const { return *m_layout; }
+    // The unit's records, by blocker: what a caller that keeps its own present-state needs.
+    std::span<const DirectedBlocking> records() const { return m_records; }
     ConeMotion coneSample(int axis, std::uint32_t sample) const;
     DualMotion dualSample(int axisA, int axisB, int midpoint) const;
 

@@ -1,8 +1,9 @@
 // The disassembly planner of DESIGN.md §5 (paper §4.1): GSD peel on units (parts or fused
 // partitions), pruning to what the targets need, a contact-graph stability fixed point, and
 // reverse-assembly ordering; a separated partition is then planned on its own, so the
-// sequence is hierarchical. Plain C++ on MotionQueries and the contact graph: it runs on any
-// thread, is cancellable and deterministic.
+// sequence is hierarchical. Plain C++ on UnitMotions and the contact graph: it runs on any
+// thread (see plan_job.h), is cancellable and deterministic, and re-plans incrementally
+// through a PlanCache.
 #pragma once
 
 #include "unbolt/gpu/contact_graph.h"
@@ -13,18 +14,13 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace unbolt::model {
-
-// Constraints that do not fit the assembly (an index out of range, overlapping partitions).
-class PlanConstraintError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
 
 // The unit whose sorted members are `parts` (one part, or a partition) is removed by `motion`.
 struct DesignatedMotion {
@@ -80,38 +76,86 @@ struct InterlockingGroup {
     bool verified = false;  // checked with only the group present; false: a blocking cycle only
 };
 
+// Parts of a separated fused partition that no sampled motion takes further apart in a full
+// disassembly (an interlocking group the user fused): they leave together and stay so.
+struct KeptTogether {
+    std::vector<std::uint32_t> parts;
+    int parent = -1;  // the step that removed the partition
+};
+
+// Counts of the paper's Table 1 gathered while planning.
+struct PlanStatistics {
+    // "Global": parts that at some round were free under local blocking (PlanOptions::
+    // localComparison) but had no free motion under global blocking.
+    std::vector<std::uint32_t> locallyFreeGloballyBlocked;
+    // "Dual": parts removed by a dual motion because no straight motion was free then.
+    std::vector<std::uint32_t> neededDual;
+    std::size_t motionQueries = 0;  // free-motion questions the peel asked
+    std::size_t cachedAnswers = 0;  // of those, answered from the PlanCache
+};
+
 struct PlanResult {
     std::vector<PlanStep> steps;                    // disassembly order
     std::vector<std::uint32_t> remaining;           // top-level parts never moved
     std::vector<StuckUnit> stuck;                   // targets that could not be reached
+    std::vector<KeptTogether> keptTogether;         // sub-assemblies that stay whole
     std::optional<InterlockingGroup> interlocking;  // the smallest found among the stuck
     std::vector<std::uint32_t> addedForStability;   // parts the stability fixed point made targets
     std::vector<std::string> notes;                 // constraints that were ignored, and why
     int peelRounds = 0;
+    PlanStatistics statistics;
 
     bool reachedTargets() const { return stuck.empty(); }
+};
+
+// What one plan can hand to the next, so that a re-plan after an edit redoes only what the
+// edit changed: per unit and rules, the free motion for each set of absent potential
+// blockers (keyed by two independent 64-bit Zobrist hashes of that set), and each unit's
+// potential blockers. Valid for the UnitMotions it was filled with (another clears it).
+// Not thread-safe: one plan at a time.
+class PlanCache {
+public:
+    PlanCache();
+    ~PlanCache();
+    PlanCache(const PlanCache&) = delete;
+    PlanCache& operator=(const PlanCache&) = delete;
+
+    void clear();
+    std::size_t answers() const;  // free-motion answers held
+
+private:
+    friend class Planner;
+    struct Data;
+    std::unique_ptr<Data> m_data;
+};
+
+struct PlanOptions {
+    PlanCache* cache = nullptr;
+    // Fills PlanStatistics::locallyFreeGloballyBlocked: typically a LocalUnitMotions.
+    const UnitMotions* localComparison = nullptr;
 };
 
 class Planner {
 public:
     // Keeps references: `motions` and `contacts` must outlive the planner. `masses` may be
     // empty (every part then weighs the same and sits at the origin).
-    Planner(const MotionQueries& motions, const gpu::ContactGraph& contacts, std::vector<PartMass> masses);
+    Planner(const UnitMotions& motions, const gpu::ContactGraph& contacts, std::vector<PartMass> masses);
 
     // Throws PlanConstraintError for constraints that do not fit, gpu::Cancelled when
     // `control` is cancelled.
-    PlanResult plan(const PlanConstraints& constraints, gpu::TaskControl* control = nullptr) const;
+    PlanResult plan(const PlanConstraints& constraints, gpu::TaskControl* control = nullptr,
+                    const PlanOptions& options = {}) const;
 
     std::uint32_t partCount() const { return m_partCount; }
 
 private:
     struct Level;
-    void planLevel(const std::vector<std::uint32_t>& parts, const PlanConstraints& constraints, bool full,
-                   const std::vector<char>& targetParts, std::optional<std::uint32_t> base, int parent, int depth,
-                   PlanResult& result, gpu::TaskControl* control) const;
+    struct Context;
+    void planLevel(const std::vector<std::uint32_t>& parts, std::optional<std::uint32_t> base, int parent, int depth,
+                   Context& context) const;
     void checkConstraints(const PlanConstraints& constraints) const;
 
-    const MotionQueries* m_motions;
+    const UnitMotions* m_motions;
     const gpu::ContactGraph* m_contacts;
     std::vector<PartMass> m_masses;
     std::uint32_t m_partCount;

@@ -5,6 +5,7 @@
 // fused groups on demand) and local blocking from contacts alone, as the older planners had.
 #pragma once
 
+#include "unbolt/gpu/blocking_engine.h"
 #include "unbolt/gpu/blocking_store.h"
 #include "unbolt/gpu/contact_graph.h"
 #include "unbolt/gpu/motion_sampling.h"
@@ -16,9 +17,18 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace unbolt::model {
+
+// Constraints that do not fit the assembly (an index out of range, overlapping partitions, a
+// custom path without the geometry to test it).
+class PlanConstraintError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
 
 // Where a motion comes from, in the planner's preference order.
 enum class MotionSource : std::uint8_t {
@@ -73,9 +83,9 @@ struct MotionRules {
 
 // `present[p]` says which parts remain (the unit's own members may be set; they never block
 // the unit). Parts are indices into the assembly; `unit` is sorted.
-class MotionQueries {
+class UnitMotions {
 public:
-    virtual ~MotionQueries() = default;
+    virtual ~UnitMotions() = default;
     virtual std::uint32_t partCount() const = 0;
     // The first allowed motion, in preference order, that no present part blocks.
     virtual std::optional<Motion> freeMotion(std::span<const std::uint32_t> unit, const std::vector<char>& present,
@@ -89,6 +99,17 @@ public:
     // The present non-member parts that block `motion` (sorted).
     virtual std::vector<std::uint32_t> blockers(std::span<const std::uint32_t> unit, const Motion& motion,
                                                 const std::vector<char>& present) const = 0;
+    // Every non-member whose presence can change an answer above about `unit` under `rules`
+    // (sorted): the planner asks about a unit again only after one of them has left.
+    virtual std::vector<std::uint32_t> potentialBlockers(std::span<const std::uint32_t> unit,
+                                                         const MotionRules& rules) const = 0;
+    // One sentence when the answers about `unit` are weaker than they should be (a fused group
+    // without prepared geometry has no samples of its own), else empty.
+    virtual std::string limitation(std::span<const std::uint32_t> unit) const
+    {
+        (void)unit;
+        return {};
+    }
 };
 
 // Geometry for on-demand queries: fused groups' own dense and dual samples, custom paths.
@@ -99,13 +120,19 @@ struct OnDemandGeometry {
     gpu::PrimitiveOptions primitives;
 };
 
+// The prepared geometries on-demand queries need, for a project reopened from its file (the
+// store keeps no geometry): each geometry of `scene` eroded again by the ε its report records,
+// exactly as preprocessing did.
+std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
+                                                      const std::vector<gpu::GeometryReport>& reports);
+
 // Global blocking from the preprocessed store. Principal directions are the dense cones when
 // the store has them (else skipped: the world axes and broad samples remain); fused groups
 // get dense and dual samples of their own on demand, cached per group (not thread-safe).
-class StoreMotionQueries final : public MotionQueries {
+class StoreUnitMotions final : public UnitMotions {
 public:
-    StoreMotionQueries(const gpu::BlockingStore& store, const Eigen::Vector3d& up,
-                       std::optional<OnDemandGeometry> onDemand = std::nullopt);
+    StoreUnitMotions(const gpu::BlockingStore& store, const Eigen::Vector3d& up,
+                     std::optional<OnDemandGeometry> onDemand = std::nullopt);
 
     std::uint32_t partCount() const override { return m_store->partCount(); }
     std::optional<Motion> freeMotion(std::span<const std::uint32_t> unit, const std::vector<char>& present,
@@ -114,6 +141,9 @@ public:
                                             const MotionRules& rules) const override;
     std::vector<std::uint32_t> blockers(std::span<const std::uint32_t> unit, const Motion& motion,
                                         const std::vector<char>& present) const override;
+    std::vector<std::uint32_t> potentialBlockers(std::span<const std::uint32_t> unit,
+                                                 const MotionRules& rules) const override;
+    std::string limitation(std::span<const std::uint32_t> unit) const override;
 
     // Broad sample ids of the world axes, the most upward first (−up last).
     const std::vector<std::uint32_t>& worldAxes() const { return m_worldAxes; }
@@ -125,6 +155,8 @@ private:
     Motion coneMotion(const gpu::MotionQueries& q, int axis, std::uint32_t sample) const;
     Motion dualMotion(const gpu::MotionQueries& q, int axisA, int axisB, int midpoint) const;
     gpu::SampleMask freeBroad(std::span<const std::uint32_t> unit, const std::vector<char>& present) const;
+    std::vector<std::uint32_t> storedPotential(std::span<const std::uint32_t> unit) const;
+    bool broadFree(std::span<const std::uint32_t> unit, std::uint32_t sample, const std::vector<char>& present) const;
 
     const gpu::BlockingStore* m_store;
     Eigen::Vector3d m_up;
@@ -132,7 +164,8 @@ private:
     std::vector<std::uint32_t> m_worldAxes;   // broad samples nearest to the world axes
     std::vector<std::uint32_t> m_broadOrder;  // every broad sample, most upward first, ties by id
     std::vector<char> m_isWorldAxis;          // per broad sample
-    mutable std::map<std::vector<std::uint32_t>, gpu::UnitBlocking> m_groups;  // fused groups sampled so far
+    mutable std::map<std::vector<std::uint32_t>, gpu::UnitBlocking> m_groups;        // fused groups sampled so far
+    mutable std::vector<std::optional<std::vector<std::uint32_t>>> m_partPotential;  // per part, once asked
     mutable std::map<std::pair<std::vector<std::uint32_t>, std::vector<double>>, std::vector<std::uint32_t>>
         m_paths;  // custom path blockers among all parts, by unit and path
 };
@@ -140,10 +173,10 @@ private:
 // Local blocking from the contact graph alone: B blocks A along d iff they touch and d points
 // into B at one of the contact normals. Directions: the parts' principal axes if given, the
 // world axes, then the samples of a cube map of `broadResolution`. No dual motions.
-class LocalMotionQueries final : public MotionQueries {
+class LocalUnitMotions final : public UnitMotions {
 public:
-    LocalMotionQueries(const gpu::ContactGraph& contacts, const Eigen::Vector3d& up, int broadResolution = 15,
-                       std::vector<gpu::MotionAxes> partAxes = {});
+    LocalUnitMotions(const gpu::ContactGraph& contacts, const Eigen::Vector3d& up, int broadResolution = 15,
+                     std::vector<gpu::MotionAxes> partAxes = {});
 
     std::uint32_t partCount() const override { return std::uint32_t(m_contacts->partCount); }
     std::optional<Motion> freeMotion(std::span<const std::uint32_t> unit, const std::vector<char>& present,
@@ -152,6 +185,8 @@ public:
                                             const MotionRules& rules) const override;
     std::vector<std::uint32_t> blockers(std::span<const std::uint32_t> unit, const Motion& motion,
                                         const std::vector<char>& present) const override;
+    std::vector<std::uint32_t> potentialBlockers(std::span<const std::uint32_t> unit,
+                                                 const MotionRules& rules) const override;
 
 private:
     std::vector<Motion> orderedMotions(std::span<const std::uint32_t> unit) const;
