@@ -86,6 +86,10 @@ std::string cacheName(const PlanCase& c)
     return name + suffix;
 }
 
+// Every example at its defaults (studs and engine smaller: their default sizes take too long
+// to preprocess on a small CPU), then towers: 449 parts at the defaults and at the paper's
+// parameters with dense r = 33, 113 parts at the paper's parameters, and 1,281 and 4,193
+// parts at the paper's parameters with dense r = 3 (what finishes here in minutes).
 std::vector<PlanCase> defaultCases()
 {
     std::vector<PlanCase> cases;
@@ -93,14 +97,11 @@ std::vector<PlanCase> defaultCases()
         cases.push_back({kind, kind, {}, defaults()});
     cases.push_back({"studs layers=5", "studs", {{"layers", 5}}, defaults()});
     cases.push_back({"engine cylinders=2", "engine", {{"cylinders", 2}}, defaults()});
-    for (double levels : {1.0, 3.0}) {
-        const std::string label = "tower levels=" + std::to_string(int(levels));
-        cases.push_back({label, "tower", {{"levels", levels}}, defaults()});
-        cases.push_back({label, "tower", {{"levels", levels}}, paperTower()});
-        cases.push_back({label, "tower", {{"levels", levels}}, reducedTower()});
-    }
-    cases.push_back({"tower (4,193 parts)", "tower", {}, paperTower()});
-    cases.push_back({"tower (4,193 parts)", "tower", {}, reducedTower()});
+    cases.push_back({"tower levels=1", "tower", {{"levels", 1}}, defaults()});
+    cases.push_back({"tower levels=1", "tower", {{"levels", 1}}, reducedTower()});
+    cases.push_back({"tower levels=1 bays=8", "tower", {{"levels", 1}, {"bays", 8}}, paperTower()});
+    cases.push_back({"tower levels=3", "tower", {{"levels", 3}}, reducedTower(3)});
+    cases.push_back({"tower (4,193 parts)", "tower", {}, reducedTower(3)});
     return cases;
 }
 
@@ -162,14 +163,15 @@ struct Scenario {
     std::string edit;
 };
 
-Scenario scenario(const examples::Assembly& example, const model::Planner& planner, const gpu::ContactGraph& contacts)
+Scenario scenario(const examples::Assembly& example, const model::Planner& planner, const gpu::ContactGraph& contacts,
+                  bool fuseTowerLamps)
 {
     Scenario s;
     if (example.facts.basePart >= 0)
         s.before.base = std::uint32_t(example.facts.basePart);
     const auto& pairs = example.facts.interlockingPairs;
     s.after = s.before;
-    if (example.kind == "tower" && !pairs.empty()) {
+    if (example.kind == "tower" && !pairs.empty() && fuseTowerLamps) {
         for (const auto& pair : pairs)
             s.before.partitions.push_back({std::uint32_t(pair[0]), std::uint32_t(pair[1])});
         s.after = s.before;
@@ -203,7 +205,7 @@ Scenario scenario(const examples::Assembly& example, const model::Planner& plann
 int runPlan(const std::vector<std::string>& arguments)
 {
     QString directory = QStringLiteral("/tmp/unbolt-plan-bench");
-    bool onlyCached = false, preprocessOnly = false;
+    bool onlyCached = false, preprocessOnly = false, fuseTowerLamps = true;
     int repeats = 5;
     std::vector<PlanCase> cases;
     std::optional<gpu::BlockingSettings> settings;
@@ -214,6 +216,8 @@ int runPlan(const std::vector<std::string>& arguments)
             directory = QString::fromStdString(arguments[++i]);
         } else if (a == "--only-cached") {
             onlyCached = true;
+        } else if (a == "--unfused") {
+            fuseTowerLamps = false;
         } else if (a == "--preprocess-only") {
             preprocessOnly = true;
         } else if (a == "--repeat" && hasValue) {
@@ -240,7 +244,7 @@ int runPlan(const std::vector<std::string>& arguments)
         } else {
             std::fprintf(
                 stderr,
-                "unbolt-bench plan [--cache DIR] [--only-cached] [--preprocess-only] [--repeat N]\n"
+                "unbolt-bench plan [--cache DIR] [--only-cached] [--preprocess-only] [--repeat N] [--unfused]\n"
                 "                  [--settings default|paper|reduced|coarse] [--case KIND[:NAME=VALUE,...]]...\n");
             return 2;
         }
@@ -248,8 +252,11 @@ int runPlan(const std::vector<std::string>& arguments)
     if (cases.empty())
         cases = defaultCases();
 
-    Table table({"case", "parts", "preprocessed with", "constraints", "steps", "stuck", "T_plan", "first plan", "edit",
-                 "T_replan", "reused", "same"});
+    // Before the edit: T_plan of the starting constraints (and the first plan, which also
+    // samples fused groups on demand). After it: T_plan from scratch, and T_replan with the
+    // cache of the plan before the edit; `same` checks that the two agree exactly.
+    Table table({"case", "parts", "preprocessed with", "constraints", "steps/stuck", "T_plan", "first plan", "edit",
+                 "after: steps/stuck", "T_plan after", "T_replan after", "reused", "same"});
     for (const PlanCase& c : cases) {
         examples::Assembly example;
         std::optional<model::ProjectContents> contents;
@@ -271,7 +278,7 @@ int runPlan(const std::vector<std::string>& arguments)
         const model::StoreUnitMotions motions(blocking.store, contents->assembly.up,
                                               model::OnDemandGeometry{&scene, &geometries, primitives});
         const model::Planner planner(motions, blocking.contacts, model::partMasses(scene));
-        const Scenario s = scenario(example, planner, blocking.contacts);
+        const Scenario s = scenario(example, planner, blocking.contacts, fuseTowerLamps);
 
         // The first plan samples the fused groups on demand (cached by `motions` from then on).
         Stopwatch first;
@@ -300,6 +307,12 @@ int runPlan(const std::vector<std::string>& arguments)
         for (const std::vector<std::uint32_t>& p : s.after.partitions)
             motions.potentialBlockers(p, {});
         const model::PlanResult reference = planner.plan(s.after);
+        std::vector<double> editedTimes;
+        for (int r = 0; r < repeats; ++r) {
+            Stopwatch watch;
+            planner.plan(s.after);
+            editedTimes.push_back(watch.seconds());
+        }
         model::PlanResult replanned;
         std::size_t reused = 0, asked = 0;
         for (int r = 0; r < repeats; ++r) {
@@ -317,9 +330,11 @@ int runPlan(const std::vector<std::string>& arguments)
         std::snprintf(reuse, sizeof reuse, "%.0f%%", asked ? 100.0 * double(reused) / double(asked) : 0.0);
         table.addRow({c.label, std::to_string(scene.parts.size()), settingsText(blocking),
                       std::to_string(s.before.partitions.size() + (s.before.base ? 1 : 0)),
-                      std::to_string(full.steps.size()), std::to_string(full.stuck.size()),
+                      std::to_string(full.steps.size()) + "/" + std::to_string(full.stuck.size()),
                       formatSeconds(median(fullTimes)), formatSeconds(firstSeconds), s.edit,
-                      formatSeconds(median(replanTimes)), reuse, sameSequence(replanned, reference) ? "yes" : "NO"});
+                      std::to_string(reference.steps.size()) + "/" + std::to_string(reference.stuck.size()),
+                      formatSeconds(median(editedTimes)), formatSeconds(median(replanTimes)), reuse,
+                      sameSequence(replanned, reference) ? "yes" : "NO"});
         std::fprintf(stderr, "done: %s (%s)\n", c.label.c_str(), settingsText(blocking).c_str());
     }
     if (!preprocessOnly)

@@ -475,6 +475,7 @@ int runStatsCommand(const QStringList& arguments)
     const model::Planner planner(global, b.contacts, model::partMasses(model::blockingScene(contents.assembly)));
     model::PlanOptions compare;
     compare.localComparison = local.get();
+    compare.tableStatistics = true;
     const model::PlanResult compared = planner.plan(constraints, nullptr, compare);
     QElapsedTimer timer;
     timer.start();
@@ -483,7 +484,7 @@ int runStatsCommand(const QStringList& arguments)
     out << tr("Global:                 %1 parts locally free but globally blocked at some stage\n")
                .arg(compared.statistics.locallyFreeGloballyBlocked.size())
         << tr("Dual:                   %1 parts removed by a dual motion with no straight one free\n")
-               .arg(plan.statistics.neededDual.size())
+               .arg(compared.statistics.neededDual.size())
         << tr("Interaction:            %1 constraints\n").arg(interactions)
         << tr("T_plan:                 %1 ms (full disassembly: %2 steps, %3 stuck, one thread)\n")
                .arg(planSeconds * 1e3, 0, 'f', 2)

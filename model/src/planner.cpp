@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <numeric>
 
@@ -54,32 +55,33 @@ bool isSubset(const PartList& small, const PartList& large)
     return std::includes(large.begin(), large.end(), small.begin(), small.end());
 }
 
-// Watchers in compressed rows: for each part, the units to tell when it leaves.
+// Watchers in compressed rows: for each part of the level (by its position in the level), the
+// units to tell when it leaves.
 struct Watchers {
     std::vector<int> offsets, units;
-    std::span<const int> of(std::uint32_t part) const
+    std::span<const int> of(int local) const
     {
-        return {units.data() + offsets[part], std::size_t(offsets[part + 1] - offsets[part])};
+        return {units.data() + offsets[std::size_t(local)],
+                std::size_t(offsets[std::size_t(local) + 1] - offsets[std::size_t(local)])};
     }
 };
 
-Watchers buildWatchers(std::size_t partCount, const std::vector<const PartList*>& lists,
-                       const std::vector<char>& present)
+Watchers buildWatchers(std::size_t levelParts, const std::vector<const PartList*>& lists, const std::vector<int>& local)
 {
     Watchers w;
-    w.offsets.assign(partCount + 1, 0);
+    w.offsets.assign(levelParts + 1, 0);
     for (const PartList* list : lists)
         for (std::uint32_t p : *list)
-            if (present[p])
-                ++w.offsets[p + 1];
-    for (std::size_t p = 0; p < partCount; ++p)
-        w.offsets[p + 1] += w.offsets[p];
-    w.units.resize(std::size_t(w.offsets[partCount]));
+            if (local[p] >= 0)
+                ++w.offsets[std::size_t(local[p]) + 1];
+    for (std::size_t i = 0; i < levelParts; ++i)
+        w.offsets[i + 1] += w.offsets[i];
+    w.units.resize(std::size_t(w.offsets[levelParts]));
     std::vector<int> fill(w.offsets.begin(), w.offsets.end() - 1);
     for (std::size_t u = 0; u < lists.size(); ++u)
         for (std::uint32_t p : *lists[u])
-            if (present[p])
-                w.units[std::size_t(fill[p]++)] = int(u);
+            if (local[p] >= 0)
+                w.units[std::size_t(fill[std::size_t(local[p])]++)] = int(u);
     return w;
 }
 
@@ -96,6 +98,13 @@ struct Planner::Context {
     PlanCache::Data& cache;
     std::vector<char> locallyFree, neededDual;      // per part, for PlanStatistics
     std::vector<std::uint64_t> zobristA, zobristB;  // per part
+    // Arrays over every part that a level sets for its own parts and clears on the way out, one
+    // set per depth: planning a small sub-assembly costs what it holds, not the assembly.
+    struct Scratch {
+        std::vector<int> unitOf, local;              // −1 outside the level
+        std::vector<char> present, snapshot, whole;  // 0 outside the level
+    };
+    std::deque<Scratch> scratch;
 };
 
 Planner::Planner(const UnitMotions& motions, const gpu::ContactGraph& contacts, std::vector<PartMass> masses)
@@ -150,7 +159,7 @@ PlanResult Planner::plan(const PlanConstraints& constraints, gpu::TaskControl* c
     PlanCache& cache = options.cache ? *options.cache : scratch;
     Context context{
         constraints,   constraints.targets.empty(),       std::vector<char>(m_partCount, 0), result, control, options,
-        *cache.m_data, std::vector<char>(m_partCount, 0), std::vector<char>(m_partCount, 0), {},     {}};
+        *cache.m_data, std::vector<char>(m_partCount, 0), std::vector<char>(m_partCount, 0), {},     {},      {}};
     for (std::uint32_t t : constraints.targets)
         context.targetParts[t] = 1;
     for (std::uint32_t p = 0; p < m_partCount; ++p) {
@@ -178,10 +187,35 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
     const std::vector<char>& targetParts = context.targetParts;
     gpu::TaskControl* control = context.control;
 
-    std::vector<int> unitOf(m_partCount, -1);
-    std::vector<char> present(m_partCount, 0);  // per part: what remains now
-    for (std::uint32_t p : parts)
-        present[p] = 1;
+    if (context.scratch.size() <= std::size_t(depth))
+        context.scratch.emplace_back();
+    Context::Scratch& scratch = context.scratch[std::size_t(depth)];
+    if (scratch.unitOf.empty()) {
+        scratch.unitOf.assign(m_partCount, -1);
+        scratch.local.assign(m_partCount, -1);
+        scratch.present.assign(m_partCount, 0);
+        scratch.snapshot.assign(m_partCount, 0);
+        scratch.whole.assign(m_partCount, 0);
+    }
+    struct Clear {
+        Context::Scratch& s;
+        const PartList& parts;
+        ~Clear()
+        {
+            for (std::uint32_t p : parts) {
+                s.unitOf[p] = s.local[p] = -1;
+                s.present[p] = s.snapshot[p] = s.whole[p] = 0;
+            }
+        }
+    } clear{scratch, parts};
+    std::vector<int>& unitOf = scratch.unitOf;
+    std::vector<char>& present = scratch.present;    // what remains now
+    std::vector<char>& snapshot = scratch.snapshot;  // GSD layer: free given the round's start
+    std::vector<char>& whole = scratch.whole;        // blockers are recorded against the whole level
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        present[parts[i]] = snapshot[parts[i]] = whole[parts[i]] = 1;
+        scratch.local[parts[i]] = int(i);
+    }
 
     // Units: the maximal partitions strictly inside this level, then single parts.
     std::vector<PartList> units;
@@ -294,19 +328,15 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
         for (const PartList& list : localPotential)
             localLists.push_back(&list);
     }
-    const Watchers globalWatchers = buildWatchers(m_partCount, globalLists, present);
-    const Watchers localWatchers = buildWatchers(m_partCount, localLists, present);
+    const Watchers globalWatchers = buildWatchers(parts.size(), globalLists, scratch.local);
+    const Watchers localWatchers = buildWatchers(parts.size(), localLists, scratch.local);
 
     // 1. Peel, then prune and stabilise, resuming the peel until nothing new becomes a target.
     std::vector<std::optional<Motion>> motion(units.size());
     std::vector<PartList> blockerParts(units.size());  // per removed unit, in the whole level
     std::vector<std::vector<int>> blockerUnits(units.size());
-    std::vector<char> snapshot = present;  // GSD layer: free given the round's start
     std::vector<char> alive(units.size(), 1), dirty(units.size(), 1);
     std::vector<const std::optional<Motion>*> freeMotion(units.size(), nullptr);
-    std::vector<char> whole(m_partCount, 0);  // blockers are recorded against the whole level
-    for (std::uint32_t p : parts)
-        whole[p] = 1;
     SplitCheck splitCheck(unitCount);
     std::vector<std::uint32_t> leaving;
     std::vector<char> needed(units.size(), 0);
@@ -363,7 +393,7 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
                         by.push_back(unitOf[b]);
                 std::sort(by.begin(), by.end());
                 by.erase(std::unique(by.begin(), by.end()), by.end());
-                if (m->source == MotionSource::Dual) {
+                if (m->source == MotionSource::Dual && context.options.tableStatistics) {
                     MotionRules straight = rulesFor(u);
                     straight.dual = false;
                     if (!m_motions->freeMotion(units[std::size_t(u)], snapshot, straight))
@@ -376,12 +406,12 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
             ++result.peelRounds;
             for (std::uint32_t p : leaving) {
                 snapshot[p] = 0;
-                for (int w : globalWatchers.of(p)) {
+                for (int w : globalWatchers.of(scratch.local[p])) {
                     dirty[std::size_t(w)] = 1;
                     absent[std::size_t(w)].a ^= context.zobristA[p];
                     absent[std::size_t(w)].b ^= context.zobristB[p];
                 }
-                for (int w : localWatchers.of(p))
+                for (int w : localWatchers.of(scratch.local[p]))
                     dirty[std::size_t(w)] = 1;
             }
             if (control && parent < 0)

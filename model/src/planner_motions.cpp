@@ -181,45 +181,117 @@ namespace {
 // What the present records do to a unit, gathered in one pass over them: per principal
 // direction whether some blocker covers its whole cone or part of it, the nearest primary hit,
 // and the OR of the secondary (dual) masks.
-struct PresentBlocking {
-    std::array<bool, 6> coneFull{}, conePartial{};
-    std::array<double, 6> depth{};
+// Which principal cones the present records cover wholly (bit K of `full`) or in part.
+struct PresentCones {
+    std::uint8_t full = 0, partial = 0;
 };
 
-PresentBlocking presentBlocking(const gpu::MotionQueries& q, const std::vector<char>& present)
+PresentCones presentCones(std::span<const StoreUnitMotions::ConeSummary> records, const std::vector<char>& present)
 {
-    PresentBlocking b;
-    b.depth.fill(gpu::DirectedBlocking::infinity());
-    for (const gpu::DirectedBlocking& r : q.records()) {
+    PresentCones c;
+    for (const StoreUnitMotions::ConeSummary& r : records) {
         if (!present.empty() && !present[r.blocker])
             continue;
-        for (std::size_t k = 0; k < 6; ++k) {
-            const gpu::CompactMask::Encoding e = r.dense[k].encoding();
-            if (e == gpu::CompactMask::Encoding::Full)
-                b.coneFull[k] = true;
-            else if (e != gpu::CompactMask::Encoding::Empty)
-                b.conePartial[k] = true;
-            b.depth[k] = std::min(b.depth[k], r.depth[k]);
-        }
+        c.full |= r.full;
+        c.partial |= r.partial;
+        if (c.full == 0x3f)
+            break;  // every cone is covered: nothing more to learn
     }
-    return b;
+    return c;
 }
 
-// The OR of the present records' secondary (dual) masks; nullopt when one blocks them all.
-std::optional<gpu::SampleMask> presentDualBlocking(const gpu::MotionQueries& q, const std::vector<char>& present)
+// The nearest present primary hit along each principal direction, and the OR of the present
+// records' secondary (dual) masks; nullopt when one record blocks every dual sample.
+struct PresentDual {
+    std::array<double, 6> depth{};
+    gpu::SampleMask blocked;
+};
+
+std::optional<PresentDual> presentDual(const StoreUnitMotions::DualSummary& records, std::uint32_t samples,
+                                       const std::vector<char>& present)
 {
-    gpu::SampleMask blocked(std::uint32_t(gpu::kDualPairs * q.layout().dualMidpoints));
-    for (const gpu::DirectedBlocking& r : q.records()) {
-        if ((!present.empty() && !present[r.blocker]) || !r.dual.any())
+    PresentDual d;
+    d.depth.fill(gpu::DirectedBlocking::infinity());
+    d.blocked = gpu::SampleMask(samples);
+    std::vector<std::uint64_t>& out = d.blocked.words();
+    const std::size_t words = out.size();
+    for (std::size_t r = 0; r < records.blockers.size(); ++r) {
+        if (!present.empty() && !present[records.blockers[r]])
             continue;
-        if (r.dual.encoding() == gpu::CompactMask::Encoding::Full)
+        if (records.full[r])
             return std::nullopt;
-        r.dual.orInto(blocked);
+        for (std::size_t k = 0; k < 6; ++k)
+            d.depth[k] = std::min(d.depth[k], records.depths[r][k]);
+        const std::uint64_t* in = records.bits.data() + r * words;
+        for (std::size_t w = 0; w < words; ++w)
+            out[w] |= in[w];
     }
-    return blocked;
+    return d;
 }
 
 }  // namespace
+
+std::span<const StoreUnitMotions::ConeSummary> StoreUnitMotions::coneSummary(std::span<const std::uint32_t> unit,
+                                                                             const gpu::MotionQueries& q) const
+{
+    auto summarize = [&](std::vector<ConeSummary>& out) {
+        out.clear();
+        for (const gpu::DirectedBlocking& r : q.records()) {
+            ConeSummary c{r.blocker, 0, 0};
+            for (int k = 0; k < 6; ++k) {
+                const gpu::CompactMask::Encoding e = r.dense[std::size_t(k)].encoding();
+                if (e == gpu::CompactMask::Encoding::Full)
+                    c.full |= std::uint8_t(1u << k);
+                else if (e != gpu::CompactMask::Encoding::Empty)
+                    c.partial |= std::uint8_t(1u << k);
+            }
+            if (c.full || c.partial)
+                out.push_back(c);
+        }
+    };
+    if (unit.size() > 1) {
+        summarize(m_groupSummary);
+        return m_groupSummary;
+    }
+    if (m_coneSummaries.empty())
+        m_coneSummaries.resize(m_store->partCount());
+    std::optional<std::vector<ConeSummary>>& known = m_coneSummaries[unit.front()];
+    if (!known)
+        summarize(known.emplace());
+    return *known;
+}
+
+const StoreUnitMotions::DualSummary& StoreUnitMotions::dualSummary(std::span<const std::uint32_t> unit,
+                                                                   const gpu::MotionQueries& q) const
+{
+    auto summarize = [&](DualSummary& out) {
+        out = {};
+        const std::uint32_t samples = std::uint32_t(gpu::kDualPairs * q.layout().dualMidpoints);
+        for (const gpu::DirectedBlocking& r : q.records()) {
+            const bool anyDepth = std::any_of(r.depth.begin(), r.depth.end(),
+                                              [](double d) { return d < gpu::DirectedBlocking::infinity(); });
+            if (!anyDepth && !r.dual.any())
+                continue;
+            out.blockers.push_back(r.blocker);
+            out.depths.push_back(r.depth);
+            out.full.push_back(r.dual.encoding() == gpu::CompactMask::Encoding::Full);
+            gpu::SampleMask bits(samples);
+            if (r.dual.any() && !out.full.back())
+                r.dual.orInto(bits);
+            out.bits.insert(out.bits.end(), bits.words().begin(), bits.words().end());
+        }
+    };
+    if (unit.size() > 1) {
+        summarize(m_groupDual);
+        return m_groupDual;
+    }
+    if (m_dualSummaries.empty())
+        m_dualSummaries.resize(m_store->partCount());
+    std::optional<DualSummary>& known = m_dualSummaries[unit.front()];
+    if (!known)
+        summarize(known.emplace());
+    return *known;
+}
 
 bool StoreUnitMotions::broadFree(std::span<const std::uint32_t> unit, std::uint32_t sample,
                                  const std::vector<char>& present) const
@@ -243,15 +315,14 @@ std::optional<Motion> StoreUnitMotions::freeMotion(std::span<const std::uint32_t
     const std::optional<gpu::MotionQueries> dense = denseQueries(unit);
     const int midpoints = m_store->motionLayout().dualMidpoints;
     const bool dual = dense && rules.dual && midpoints > 0;
-    PresentBlocking state;
     if (dense) {
-        state = presentBlocking(*dense, present);
+        const PresentCones cones = presentCones(coneSummary(unit, *dense), present);
         const gpu::ConeSampler& cone = m_store->motionLayout().cone;
         for (int axis : principalOrder(dense->axes())) {
-            if (state.coneFull[std::size_t(axis)])
+            if (cones.full >> axis & 1)
                 continue;
             gpu::SampleMask free;
-            if (state.conePartial[std::size_t(axis)])
+            if (cones.partial >> axis & 1)
                 free = dense->freeConeSamples(axis, present);
             for (std::uint32_t s : cone.byDistance())
                 if (free.size() == 0 || free.test(s)) {
@@ -265,16 +336,17 @@ std::optional<Motion> StoreUnitMotions::freeMotion(std::span<const std::uint32_t
     for (std::uint32_t s : m_worldAxes)
         if (rules.allows(sampler.direction(s)) && broadFree(unit, s, present))
             return translationMotion(MotionSource::WorldAxis, s, sampler.direction(s));
-    const std::optional<gpu::SampleMask> dualBlocked =
-        dual ? presentDualBlocking(*dense, present) : std::optional<gpu::SampleMask>();
-    if (dualBlocked) {
+    const std::optional<PresentDual> dualState =
+        dual ? presentDual(dualSummary(unit, *dense), std::uint32_t(gpu::kDualPairs * midpoints), present)
+             : std::optional<PresentDual>();
+    if (dualState) {
         const gpu::MotionLayout& layout = m_store->motionLayout();
         for (int j = 0; j < gpu::kDualPairs; ++j) {
             const auto [a, b] = gpu::dualPairAxes(j);
             for (int i = 0; i < midpoints; ++i) {
-                if (!(layout.midpoint(dense->axes(), a, i) < state.depth[std::size_t(a)]))
+                if (!(layout.midpoint(dense->axes(), a, i) < dualState->depth[std::size_t(a)]))
                     break;  // s_i grows with i
-                if (dualBlocked->test(std::uint32_t(j * midpoints + i)))
+                if (dualState->blocked.test(std::uint32_t(j * midpoints + i)))
                     continue;
                 Motion m = dualMotion(*dense, a, b, i);
                 if (rules.allows(m))
@@ -345,16 +417,20 @@ std::vector<CandidateMotion> StoreUnitMotions::candidates(std::span<const std::u
     }
     const std::optional<gpu::MotionQueries> dense = denseQueries(unit);
     const gpu::ConeSampler& cone = m_store->motionLayout().cone;
+    const PresentCones cones = dense ? presentCones(coneSummary(unit, *dense), present) : PresentCones{};
     if (dense)
         for (int axis : principalOrder(dense->axes())) {
-            // The motion the planner would take along the axis, else the axis itself.
-            const gpu::SampleMask free = dense->freeConeSamples(axis, present);
+            // The motion the planner would take along the axis, else the axis itself (at once
+            // when one present record covers the whole cone).
             std::uint32_t chosen = cone.centre();
-            for (std::uint32_t s : cone.byDistance())
-                if (free.test(s) && rules.allows(coneMotion(*dense, axis, s))) {
-                    chosen = s;
-                    break;
-                }
+            if (!(cones.full >> axis & 1)) {
+                const gpu::SampleMask free = dense->freeConeSamples(axis, present);
+                for (std::uint32_t s : cone.byDistance())
+                    if (free.test(s) && rules.allows(coneMotion(*dense, axis, s))) {
+                        chosen = s;
+                        break;
+                    }
+            }
             Motion m = coneMotion(*dense, axis, chosen);
             if (rules.allows(m))
                 out.push_back({m, dense->coneBlockers(axis, chosen, present)});
@@ -369,23 +445,42 @@ std::vector<CandidateMotion> StoreUnitMotions::candidates(std::span<const std::u
         if (rules.allows(sampler.direction(s)))
             out.push_back({translationMotion(MotionSource::WorldAxis, s, sampler.direction(s)), broadBlockers(s)});
     if (dense && rules.dual && m_store->motionLayout().dualMidpoints > 0) {
-        const int n = m_store->motionLayout().dualMidpoints;
+        const gpu::MotionLayout& layout = m_store->motionLayout();
+        const int n = layout.dualMidpoints;
+        // Present blockers per dual sample (a primary hit at or before the midpoint, or a
+        // secondary block), counted in one pass over the records.
+        std::vector<double> distance(std::size_t(6 * n));
+        for (int a = 0; a < 6; ++a)
+            for (int i = 0; i < n; ++i)
+                distance[std::size_t(a * n + i)] = layout.midpoint(dense->axes(), a, i);
+        const DualSummary& records = dualSummary(unit, *dense);
+        const std::size_t words = (std::size_t(gpu::kDualPairs * n) + 63) / 64;
+        auto blocks = [&](std::size_t r, int j, int i) {
+            const int a = gpu::dualPairAxes(j)[0];
+            const std::size_t id = std::size_t(j * n + i);
+            return records.full[r] || records.depths[r][std::size_t(a)] <= distance[std::size_t(a * n + i)] ||
+                   (records.bits[r * words + id / 64] >> (id % 64) & 1);
+        };
+        std::vector<std::uint32_t> counts(std::size_t(gpu::kDualPairs * n), 0);
+        for (std::size_t r = 0; r < records.blockers.size(); ++r)
+            if (present.empty() || present[records.blockers[r]])
+                for (int j = 0; j < gpu::kDualPairs; ++j)
+                    for (int i = 0; i < n; ++i)
+                        counts[std::size_t(j * n + i)] += blocks(r, j, i) ? 1 : 0;
         for (int j = 0; j < gpu::kDualPairs; ++j) {
             const auto [a, b] = gpu::dualPairAxes(j);
-            // The first feasible midpoint, else the one with the fewest blockers.
-            std::optional<CandidateMotion> best;
-            for (int i = 0; i < n; ++i) {
-                Motion m = dualMotion(*dense, a, b, i);
-                if (!rules.allows(m))
-                    continue;
-                std::vector<std::uint32_t> list = dense->dualBlockers(a, b, i, present);
-                if (!best || list.size() < best->blockers.size())
-                    best = CandidateMotion{std::move(m), std::move(list)};
-                if (best->blockers.empty())
-                    break;
-            }
-            if (best)
-                out.push_back(std::move(*best));
+            if (!rules.allows(dualMotion(*dense, a, b, 0)))
+                continue;  // both legs are the same for every midpoint of the pair
+            // The first feasible midpoint, else the first with the fewest blockers.
+            int best = 0;
+            for (int i = 1; i < n; ++i)
+                if (counts[std::size_t(j * n + i)] < counts[std::size_t(j * n + best)])
+                    best = i;
+            std::vector<std::uint32_t> list;
+            for (std::size_t r = 0; r < records.blockers.size(); ++r)
+                if ((present.empty() || present[records.blockers[r]]) && blocks(r, j, best))
+                    list.push_back(records.blockers[r]);
+            out.push_back({dualMotion(*dense, a, b, best), std::move(list)});
         }
     }
     if (sampler.sampleCount() > 0) {

@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <gtest/gtest.h>
 
 namespace {
@@ -130,9 +131,12 @@ TEST(Cli, PreprocessBlockersAndStatsOnTheContainer)
 
     const CliRun stats = cli({QStringLiteral("stats"), project});
     ASSERT_EQ(stats.status, 0) << stats.err.toStdString();
-    for (const char* field :
-         {"Catalog entries:", "C-space exhaustion:", "Primitives before:", "Primitives after:", "T_prep:"})
+    for (const char* field : {"Catalog entries:", "C-space exhaustion:", "Primitives before:", "Primitives after:",
+                              "T_prep:", "Global:", "Dual:", "Interaction:", "T_plan:"})
         EXPECT_TRUE(stats.out.contains(QLatin1String(field))) << field;
+    // Table 1's "Global": the container's inner block is locally free but held by the lid.
+    EXPECT_TRUE(stats.out.contains(QRegularExpression(QStringLiteral("Global:\\s+1 parts"))))
+        << stats.out.toStdString();
 
     // Bad input: a part out of range, a broken project, bad option values.
     EXPECT_EQ(cli({QStringLiteral("blockers"), project, QStringLiteral("--part"), QStringLiteral("99"),

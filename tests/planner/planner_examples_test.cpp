@@ -68,6 +68,7 @@ TEST(PlannerExamples, ContainerLocalOnlySequenceFailsValidation)
     // Table 1's "Global": the block was free under local blocking while the lid was on.
     model::PlanOptions compare;
     compare.localComparison = e->local.get();
+    compare.tableStatistics = true;
     const model::PlanResult compared = e->planner->plan({}, nullptr, compare);
     EXPECT_TRUE(std::binary_search(compared.statistics.locallyFreeGloballyBlocked.begin(),
                                    compared.statistics.locallyFreeGloballyBlocked.end(), block))
@@ -195,7 +196,10 @@ TEST(PlannerExamples, ValvePocketNutsLeaveByDualMoves)
     expectValid(*e, r);
     std::vector<std::uint32_t> sortedNuts = nuts;
     std::sort(sortedNuts.begin(), sortedNuts.end());
-    EXPECT_EQ(r.statistics.neededDual, sortedNuts) << "Table 1's \"Dual\": the nuts, and only they";
+    model::PlanOptions statistics;
+    statistics.tableStatistics = true;
+    EXPECT_EQ(e->planner->plan(c, nullptr, statistics).statistics.neededDual, sortedNuts)
+        << "Table 1's \"Dual\": the nuts, and only they";
 
     // With straight translations only the nuts are stuck in their pockets, blocked by the body.
     c.dualMotions = false;

@@ -88,7 +88,8 @@ struct PlanStatistics {
     // "Global": parts that at some round were free under local blocking (PlanOptions::
     // localComparison) but had no free motion under global blocking.
     std::vector<std::uint32_t> locallyFreeGloballyBlocked;
-    // "Dual": parts removed by a dual motion because no straight motion was free then.
+    // "Dual": parts removed by a dual motion because no straight motion was free then
+    // (PlanOptions::tableStatistics).
     std::vector<std::uint32_t> neededDual;
     std::size_t motionQueries = 0;  // free-motion questions the peel asked
     std::size_t cachedAnswers = 0;  // of those, answered from the PlanCache
@@ -111,8 +112,8 @@ struct PlanResult {
 // What one plan can hand to the next, so that a re-plan after an edit redoes only what the
 // edit changed: per unit and rules, the free motion for each set of absent potential
 // blockers (keyed by two independent 64-bit Zobrist hashes of that set), and each unit's
-// potential blockers. Valid for the UnitMotions it was filled with (another clears it).
-// Not thread-safe: one plan at a time.
+// potential blockers. Valid for the UnitMotions it was filled with (another clears it; clear()
+// it too when that object's blocking data changes). Not thread-safe: one plan at a time.
 class PlanCache {
 public:
     PlanCache();
@@ -133,6 +134,8 @@ struct PlanOptions {
     PlanCache* cache = nullptr;
     // Fills PlanStatistics::locallyFreeGloballyBlocked: typically a LocalUnitMotions.
     const UnitMotions* localComparison = nullptr;
+    // Fills PlanStatistics::neededDual (one more question per dual step).
+    bool tableStatistics = false;
 };
 
 class Planner {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -128,7 +129,9 @@ std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
 
 // Global blocking from the preprocessed store. Principal directions are the dense cones when
 // the store has them (else skipped: the world axes and broad samples remain); fused groups
-// get dense and dual samples of their own on demand, cached per group (not thread-safe).
+// get dense and dual samples of their own on demand, cached per group. Per-part summaries of
+// the records (potential blockers, cone coverage, depths and dual masks) are built on first
+// use, so free-motion questions scan packed arrays. Not thread-safe: one plan at a time.
 class StoreUnitMotions final : public UnitMotions {
 public:
     StoreUnitMotions(const gpu::BlockingStore& store, const Eigen::Vector3d& up,
@@ -148,6 +151,20 @@ public:
     // Broad sample ids of the world axes, the most upward first (−up last).
     const std::vector<std::uint32_t>& worldAxes() const { return m_worldAxes; }
 
+    // What one record does to the principal cones, packed for fast scans: bit K of `full`
+    // when it blocks every sample around direction K, of `partial` when it blocks some.
+    struct ConeSummary {
+        std::uint32_t blocker = 0;
+        std::uint8_t full = 0, partial = 0;
+    };
+    // The records' first-hit depths and secondary masks (expanded, `words` per record), packed.
+    struct DualSummary {
+        std::vector<std::uint32_t> blockers;
+        std::vector<std::array<double, 6>> depths;
+        std::vector<char> full;
+        std::vector<std::uint64_t> bits;
+    };
+
 private:
     // Dense and dual queries for a unit, if there are any.
     std::optional<gpu::MotionQueries> denseQueries(std::span<const std::uint32_t> unit) const;
@@ -156,6 +173,8 @@ private:
     Motion dualMotion(const gpu::MotionQueries& q, int axisA, int axisB, int midpoint) const;
     gpu::SampleMask freeBroad(std::span<const std::uint32_t> unit, const std::vector<char>& present) const;
     std::vector<std::uint32_t> storedPotential(std::span<const std::uint32_t> unit) const;
+    std::span<const ConeSummary> coneSummary(std::span<const std::uint32_t> unit, const gpu::MotionQueries& q) const;
+    const DualSummary& dualSummary(std::span<const std::uint32_t> unit, const gpu::MotionQueries& q) const;
     bool broadFree(std::span<const std::uint32_t> unit, std::uint32_t sample, const std::vector<char>& present) const;
 
     const gpu::BlockingStore* m_store;
@@ -166,6 +185,10 @@ private:
     std::vector<char> m_isWorldAxis;          // per broad sample
     mutable std::map<std::vector<std::uint32_t>, gpu::UnitBlocking> m_groups;        // fused groups sampled so far
     mutable std::vector<std::optional<std::vector<std::uint32_t>>> m_partPotential;  // per part, once asked
+    mutable std::vector<std::optional<std::vector<ConeSummary>>> m_coneSummaries;    // per part, once asked
+    mutable std::vector<ConeSummary> m_groupSummary;                                 // scratch for a group
+    mutable std::vector<std::optional<DualSummary>> m_dualSummaries;                 // per part, once asked
+    mutable DualSummary m_groupDual;                                                 // scratch for a group
     mutable std::map<std::pair<std::vector<std::uint32_t>, std::vector<double>>, std::vector<std::uint32_t>>
         m_paths;  // custom path blockers among all parts, by unit and path
 };
