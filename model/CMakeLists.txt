@@ -13,7 +13,12 @@ add_library(unbolt_model STATIC
   src/gltf_writer.cpp
   src/part_commands.cpp
   src/parts_tree_model.cpp
+  src/plan_job.cpp
   src/planner.cpp
+  src/planner_cache.cpp
+  src/planner_cache.h
+  src/planner_graph.cpp
+  src/planner_graph.h
   src/planner_motions.cpp
   src/planner_stuck.cpp
   src/planner_stuck.h

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/planner_motions.h"
 #include "unbolt/model/project_file.h"
 
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 
 namespace unbolt::app {
@@ -35,6 +37,10 @@ std::optional<model::ProjectData> openForCommand(const QString& path, const Prep
 
 // A path with the .unbolt suffix.
 bool isProjectFile(const QString& path);
+
+// Local (contact-only) blocking for a preprocessed project, with the parts' principal axes
+// when the store has them (cli_plan.cpp).
+std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectContents& contents);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);
