@@ -106,8 +106,8 @@ std::vector<PlanCase> defaultCases()
 }
 
 // The cached preprocessing of `c`, made (and written) when missing unless `onlyCached`.
-std::optional<model::ProjectContents> preprocessed(const PlanCase& c, const QString& directory, bool onlyCached,
-                                                   const examples::Assembly& example)
+std::optional<model::ProjectData> preprocessed(const PlanCase& c, const QString& directory, bool onlyCached,
+                                               const examples::Assembly& example)
 {
     const QString path = QDir(directory).filePath(QString::fromStdString(cacheName(c)));
     if (QFileInfo::exists(path))
@@ -116,8 +116,9 @@ std::optional<model::ProjectContents> preprocessed(const PlanCase& c, const QStr
         return std::nullopt;
     std::fprintf(stderr, "preprocessing %s (%s) into %s ...\n", c.label.c_str(), settingsText(c.settings).c_str(),
                  path.toUtf8().constData());
-    model::ProjectContents contents;
+    model::ProjectData contents;
     contents.assembly = model::assemblyFromExample(example);
+    contents.modelRevision = model::newRevision();
     gpu::TaskControl control;
     int reported = -1;
     control.setProgressCallback([&](double fraction, std::string_view stage) {
@@ -129,6 +130,7 @@ std::optional<model::ProjectContents> preprocessed(const PlanCase& c, const QStr
     const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly), c.settings, &control);
     std::fprintf(stderr, "  %.1f s\n", blocking.statistics.secondsTotal);
     contents.blocking = model::blockingData(blocking);
+    contents.blockingRevision = model::newRevision();
     QDir().mkpath(directory);
     model::writeProjectFile(path, contents);
     return contents;
@@ -259,7 +261,7 @@ int runPlan(const std::vector<std::string>& arguments)
                  "after: steps/stuck", "T_plan after", "T_replan after", "reused", "same"});
     for (const PlanCase& c : cases) {
         examples::Assembly example;
-        std::optional<model::ProjectContents> contents;
+        std::optional<model::ProjectData> contents;
         try {
             example = examples::generate(c.kind, c.parameters);
             contents = preprocessed(c, directory, onlyCached, example);

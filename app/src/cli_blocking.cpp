@@ -471,8 +471,8 @@ int runStatsCommand(const QStringList& arguments)
                .arg(s.secondsSampling, 0, 'f', 2)
                .arg(QLatin1String(gpu::backendName(s.backend)));
     // The interference and runtime columns of the paper's Table 1, from a full disassembly
-    // with the project's constraints (the project file holds none yet: issue 11 adds them).
-    const model::PlanConstraints constraints;
+    // with the project's constraints.
+    const model::PlanConstraints constraints = contents.planConstraints();
     const int interactions = int(constraints.partitions.size() + constraints.designated.size() +
                                  constraints.excluded.size() + constraints.targets.size() + (constraints.base ? 1 : 0));
     const model::StoreUnitMotions global(b.store, contents.assembly.up);

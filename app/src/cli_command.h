@@ -40,7 +40,7 @@ bool isProjectFile(const QString& path);
 
 // Local (contact-only) blocking for a preprocessed project, with the parts' principal axes
 // when the store has them (cli_plan.cpp).
-std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectContents& contents);
+std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents);
 
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);

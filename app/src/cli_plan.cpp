@@ -68,7 +68,7 @@ QString formatMotion(const model::Motion& motion)
 
 }  // namespace
 
-std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectContents& contents)
+std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents)
 {
     const model::BlockingData& blocking = *contents.blocking;
     std::vector<gpu::MotionAxes> axes;
