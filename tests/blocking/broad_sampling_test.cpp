@@ -12,18 +12,6 @@
 namespace unbolt::gpu {
 namespace {
 
-// A block resting on a plate, and a lid floating above the block (not touching).
-Scene stackScene()
-{
-    Scene scene;
-    scene.geometries.push_back(test::box({0, 0, 0}, {10, 10, 1}));
-    scene.geometries.push_back(test::box({0, 0, 0}, {2, 2, 2}));
-    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
-    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {4, 4, 1}});
-    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 5}});
-    return scene;
-}
-
 BlockingSettings smallSettings(int resolution = 15)
 {
     BlockingSettings settings;
@@ -34,7 +22,7 @@ BlockingSettings smallSettings(int resolution = 15)
 
 TEST(BroadSampling, BlockOnPlateUnderALid)
 {
-    const Scene scene = stackScene();
+    const Scene scene = test::blockUnderLidScene();
     const BlockingModel model = preprocess(scene, smallSettings());
     const CubeMapSampler& sampler = model.store.broadSampler();
     const std::uint32_t up = sampler.nearest({0, 0, 1}), down = sampler.nearest({0, 0, -1});
@@ -124,7 +112,7 @@ TEST(BroadSampling, CatalogOnAndOffGiveIdenticalStores)
 
 TEST(BroadSampling, OverlappingPartsAreReportedWithTheirDepth)
 {
-    Scene scene = stackScene();
+    Scene scene = test::blockUnderLidScene();
     scene.parts[1].translation.z() = 0.7;  // the block sinks 0.3 into the plate
     const BlockingModel model = preprocess(scene, smallSettings());
     ASSERT_EQ(model.overlaps.size(), 1u);
@@ -137,7 +125,7 @@ TEST(BroadSampling, OverlappingPartsAreReportedWithTheirDepth)
 
 TEST(BroadSampling, StoreSerializesAndRejectsDamage)
 {
-    const BlockingModel model = preprocess(stackScene(), smallSettings());
+    const BlockingModel model = preprocess(test::blockUnderLidScene(), smallSettings());
     const std::vector<std::uint8_t> bytes = model.store.serialize();
     EXPECT_EQ(BlockingStore::deserialize(bytes), model.store);
     for (std::size_t cut : {std::size_t(0), std::size_t(3), bytes.size() / 2, bytes.size() - 1})
@@ -172,7 +160,7 @@ namespace {
 
 TEST(BlockingStoreDifferences, CountEverySampleThatDiffers)
 {
-    const Scene scene = stackScene();
+    const Scene scene = test::blockUnderLidScene();
     BlockingSettings settings = smallSettings();
     settings.denseResolution = 5;
     settings.dualMidpoints = 4;

@@ -211,18 +211,6 @@ TEST(MotionSampling, StoreEqualsDirectRecomputation)
     }
 }
 
-// A block resting on a plate under a floating lid.
-Scene stackScene()
-{
-    Scene scene;
-    scene.geometries.push_back(test::box({0, 0, 0}, {10, 10, 1}));
-    scene.geometries.push_back(test::box({0, 0, 0}, {2, 2, 2}));
-    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
-    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {4, 4, 1}});
-    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 5}});
-    return scene;
-}
-
 int axisAlong(const MotionAxes& axes, const Eigen::Vector3d& d)
 {
     for (int k = 0; k < 6; ++k)
@@ -233,7 +221,7 @@ int axisAlong(const MotionAxes& axes, const Eigen::Vector3d& d)
 
 TEST(MotionSampling, DepthsAndConesOfABlockOnAPlate)
 {
-    const Scene scene = stackScene();
+    const Scene scene = test::blockUnderLidScene();
     const BlockingModel model = preprocess(scene, motionSettings(7, 2, 8));
     const MotionQueries block = model.store.motions(1);
     const int up = axisAlong(block.axes(), Eigen::Vector3d::UnitZ());
@@ -370,7 +358,7 @@ TEST(BlockingSettings, ValidationRejectsBadValues)
     BlockingSettings even;
     even.denseResolution = 32;
     EXPECT_FALSE(settingsProblem(even).empty());
-    EXPECT_THROW(preprocess(stackScene(), even), std::invalid_argument);
+    EXPECT_THROW(preprocess(test::blockUnderLidScene(), even), std::invalid_argument);
     for (int r : {0, -1})
         EXPECT_FALSE(settingsProblem([&] {
                          BlockingSettings s;
@@ -388,7 +376,7 @@ TEST(BlockingSettings, ValidationRejectsBadValues)
     EXPECT_FALSE(settingsProblem(dual).empty());
     dual.dualMidpoints = 0;  // off
     EXPECT_TRUE(settingsProblem(dual).empty());
-    const BlockingModel off = preprocess(stackScene(), [] {
+    const BlockingModel off = preprocess(test::blockUnderLidScene(), [] {
         BlockingSettings s = motionSettings(1, 2, 0);
         return s;
     }());

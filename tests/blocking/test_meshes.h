@@ -1,7 +1,8 @@
-// Small closed meshes for blocking-engine tests: boxes and cylinders.
+// Small closed meshes for blocking-engine tests (boxes and cylinders) and a scene of them.
 #pragma once
 
 #include "unbolt/gpu/mesh.h"
+#include "unbolt/gpu/scene.h"
 
 #include <cmath>
 
@@ -44,6 +45,18 @@ inline TriangleMesh cylinder(double r, double z0, double z1, int segments)
         mesh.triangles.push_back({top, a1, b1});
     }
     return mesh;
+}
+
+// A block resting on a 10 × 10 × 1 plate, and a lid (a second plate) floating above it at z = 5.
+inline Scene blockUnderLidScene()
+{
+    Scene scene;
+    scene.geometries.push_back(box({0, 0, 0}, {10, 10, 1}));
+    scene.geometries.push_back(box({0, 0, 0}, {2, 2, 2}));
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {4, 4, 1}});
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 5}});
+    return scene;
 }
 
 // Splits every triangle's vertices apart (as files with per-face normals store them).
