@@ -37,7 +37,7 @@ void usage()
 {
     std::fprintf(stderr,
                  "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
-                 "                      [--dual N|off] [--no-grouping] [--catalog-only]\n"
+                 "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
                  "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]...\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
@@ -104,6 +104,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.dualMidpoints = v == "off" ? 0 : std::atoi(v.c_str());
         } else if (a == "--no-grouping") {
             options.settings.primitives.groupCoplanar = false;
+        } else if (a == "--no-cores") {
+            options.settings.solidCores = false;
         } else if (a == "--catalog-only") {
             options.withoutCatalog = false;
         } else if (a == "--case") {
@@ -131,8 +133,8 @@ int runBlocking(const std::vector<std::string>& arguments)
         return 2;
     }
     Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
-                 "tied faces", "T_prep", "gen / rays (thread-s)", "GPU kernels / copies", "T_prep no catalog", "ratio",
-                 "store", "peak MiB"});
+                 "tied faces", "T_prep", "gen / rays (thread-s)", "rays cast / core / bounds", "GPU kernels / copies",
+                 "T_prep no catalog", "ratio", "store", "peak MiB"});
     for (const Case& c : options.cases) {
         gpu::Scene scene;
         try {
@@ -171,8 +173,10 @@ int runBlocking(const std::vector<std::string>& arguments)
                       formatCount(double(s.catalogEntries)), exhaustion,
                       formatCount(double(s.primitivesCandidates.total())),
                       formatCount(double(s.primitivesKept.total())), reduction, formatCount(double(s.tiedFacePairs)),
-                      formatSeconds(s.secondsTotal), split, gpuSplit, without, ratio,
-                      formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
+                      formatSeconds(s.secondsTotal), split,
+                      formatCount(double(s.raysCast)) + " / " + formatCount(double(s.raysByCore)) + " / " +
+                          formatCount(double(s.raysByBounds)),
+                      gpuSplit, without, ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
         std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
     }
     std::printf("%s", table.toString().c_str());

@@ -43,6 +43,7 @@ add_library(unbolt_blocking STATIC
   src/principal_frame.cpp
   src/sample_mask.cpp
   src/scene.cpp
+  src/solid_core.cpp
   src/thread_pool.cpp
   src/triangle_bvh.cpp
   src/triangle_geometry.cpp

@@ -297,6 +297,8 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
 
                     // The rays of whole pairs, cast in batches of about kBatchRays.
                     RayPlan plan;
+                    RayShortcuts shortcuts;
+                    std::size_t raysCast = 0, raysByCore = 0;
                     std::vector<double> answers;
                     std::vector<SampleMask> broadMasks;
                     std::vector<MotionMasks> motionMasks;
@@ -311,10 +313,11 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                     std::vector<BroadPair> broadPairs;
                     std::vector<MotionPair> motionPairs;
                     const auto flush = [&] {
-                        if (plan.size() > 0) {
+                        raysCast += plan.size();
+                        raysByCore += plan.blocked.size();
+                        if (plan.size() > 0)
                             executor->cast(plan, answers);
-                            applyRays(plan, answers, broadMasks, motionMasks);
-                        }
+                        applyRays(plan, answers, broadMasks, motionMasks);
                         for (std::size_t i = 0; i < broadPairs.size(); ++i)
                             if (broadMasks[i].any())
                                 broad.emplace_back(broadPairs[i].lower, broadPairs[i].higher,
@@ -365,6 +368,11 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                             generationSeconds += secondsSince(generationStart);
                             executor = executors.take();
                             executor->bind(*bvh);
+                            if (settings.solidCores) {
+                                shortcuts.root = bvh->empty() ? nullptr : &bvh->nodes().front();
+                                shortcuts.core = obstacleCore(ga.core, gb.core, entry.relativeRotation);
+                                plan.shortcuts = &shortcuts;
+                            }
                         }
                         ++sampledPairs;
                         if (broadCandidates) {
@@ -384,7 +392,7 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                             planMotionRays(&sphere, forward ? frame : reverse, layout, axes[a],
                                            std::uint32_t(motionMasks.size() - 1), plan);
                         }
-                        if (plan.size() >= kBatchRays)
+                        if (plan.size() + plan.blocked.size() >= kBatchRays)
                             flush();
                     }
                     if (executor) {
@@ -400,6 +408,9 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
                     for (auto& [a, record] : directed)
                         model.store.setDirected(a, std::move(record));
                     stats.pairsSampled += sampledPairs;
+                    stats.raysCast += raysCast;
+                    stats.raysByCore += raysByCore;
+                    stats.raysByBounds += plan.missedBounds;
                     if (primitives) {
                         ++stats.entriesWithPrimitives;
                         stats.primitivesCandidates += primitives->candidates;

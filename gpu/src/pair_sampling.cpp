@@ -102,12 +102,27 @@ bool motionCandidates(const Sphere& sphere, const PairFrame& frame, const Motion
 
 void RayPlan::add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, RayMode mode, RayTarget target)
 {
-    RayQuery& q = queries.emplace_back();
+    RayQuery q;
     for (int k = 0; k < 3; ++k) {
         q.origin[k] = origin[k];
         q.direction[k] = direction[k];
     }
     q.mode = mode;
+    if (shortcuts && mode == RayMode::CoverageAny && target.kind != RayTarget::DepthAny) {
+        double inverse[3];
+        for (int k = 0; k < 3; ++k)
+            inverse[k] = 1.0 / q.direction[k];
+        if (!shortcuts->root ||
+            !rayMeetsNode(*shortcuts->root, q.origin, q.direction, inverse, std::numeric_limits<double>::infinity())) {
+            ++missedBounds;
+            return;
+        }
+        if (shortcuts->core && rayCrossesCore(*shortcuts->core, origin, direction)) {
+            blocked.push_back(target);
+            return;
+        }
+    }
+    queries.push_back(q);
     targets.push_back(target);
 }
 
@@ -115,6 +130,7 @@ void RayPlan::clear()
 {
     queries.clear();
     targets.clear();
+    blocked.clear();
 }
 
 void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
@@ -156,32 +172,36 @@ void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLa
 void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
                std::vector<MotionMasks>& motions)
 {
+    const auto setBlocked = [&](const RayTarget& t) {
+        switch (t.kind) {
+        case RayTarget::Broad:
+            broad[t.record].set(t.sample);
+            break;
+        case RayTarget::Dense:
+            motions[t.record].dense[t.axis].set(t.sample);
+            break;
+        case RayTarget::Dual:
+            motions[t.record].dual.set(t.sample);
+            break;
+        case RayTarget::DepthFirst:
+        case RayTarget::DepthAny:
+            break;  // depths are read below
+        }
+    };
+    for (const RayTarget& t : plan.blocked)
+        setBlocked(t);
     for (std::size_t i = 0; i < plan.targets.size(); ++i) {
         const RayTarget& t = plan.targets[i];
         const bool hit = answers[i] != 0;
-        switch (t.kind) {
-        case RayTarget::Broad:
-            if (hit)
-                broad[t.record].set(t.sample);
-            break;
-        case RayTarget::Dense:
-            if (hit)
-                motions[t.record].dense[t.axis].set(t.sample);
-            break;
-        case RayTarget::DepthFirst:
-            break;  // read with its DepthAny partner, which follows it
-        case RayTarget::DepthAny: {
+        if (t.kind == RayTarget::DepthAny) {
+            // Read with its DepthFirst partner, which precedes it.
             double depth = answers[i - 1];
             if (!(depth < DirectedBlocking::infinity()) && hit)
                 depth = 0;
             double& stored = motions[t.record].depth[t.axis];
             stored = std::min(stored, depth);
-            break;
-        }
-        case RayTarget::Dual:
-            if (hit)
-                motions[t.record].dual.set(t.sample);
-            break;
+        } else if (hit) {
+            setBlocked(t);
         }
     }
 }

@@ -7,8 +7,10 @@
 #include "unbolt/gpu/prepared_geometry.h"
 #include "unbolt/gpu/primitive_bvh.h"
 #include "unbolt/gpu/scene.h"
+#include "unbolt/gpu/solid_core.h"
 
 #include <limits>
+#include <optional>
 
 namespace unbolt::gpu {
 
@@ -66,13 +68,25 @@ struct RayTarget {
     std::uint32_t sample;  // Broad, Dense: the sample; Dual: the dual sample id
 };
 
+// What settles a coverage sample while it is planned, so that it is never cast: a ray that
+// misses the BVH's root box hits nothing (the traversal's own first test, so the answer is the
+// same), and a ray through the obstacle's solid core is blocked (solid_core.h). Depth rays are
+// always cast.
+struct RayShortcuts {
+    const PrimitiveBvhNode* root = nullptr;  // null: the BVH is empty and every ray misses
+    std::optional<CoreBox> core;
+};
+
 struct RayPlan {
     std::vector<RayQuery> queries;
     std::vector<RayTarget> targets;
+    const RayShortcuts* shortcuts = nullptr;  // none: every ray is cast
+    std::vector<RayTarget> blocked;           // settled by the core
+    std::size_t missedBounds = 0;             // settled free by the root box
 
     void add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, RayMode mode, RayTarget target);
     std::size_t size() const { return queries.size(); }
-    void clear();
+    void clear();  // keeps `shortcuts` and the count of missed bounds
 };
 
 // Plans the dense, depth and dual rays of one moving unit into masks `record`: dense samples and
@@ -82,7 +96,8 @@ struct RayPlan {
 void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
                     std::uint32_t record, RayPlan& plan);
 
-// ORs the answers into the masks they were planned for and mins the depths.
+// ORs the answers (and the samples the core settled) into the masks they were planned for and
+// mins the depths.
 void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
                std::vector<MotionMasks>& motions);
 

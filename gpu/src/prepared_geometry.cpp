@@ -84,6 +84,8 @@ PreparedGeometry prepareGeometry(const TriangleMesh& mesh, bool closed, double e
             g.boundingRadius = std::max(g.boundingRadius, (v - g.boundingCentre).norm());
     }
     g.planarFaces = findPlanarFaces(m, g.faceNormals, g.edges);
+    if (closed)
+        g.core = solidCore(m);
     g.gaussMap = std::make_shared<const GaussMapIndex>(g);
     return g;
 }

@@ -22,3 +22,5 @@ target_sources(unbolt_blocking_tests PRIVATE motion_sampling_test.cpp motion_exa
 target_sources(unbolt_blocking_tests PRIVATE gauss_map_index_test.cpp)
 # Coplanar grouping of tied planar faces against the ungrouped primitives.
 target_sources(unbolt_blocking_tests PRIVATE coplanar_grouping_test.cpp)
+# Solid cores and the samples they settle without a cast, against the uncored store.
+target_sources(unbolt_blocking_tests PRIVATE solid_core_test.cpp)

@@ -159,12 +159,7 @@ TEST(CoplanarGrouping, CoverMeetsTheSameRaysAsTheFeaturePairs)
 
 BlockingSettings smallSettings(bool grouping)
 {
-    BlockingSettings settings;
-    settings.broadResolution = 15;
-    settings.denseResolution = 5;
-    settings.coneAngle = 0.1;
-    settings.dualMidpoints = 8;
-    settings.backend = BackendRequest::Cpu;
+    BlockingSettings settings = test::coarseSettings();
     settings.primitives.groupCoplanar = grouping;
     return settings;
 }

@@ -1,6 +1,8 @@
-// Small closed meshes for blocking-engine tests (boxes and cylinders) and a scene of them.
+// Small closed meshes for blocking-engine tests (boxes and cylinders), a scene of them, and
+// coarse sampling settings for comparing whole stores quickly.
 #pragma once
 
+#include "unbolt/gpu/blocking_engine.h"
 #include "unbolt/gpu/mesh.h"
 #include "unbolt/gpu/scene.h"
 
@@ -57,6 +59,18 @@ inline Scene blockUnderLidScene()
     scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {4, 4, 1}});
     scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 5}});
     return scene;
+}
+
+// Few samples of every kind, on the CPU: for tests that compare two whole preprocessing runs.
+inline BlockingSettings coarseSettings()
+{
+    BlockingSettings settings;
+    settings.broadResolution = 15;
+    settings.denseResolution = 5;
+    settings.coneAngle = 0.1;
+    settings.dualMidpoints = 8;
+    settings.backend = BackendRequest::Cpu;
+    return settings;
 }
 
 // Splits every triangle's vertices apart (as files with per-face normals store them).

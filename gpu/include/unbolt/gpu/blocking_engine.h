@@ -27,6 +27,9 @@ struct BlockingSettings {
     int dualMidpoints = 64;                 // N; 0: dual sampling off
     bool catalog = true;
     PrimitiveOptions primitives;
+    // Settle coverage samples through the obstacle's solid core or outside its bounds without
+    // casting them (pair_sampling.h); off only to check that nothing changes.
+    bool solidCores = true;
     std::optional<double> contactDelta;    // absolute; default 2ε + 1e-4·diagonal
     double catalogToleranceFactor = 1e-3;  // catalog tolerance = factor · ε
     BackendRequest backend = BackendRequest::Auto;
@@ -73,6 +76,9 @@ struct PreprocessStatistics {
     // CUDA backend: copies and kernels summed over its streams, rays it answered.
     double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
     std::size_t gpuRays = 0;
+    // Coverage and depth rays cast, and coverage samples settled without a cast: blocked by a
+    // solid core, free outside the primitives' bounds.
+    std::size_t raysCast = 0, raysByCore = 0, raysByBounds = 0;
     double secondsPreparation = 0, secondsCatalog = 0, secondsContacts = 0, secondsSampling = 0, secondsTotal = 0;
     Backend backend = Backend::Cpu;
 };

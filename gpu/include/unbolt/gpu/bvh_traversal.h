@@ -40,6 +40,31 @@ UNBOLT_HOST_DEVICE inline bool keepPrimitive(const PackedPrimitive& p, const dou
 
 inline constexpr int kBvhStackDepth = 128;
 
+// Whether the ray o + t·d meets the node's box for some t ∈ [0, limit] (inverse = 1/d).
+UNBOLT_HOST_DEVICE inline bool rayMeetsNode(const PrimitiveBvhNode& node, const double o[3], const double d[3],
+                                            const double inverse[3], double limit)
+{
+    double t0 = 0, t1 = limit;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] == 0) {
+            if (!(o[k] >= node.lo[k] && o[k] <= node.hi[k]))
+                return false;
+            continue;
+        }
+        double a = (node.lo[k] - o[k]) * inverse[k], b = (node.hi[k] - o[k]) * inverse[k];
+        if (a > b) {
+            const double swap = a;
+            a = b;
+            b = swap;
+        }
+        t0 = t0 < a ? a : t0;  // std::max(t0, a), NaN keeps t0
+        t1 = b < t1 ? b : t1;  // std::min(t1, b), NaN keeps t1
+        if (!(t0 <= t1))
+            return false;
+    }
+    return true;
+}
+
 // The smallest t ∈ (0, maxT] of a hit (first = true) or the t of any hit found first (first =
 // false), or +infinity (passed in as `none`) when nothing that `culling` keeps is hit.
 UNBOLT_HOST_DEVICE inline double traverseBvh(const PrimitiveBvhNode* nodes, const PackedPrimitive* primitives,
@@ -57,24 +82,7 @@ UNBOLT_HOST_DEVICE inline double traverseBvh(const PrimitiveBvhNode* nodes, cons
     stack[top++] = 0;
     while (top > 0) {
         const PrimitiveBvhNode& node = nodes[stack[--top]];
-        double t0 = 0, t1 = limit;
-        bool inside = true;
-        for (int k = 0; k < 3 && inside; ++k) {
-            if (d[k] == 0) {
-                inside = o[k] >= node.lo[k] && o[k] <= node.hi[k];
-                continue;
-            }
-            double a = (node.lo[k] - o[k]) * inverse[k], b = (node.hi[k] - o[k]) * inverse[k];
-            if (a > b) {
-                const double swap = a;
-                a = b;
-                b = swap;
-            }
-            t0 = t0 < a ? a : t0;  // std::max(t0, a), NaN keeps t0
-            t1 = b < t1 ? b : t1;  // std::min(t1, b), NaN keeps t1
-            inside = t0 <= t1;
-        }
-        if (!inside)
+        if (!rayMeetsNode(node, o, d, inverse, limit))
             continue;
         if (node.count == 0) {
             stack[top++] = node.first;

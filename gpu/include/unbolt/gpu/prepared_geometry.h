@@ -6,9 +6,11 @@
 #include "unbolt/gpu/erosion.h"
 #include "unbolt/gpu/planar_faces.h"
 #include "unbolt/gpu/principal_frame.h"
+#include "unbolt/gpu/solid_core.h"
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace unbolt::gpu {
@@ -37,7 +39,8 @@ struct PreparedGeometry {
     bool closed = false;
     Eigen::Vector3d boundingCentre = Eigen::Vector3d::Zero();  // sphere around the eroded mesh
     double boundingRadius = 0;
-    PlanarFaces planarFaces;  // tied coplanar triangles, grouped (DESIGN.md §3)
+    PlanarFaces planarFaces;      // tied coplanar triangles, grouped (DESIGN.md §3)
+    std::optional<CoreBox> core;  // inside the eroded mesh; closed meshes only
     // Built once by prepareGeometry() for generatePrimitives(); shared by copies (immutable).
     std::shared_ptr<const GaussMapIndex> gaussMap;
 };
