@@ -29,6 +29,7 @@ add_library(unbolt_blocking STATIC
   src/contact_serialization.cpp
   src/cspace_primitives.cpp
   src/direction_samplers.cpp
+  src/entry_sampling.cpp
   src/erosion.cpp
   src/gauss_map_index.cpp
   src/mesh.cpp

@@ -1,8 +1,8 @@
 // Preprocessing (see blocking_engine.h); rays are answered by the chosen backend's executors.
 #include "unbolt/gpu/blocking_engine.h"
 
+#include "entry_sampling.h"
 #include "pair_sampling.h"
-#include "ray_executor.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/primitive_bvh.h"
@@ -20,41 +20,9 @@
 namespace unbolt::gpu {
 namespace {
 
-// Rays per batch: whole pairs are planned until a batch holds at least this many (≈ 60 MB of
-// queries and answers per worker).
-constexpr std::size_t kBatchRays = std::size_t(1) << 20;
-
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Broad samples of one ordered pair whose obstacle lies in `sphere`: only samples inside the
-// sphere's silhouette are cast.
-// The broad samples inside the obstacle's silhouette, as coverage rays into broad mask `record`.
-void planBroadRays(const Sphere& sphere, const PairFrame& frame, const CubeMapSampler& sampler,
-                   std::vector<std::uint32_t>& candidates, std::uint32_t record, RayPlan& plan)
-{
-    const Eigen::Vector3d offset = sphere.centre - frame.origin;
-    const double distance = offset.norm();
-    const double radius = sphere.radius * (1 + 1e-9) + 1e-12 * distance;
-    if (distance <= radius)
-        sampler.samplesInCone(Eigen::Vector3d::UnitX(), 4.0, candidates);  // every sample
-    else
-        sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance), std::asin(radius / distance) + 1e-9,
-                              candidates);
-    for (std::uint32_t s : candidates)
-        plan.add(frame.origin, frame.toEntry * sampler.direction(s), RayMode::CoverageAny,
-                 {RayTarget::Broad, 0, record, s});
-}
-
-SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
-{
-    SampleMask out(mask.size());
-    for (std::uint32_t s = 0; s < mask.size(); ++s)
-        if (mask.test(s))
-            out.set(sampler.antipode(s));
-    return out;
 }
 
 GeometryReport erodeGeometry(const TriangleMesh& mesh, std::uint32_t index, double epsilon,
@@ -271,168 +239,11 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
     for (const OverlapReport& o : model.overlaps)
         overlapping.emplace_back(std::min(o.a, o.b), std::max(o.a, o.b));
     std::sort(overlapping.begin(), overlapping.end());
-    const CubeMapSampler& sampler = model.store.broadSampler();
     if (scene.parts.size() > 1) {
-        const auto groups = model.catalog.pairsByEntry();
-        RayExecutorPool executors(backend.backend);
-        std::mutex merge;
-        std::size_t done = 0;
-        pool.parallelFor(
-            groups.size(),
-            [&](std::size_t begin, std::size_t end) {
-                std::vector<std::uint32_t> candidates;
-                for (std::size_t e = begin; e < end; ++e) {
-                    const CatalogEntry& entry = model.catalog.entries()[e];
-                    const PreparedGeometry& ga = model.geometries[entry.geometryA];
-                    const PreparedGeometry& gb = model.geometries[entry.geometryB];
-                    const Sphere sphere = obstacleSphere(ga, gb, entry.relativeRotation);
-                    std::optional<EntryPrimitives> primitives;
-                    std::optional<PrimitiveBvh> bvh;
-                    std::unique_ptr<RayExecutor> executor;
-                    std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> broad;
-                    std::vector<std::pair<std::uint32_t, DirectedBlocking>> directed;
-                    std::size_t sampledPairs = 0;
-                    double generationSeconds = 0;
-                    const auto entryStart = std::chrono::steady_clock::now();
-
-                    // The rays of whole pairs, cast in batches of about kBatchRays.
-                    RayPlan plan;
-                    RayShortcuts shortcuts;
-                    std::size_t raysCast = 0, raysByCore = 0;
-                    std::vector<double> answers;
-                    std::vector<SampleMask> broadMasks;
-                    std::vector<MotionMasks> motionMasks;
-                    struct BroadPair {
-                        std::uint32_t lower, higher;
-                        bool remap;
-                    };
-                    struct MotionPair {
-                        std::uint32_t moving, blocker;
-                        bool overlap;
-                    };
-                    std::vector<BroadPair> broadPairs;
-                    std::vector<MotionPair> motionPairs;
-                    const auto flush = [&] {
-                        raysCast += plan.size();
-                        raysByCore += plan.blocked.size();
-                        if (plan.size() > 0)
-                            executor->cast(plan, answers);
-                        applyRays(plan, answers, broadMasks, motionMasks);
-                        for (std::size_t i = 0; i < broadPairs.size(); ++i)
-                            if (broadMasks[i].any())
-                                broad.emplace_back(broadPairs[i].lower, broadPairs[i].higher,
-                                                   broadPairs[i].remap ? antipodalRemap(broadMasks[i], sampler)
-                                                                       : std::move(broadMasks[i]));
-                        for (std::size_t i = 0; i < motionPairs.size(); ++i) {
-                            if (motionPairs[i].overlap)
-                                motionMasks[i].depth.fill(0.0);  // the origin lies inside M
-                            DirectedBlocking record = motionMasks[i].compact(motionPairs[i].blocker);
-                            if (!record.empty())
-                                directed.emplace_back(motionPairs[i].moving, std::move(record));
-                        }
-                        plan.clear();
-                        broadMasks.clear();
-                        motionMasks.clear();
-                        broadPairs.clear();
-                        motionPairs.clear();
-                    };
-
-                    for (const auto& [lower, higher] : groups[e]) {
-                        const bool entryMovesHigher = model.catalog.constellationOf(lower, higher).reversed;
-                        const std::uint32_t moving = entryMovesHigher ? higher : lower;
-                        const std::uint32_t fixed = entryMovesHigher ? lower : higher;
-                        const PairFrame frame = pairFrame(scene, moving, fixed);
-                        const PairFrame reverse = pairFrame(scene, moving, fixed, true);
-                        // Skip the pair when no sample of any kind lies in the obstacle's silhouette.
-                        bool broadCandidates = false;
-                        if (sampler.sampleCount() > 0) {
-                            const Eigen::Vector3d offset = sphere.centre - frame.origin;
-                            const double distance = offset.norm();
-                            const double radius = sphere.radius * (1 + 1e-9);
-                            broadCandidates = distance <= radius;
-                            if (!broadCandidates) {
-                                sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance),
-                                                      std::asin(radius / distance) + 1e-9, candidates);
-                                broadCandidates = !candidates.empty();
-                            }
-                        }
-                        const bool forwardCandidates = motionCandidates(sphere, frame, layout, axes[moving]);
-                        const bool reverseCandidates = motionCandidates(sphere, reverse, layout, axes[fixed]);
-                        if (!broadCandidates && !forwardCandidates && !reverseCandidates)
-                            continue;
-                        if (!bvh) {
-                            const auto generationStart = std::chrono::steady_clock::now();
-                            primitives = generatePrimitives(ga, gb, entry.relativeRotation, settings.primitives);
-                            bvh.emplace(primitives->primitives);
-                            primitives->primitives = {};  // the BVH holds its own packed copy
-                            generationSeconds += secondsSince(generationStart);
-                            executor = executors.take();
-                            executor->bind(*bvh);
-                            if (settings.solidCores) {
-                                shortcuts.root = bvh->empty() ? nullptr : &bvh->nodes().front();
-                                shortcuts.core = obstacleCore(ga.core, gb.core, entry.relativeRotation);
-                                plan.shortcuts = &shortcuts;
-                            }
-                        }
-                        ++sampledPairs;
-                        if (broadCandidates) {
-                            broadMasks.emplace_back(sampler.sampleCount());
-                            broadPairs.push_back({lower, higher, entryMovesHigher});
-                            planBroadRays(sphere, frame, sampler, candidates, std::uint32_t(broadMasks.size() - 1),
-                                          plan);
-                        }
-                        const bool overlap =
-                            std::binary_search(overlapping.begin(), overlapping.end(), std::make_pair(lower, higher));
-                        for (const bool forward : {true, false}) {
-                            if (!(forward ? forwardCandidates : reverseCandidates) && !overlap)
-                                continue;
-                            const std::uint32_t a = forward ? moving : fixed, b = forward ? fixed : moving;
-                            motionMasks.emplace_back(layout);
-                            motionPairs.push_back({a, b, overlap});
-                            planMotionRays(&sphere, forward ? frame : reverse, layout, axes[a],
-                                           std::uint32_t(motionMasks.size() - 1), plan);
-                        }
-                        if (plan.size() + plan.blocked.size() >= kBatchRays)
-                            flush();
-                    }
-                    if (executor) {
-                        flush();
-                        executors.give(std::move(executor));
-                    }
-                    const double entrySeconds = secondsSince(entryStart);
-                    std::lock_guard lock(merge);
-                    stats.threadSecondsGeneration += generationSeconds;
-                    stats.threadSecondsRays += entrySeconds - generationSeconds;
-                    for (auto& [lower, higher, mask] : broad)
-                        model.store.setBroad(lower, higher, std::move(mask));
-                    for (auto& [a, record] : directed)
-                        model.store.setDirected(a, std::move(record));
-                    stats.pairsSampled += sampledPairs;
-                    stats.raysCast += raysCast;
-                    stats.raysByCore += raysByCore;
-                    stats.raysByBounds += plan.missedBounds;
-                    if (primitives) {
-                        ++stats.entriesWithPrimitives;
-                        stats.primitivesCandidates += primitives->candidates;
-                        stats.primitivesKept += primitives->kept;
-                        stats.tiedFacePairs += primitives->tiedFacePairs;
-                        stats.coverPrimitives += primitives->coverPrimitives;
-                    }
-                    ++done;
-                    if (control)
-                        control->report(0.2 + 0.8 * double(done) / double(groups.size()), "sampling blocking");
-                }
-            },
-            1, control);
-        const GpuTimes gpuTimes = executors.times();
-        stats.gpuSecondsTransfer = gpuTimes.transferSeconds;
-        stats.gpuSecondsKernels = gpuTimes.kernelSeconds;
-        stats.gpuRays = gpuTimes.rays;
-        if (gpuTimes.batchesOnCpu > 0) {
-            const std::string why = executors.problem();
-            model.backendNotice += (model.backendNotice.empty() ? "" : "; ") + std::to_string(gpuTimes.batchesOnCpu) +
-                                   " ray batches answered on the CPU (" + why + ")";
-        }
+        const SamplingInputs inputs{scene, settings, model.geometries, model.catalog, layout, axes, overlapping};
+        const std::string notice = sampleAllPairs(inputs, backend.backend, model.store, stats, control);
+        if (!notice.empty())
+            model.backendNotice += (model.backendNotice.empty() ? "" : "; ") + notice;
     }
     model.store.finish();
     stats.secondsSampling = secondsSince(stageStart);

@@ -29,6 +29,8 @@ public:
 
     void bind(const PrimitiveBvh& bvh) override
     {
+        if (&bvh == m_bvh && m_bound)
+            return;  // still on the device from the last chunk of the same entry
         m_bvh = &bvh;
         std::string problem;
         m_bound = m_context && cuda::bindBvh(m_context, bvh.nodes().data(), bvh.nodes().size(), bvh.primitives().data(),

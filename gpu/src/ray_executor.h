@@ -23,7 +23,8 @@ struct GpuTimes {
 class RayExecutor {
 public:
     virtual ~RayExecutor() = default;
-    // The BVH the following casts use; it must outlive them.
+    // The BVH the following casts use; it must outlive them. Binding the same object again
+    // (the next chunk of the same catalog entry) may reuse what is already bound.
     virtual void bind(const PrimitiveBvh& bvh) = 0;
     virtual void cast(const RayPlan& plan, std::vector<double>& answers) = 0;
     virtual GpuTimes times() const { return {}; }

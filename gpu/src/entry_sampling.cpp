@@ -1,0 +1,308 @@
+// The sampling stage of preprocessing (see entry_sampling.h).
+#include "entry_sampling.h"
+
+#include "ray_executor.h"
+
+#include "unbolt/gpu/primitive_bvh.h"
+#include "unbolt/gpu/thread_pool.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <tuple>
+
+namespace unbolt::gpu {
+namespace {
+
+// Rays per batch: whole pairs are planned until a batch holds at least this many (≈ 60 MB of
+// queries and answers per worker).
+constexpr std::size_t kBatchRays = std::size_t(1) << 20;
+// Pairs per chunk of an entry: enough for several full batches, few enough that a tower of
+// identical parts still spreads over every worker.
+constexpr std::size_t kPairsPerChunk = 2048;
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+using PairList = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// The broad samples inside the obstacle's silhouette, as coverage rays into broad mask `record`.
+void planBroadRays(const Sphere& sphere, const PairFrame& frame, const CubeMapSampler& sampler,
+                   std::vector<std::uint32_t>& candidates, std::uint32_t record, RayPlan& plan)
+{
+    const Eigen::Vector3d offset = sphere.centre - frame.origin;
+    const double distance = offset.norm();
+    const double radius = sphere.radius * (1 + 1e-9) + 1e-12 * distance;
+    if (distance <= radius)
+        sampler.samplesInCone(Eigen::Vector3d::UnitX(), 4.0, candidates);  // every sample
+    else
+        sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance), std::asin(radius / distance) + 1e-9,
+                              candidates);
+    for (std::uint32_t s : candidates)
+        plan.add(frame.origin, frame.toEntry * sampler.direction(s), RayMode::CoverageAny,
+                 {RayTarget::Broad, 0, record, s});
+}
+
+SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
+{
+    SampleMask out(mask.size());
+    for (std::uint32_t s = 0; s < mask.size(); ++s)
+        if (mask.test(s))
+            out.set(sampler.antipode(s));
+    return out;
+}
+
+// One catalog entry while its chunks are sampled.
+struct EntryWork {
+    std::once_flag built;
+    std::optional<PrimitiveBvh> bvh;
+    RayShortcuts shortcuts;
+    std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
+    double generationSeconds = 0;
+    std::atomic<std::size_t> chunksLeft{0};
+};
+
+struct PairChunk {
+    std::uint32_t entry;
+    std::size_t begin, end;  // into the entry's pair list
+};
+
+// Everything chunks share: the inputs, the entries and the results they merge.
+struct Stage {
+    Stage(const SamplingInputs& inputs, std::size_t entryCount, Backend backend, BlockingStore& results,
+          PreprocessStatistics& statistics)
+        : in(inputs), sampler(results.broadSampler()), entries(std::make_unique<EntryWork[]>(entryCount)),
+          executors(backend), store(results), stats(statistics)
+    {
+    }
+
+    const SamplingInputs& in;
+    const CubeMapSampler& sampler;
+    std::unique_ptr<EntryWork[]> entries;
+    RayExecutorPool executors;
+    std::mutex merge;
+    BlockingStore& store;
+    PreprocessStatistics& stats;
+};
+
+// The pairs of one chunk: planned into batches of rays, cast, applied and merged.
+class ChunkSampler {
+public:
+    ChunkSampler(Stage& stage, const PairChunk& chunk)
+        : m_stage(stage), m_in(stage.in), m_entry(m_in.catalog.entries()[chunk.entry]),
+          m_work(stage.entries[chunk.entry]), m_ga(m_in.geometries[m_entry.geometryA]),
+          m_gb(m_in.geometries[m_entry.geometryB]), m_sphere(obstacleSphere(m_ga, m_gb, m_entry.relativeRotation))
+    {
+    }
+
+    void run(const PairList& pairs, const PairChunk& chunk)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        double generationSeconds = 0;
+        for (std::size_t i = chunk.begin; i < chunk.end; ++i)
+            if (samplePair(pairs[i].first, pairs[i].second, generationSeconds) &&
+                m_plan.size() + m_plan.blocked.size() >= kBatchRays)
+                flush();
+        if (m_executor) {
+            flush();
+            m_stage.executors.give(std::move(m_executor));
+        }
+        merge(secondsSince(start) - generationSeconds, generationSeconds);
+    }
+
+private:
+    struct BroadPair {
+        std::uint32_t lower, higher;
+        bool remap;
+    };
+    struct MotionPair {
+        std::uint32_t moving, blocker;
+        bool overlap;
+    };
+
+    // Plans the rays of one pair; false when no sample of any kind lies in its silhouette.
+    bool samplePair(std::uint32_t lower, std::uint32_t higher, double& generationSeconds)
+    {
+        const CubeMapSampler& sampler = m_stage.sampler;
+        const bool entryMovesHigher = m_in.catalog.constellationOf(lower, higher).reversed;
+        const std::uint32_t moving = entryMovesHigher ? higher : lower;
+        const std::uint32_t fixed = entryMovesHigher ? lower : higher;
+        const PairFrame frame = pairFrame(m_in.scene, moving, fixed);
+        const PairFrame reverse = pairFrame(m_in.scene, moving, fixed, true);
+        bool broadCandidates = false;
+        if (sampler.sampleCount() > 0) {
+            const Eigen::Vector3d offset = m_sphere.centre - frame.origin;
+            const double distance = offset.norm();
+            const double radius = m_sphere.radius * (1 + 1e-9);
+            broadCandidates = distance <= radius;
+            if (!broadCandidates) {
+                sampler.samplesInCone(frame.toEntry.transpose() * (offset / distance),
+                                      std::asin(radius / distance) + 1e-9, m_candidates);
+                broadCandidates = !m_candidates.empty();
+            }
+        }
+        const bool forwardCandidates = motionCandidates(m_sphere, frame, m_in.layout, m_in.axes[moving]);
+        const bool reverseCandidates = motionCandidates(m_sphere, reverse, m_in.layout, m_in.axes[fixed]);
+        if (!broadCandidates && !forwardCandidates && !reverseCandidates)
+            return false;
+        if (!m_executor)
+            prepare(generationSeconds);
+        ++m_sampledPairs;
+        if (broadCandidates) {
+            m_broadMasks.emplace_back(sampler.sampleCount());
+            m_broadPairs.push_back({lower, higher, entryMovesHigher});
+            planBroadRays(m_sphere, frame, sampler, m_candidates, std::uint32_t(m_broadMasks.size() - 1), m_plan);
+        }
+        const bool overlap =
+            std::binary_search(m_in.overlapping.begin(), m_in.overlapping.end(), std::make_pair(lower, higher));
+        for (const bool forward : {true, false}) {
+            if (!(forward ? forwardCandidates : reverseCandidates) && !overlap)
+                continue;
+            const std::uint32_t a = forward ? moving : fixed, b = forward ? fixed : moving;
+            m_motionMasks.emplace_back(m_in.layout);
+            m_motionPairs.push_back({a, b, overlap});
+            planMotionRays(&m_sphere, forward ? frame : reverse, m_in.layout, m_in.axes[a],
+                           std::uint32_t(m_motionMasks.size() - 1), m_plan);
+        }
+        return true;
+    }
+
+    // The entry's BVH (built here if no chunk has yet) and an executor bound to it.
+    void prepare(double& generationSeconds)
+    {
+        EntryWork& work = m_work;
+        std::call_once(work.built, [&] {
+            const auto start = std::chrono::steady_clock::now();
+            EntryPrimitives primitives =
+                generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives);
+            work.bvh.emplace(primitives.primitives);
+            primitives.primitives = {};  // the BVH holds its own packed copy
+            work.counts = std::move(primitives);
+            if (m_in.settings.solidCores) {
+                work.shortcuts.root = work.bvh->empty() ? nullptr : &work.bvh->nodes().front();
+                work.shortcuts.core = obstacleCore(m_ga.core, m_gb.core, m_entry.relativeRotation);
+            }
+            work.generationSeconds = secondsSince(start);
+            generationSeconds += work.generationSeconds;
+        });
+        m_executor = m_stage.executors.take();
+        m_executor->bind(*work.bvh);
+        if (m_in.settings.solidCores)
+            m_plan.shortcuts = &work.shortcuts;
+    }
+
+    void flush()
+    {
+        m_raysCast += m_plan.size();
+        m_raysByCore += m_plan.blocked.size();
+        if (m_plan.size() > 0)
+            m_executor->cast(m_plan, m_answers);
+        applyRays(m_plan, m_answers, m_broadMasks, m_motionMasks);
+        for (std::size_t i = 0; i < m_broadPairs.size(); ++i)
+            if (m_broadMasks[i].any())
+                m_broad.emplace_back(m_broadPairs[i].lower, m_broadPairs[i].higher,
+                                     m_broadPairs[i].remap ? antipodalRemap(m_broadMasks[i], m_stage.sampler)
+                                                           : std::move(m_broadMasks[i]));
+        for (std::size_t i = 0; i < m_motionPairs.size(); ++i) {
+            if (m_motionPairs[i].overlap)
+                m_motionMasks[i].depth.fill(0.0);  // the origin lies inside M
+            DirectedBlocking record = m_motionMasks[i].compact(m_motionPairs[i].blocker);
+            if (!record.empty())
+                m_directed.emplace_back(m_motionPairs[i].moving, std::move(record));
+        }
+        m_plan.clear();
+        m_broadMasks.clear();
+        m_motionMasks.clear();
+        m_broadPairs.clear();
+        m_motionPairs.clear();
+    }
+
+    // Results into the store; the entry's BVH goes when its last chunk is done.
+    void merge(double raySeconds, double generationSeconds)
+    {
+        const bool lastChunk = m_work.chunksLeft.fetch_sub(1) == 1;
+        std::lock_guard lock(m_stage.merge);
+        PreprocessStatistics& stats = m_stage.stats;
+        stats.threadSecondsGeneration += generationSeconds;
+        stats.threadSecondsRays += raySeconds;
+        for (auto& [lower, higher, mask] : m_broad)
+            m_stage.store.setBroad(lower, higher, std::move(mask));
+        for (auto& [a, record] : m_directed)
+            m_stage.store.setDirected(a, std::move(record));
+        stats.pairsSampled += m_sampledPairs;
+        stats.raysCast += m_raysCast;
+        stats.raysByCore += m_raysByCore;
+        stats.raysByBounds += m_plan.missedBounds;
+        if (lastChunk && m_work.counts) {
+            const EntryPrimitives& counts = *m_work.counts;
+            ++stats.entriesWithPrimitives;
+            stats.primitivesCandidates += counts.candidates;
+            stats.primitivesKept += counts.kept;
+            stats.tiedFacePairs += counts.tiedFacePairs;
+            stats.coverPrimitives += counts.coverPrimitives;
+            m_work.bvh.reset();
+        }
+    }
+
+    Stage& m_stage;
+    const SamplingInputs& m_in;
+    const CatalogEntry& m_entry;
+    EntryWork& m_work;
+    const PreparedGeometry& m_ga;
+    const PreparedGeometry& m_gb;
+    const Sphere m_sphere;
+    std::unique_ptr<RayExecutor> m_executor;
+    std::vector<std::uint32_t> m_candidates;
+    RayPlan m_plan;
+    std::vector<double> m_answers;
+    std::vector<SampleMask> m_broadMasks;
+    std::vector<MotionMasks> m_motionMasks;
+    std::vector<BroadPair> m_broadPairs;
+    std::vector<MotionPair> m_motionPairs;
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> m_broad;
+    std::vector<std::pair<std::uint32_t, DirectedBlocking>> m_directed;
+    std::size_t m_sampledPairs = 0, m_raysCast = 0, m_raysByCore = 0;
+};
+
+}  // namespace
+
+std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, BlockingStore& store,
+                           PreprocessStatistics& stats, TaskControl* control)
+{
+    const std::vector<PairList> groups = inputs.catalog.pairsByEntry();
+    Stage stage(inputs, groups.size(), backend, store, stats);
+    std::vector<PairChunk> chunks;
+    for (std::uint32_t e = 0; e < groups.size(); ++e) {
+        for (std::size_t begin = 0; begin < groups[e].size(); begin += kPairsPerChunk)
+            chunks.push_back({e, begin, std::min(groups[e].size(), begin + kPairsPerChunk)});
+        stage.entries[e].chunksLeft = (groups[e].size() + kPairsPerChunk - 1) / kPairsPerChunk;
+    }
+    std::atomic<std::size_t> done{0};
+    ThreadPool::shared().parallelFor(
+        chunks.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t c = begin; c < end; ++c) {
+                ChunkSampler(stage, chunks[c]).run(groups[chunks[c].entry], chunks[c]);
+                const std::size_t finished = ++done;
+                if (control)
+                    control->report(0.2 + 0.8 * double(finished) / double(chunks.size()), "sampling blocking");
+            }
+        },
+        1, control);
+    const GpuTimes gpuTimes = stage.executors.times();
+    stats.gpuSecondsTransfer = gpuTimes.transferSeconds;
+    stats.gpuSecondsKernels = gpuTimes.kernelSeconds;
+    stats.gpuRays = gpuTimes.rays;
+    if (gpuTimes.batchesOnCpu == 0)
+        return {};
+    return std::to_string(gpuTimes.batchesOnCpu) + " ray batches answered on the CPU (" + stage.executors.problem() +
+           ")";
+}
+
+}  // namespace unbolt::gpu
