@@ -20,8 +20,10 @@ if [[ "$mode" == check || "$mode" == all ]]; then
   tail -5 "$out/gpu-check.err"
 fi
 if [[ "$mode" == time || "$mode" == all ]]; then
-  timeout 150 "$bench" blocking --backend cuda --catalog-only --case engine 2>&1 | tee "$out/engine.txt"
-  timeout 200 "$bench" blocking --backend cuda --catalog-only --broad off --dense 255 --dual 9 \
+  # Budgets in seconds per case: ${STUDS_S:-90} ${ENGINE_S:-100} ${TOWER_S:-120}.
+  timeout "${STUDS_S:-90}" "$bench" blocking --backend cuda --catalog-only --case studs 2>&1 | tee "$out/studs.txt"
+  timeout "${ENGINE_S:-100}" "$bench" blocking --backend cuda --catalog-only --case engine 2>&1 | tee "$out/engine.txt"
+  timeout "${TOWER_S:-120}" "$bench" blocking --backend cuda --catalog-only --broad off --dense 255 --dual 9 \
     --case tower 2>&1 | tee "$out/tower-paper.txt"
 fi
 exit $status

@@ -4,6 +4,7 @@
 
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -13,23 +14,28 @@ namespace {
 
 std::atomic<std::size_t> g_deviceBytes{0};
 
-// A device buffer that grows, counted against the process's budget.
+// Smallest allocation of a buffer: most BVHs and batches fit, so few buffers ever grow.
+constexpr std::size_t kMinimumBufferBytes = std::size_t(16) << 20;
+
+// A device buffer that grows (at least doubling), counted against the process's budget.
+// Allocated and freed in its stream's order (cudaMallocAsync), so that growing one worker's
+// buffer never waits for the other streams the way cudaFree does.
 struct DeviceBuffer {
     void* data = nullptr;
     std::size_t capacity = 0;
 
-    bool reserve(std::size_t bytes, std::string& problem)
+    bool reserve(std::size_t bytes, cudaStream_t stream, std::string& problem)
     {
         if (bytes <= capacity)
             return true;
-        release();
-        const std::size_t wanted = bytes + bytes / 4;
+        release(stream);
+        const std::size_t wanted = std::max({bytes + bytes / 4, 2 * capacity, kMinimumBufferBytes});
         if (g_deviceBytes.fetch_add(wanted) + wanted > deviceMemoryBudget()) {
             g_deviceBytes.fetch_sub(wanted);
             problem = "the batch would exceed half of the GPU's memory";
             return false;
         }
-        const cudaError_t status = cudaMalloc(&data, wanted);
+        const cudaError_t status = cudaMallocAsync(&data, wanted, stream);
         if (status != cudaSuccess) {
             g_deviceBytes.fetch_sub(wanted);
             data = nullptr;
@@ -40,10 +46,10 @@ struct DeviceBuffer {
         capacity = wanted;
         return true;
     }
-    void release()
+    void release(cudaStream_t stream)
     {
         if (data) {
-            cudaFree(data);
+            cudaFreeAsync(data, stream);
             g_deviceBytes.fetch_sub(capacity);
         }
         data = nullptr;
@@ -115,10 +121,11 @@ void destroyRayContext(RayContext* context)
 {
     if (!context)
         return;
-    context->nodes.release();
-    context->primitives.release();
-    context->queries.release();
-    context->answers.release();
+    context->nodes.release(context->stream);
+    context->primitives.release(context->stream);
+    context->queries.release(context->stream);
+    context->answers.release(context->stream);
+    cudaStreamSynchronize(context->stream);
     cudaStreamDestroy(context->stream);
     delete context;
 }
@@ -132,7 +139,8 @@ bool bindBvh(RayContext* context, const PrimitiveBvhNode* nodes, std::size_t nod
         return true;
     const std::size_t nodeBytes = nodeCount * sizeof(PrimitiveBvhNode);
     const std::size_t primitiveBytes = primitiveCount * sizeof(PackedPrimitive);
-    if (!context->nodes.reserve(nodeBytes, problem) || !context->primitives.reserve(primitiveBytes, problem))
+    if (!context->nodes.reserve(nodeBytes, context->stream, problem) ||
+        !context->primitives.reserve(primitiveBytes, context->stream, problem))
         return false;
     const bool ok =
         check(cudaMemcpyAsync(context->nodes.data, nodes, nodeBytes, cudaMemcpyHostToDevice, context->stream),
@@ -150,8 +158,8 @@ bool castRays(RayContext* context, const RayQuery* queries, std::size_t count, d
     if (count == 0)
         return true;
     auto start = std::chrono::steady_clock::now();
-    if (!context->queries.reserve(count * sizeof(RayQuery), problem) ||
-        !context->answers.reserve(count * sizeof(double), problem))
+    if (!context->queries.reserve(count * sizeof(RayQuery), context->stream, problem) ||
+        !context->answers.reserve(count * sizeof(double), context->stream, problem))
         return false;
     if (!check(cudaMemcpyAsync(context->queries.data, queries, count * sizeof(RayQuery), cudaMemcpyHostToDevice,
                                context->stream),

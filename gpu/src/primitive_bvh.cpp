@@ -16,6 +16,84 @@ struct BuildItem {
     std::uint32_t index;
 };
 
+constexpr int kBins = 16;
+
+double halfArea(const double lo[3], const double hi[3])
+{
+    const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+    return x * y + y * z + z * x;
+}
+
+// The binned surface-area split of items [begin, end) (centres within [clo, chi]): partitions
+// them and returns the first item of the right side, or begin when no plane separates them.
+// The tree's shape only changes how fast a ray is answered, never the answer.
+std::uint32_t sahSplit(std::vector<BuildItem>& items, std::uint32_t begin, std::uint32_t end, const double clo[3],
+                       const double chi[3])
+{
+    struct Bin {
+        double lo[3], hi[3];
+        std::uint32_t count = 0;
+        void clear()
+        {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::numeric_limits<double>::infinity();
+                hi[k] = -lo[k];
+            }
+            count = 0;
+        }
+        void add(const double l[3], const double h[3], std::uint32_t n)
+        {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], l[k]);
+                hi[k] = std::max(hi[k], h[k]);
+            }
+            count += n;
+        }
+    };
+    const auto binOf = [&](const BuildItem& item, int axis) {
+        const double extent = chi[axis] - clo[axis];
+        const int b = int(double(kBins) * (item.centre[axis] - clo[axis]) / extent);
+        return std::clamp(b, 0, kBins - 1);
+    };
+    double bestCost = std::numeric_limits<double>::infinity();
+    int bestAxis = -1, bestPlane = 0;
+    Bin bins[kBins];
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(chi[axis] - clo[axis] > 0))
+            continue;
+        for (Bin& b : bins)
+            b.clear();
+        for (std::uint32_t i = begin; i < end; ++i)
+            bins[binOf(items[i], axis)].add(items[i].lo, items[i].hi, 1);
+        // Costs of the planes after bins 0 … kBins − 2, from both sides.
+        double rightCost[kBins];
+        Bin right;
+        right.clear();
+        for (int b = kBins - 1; b > 0; --b) {
+            right.add(bins[b].lo, bins[b].hi, bins[b].count);
+            rightCost[b - 1] = right.count ? double(right.count) * halfArea(right.lo, right.hi) : 0;
+        }
+        Bin left;
+        left.clear();
+        for (int b = 0; b + 1 < kBins; ++b) {
+            left.add(bins[b].lo, bins[b].hi, bins[b].count);
+            if (left.count == 0 || left.count == end - begin)
+                continue;
+            const double cost = double(left.count) * halfArea(left.lo, left.hi) + rightCost[b];
+            if (cost < bestCost) {
+                bestCost = cost;
+                bestAxis = axis;
+                bestPlane = b;
+            }
+        }
+    }
+    if (bestAxis < 0)
+        return begin;
+    const auto split = std::partition(items.begin() + begin, items.begin() + end,
+                                      [&](const BuildItem& item) { return binOf(item, bestAxis) <= bestPlane; });
+    return std::uint32_t(split - items.begin());
+}
+
 }  // namespace
 
 PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
@@ -72,16 +150,20 @@ PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
             m_nodes[task.node] = node;
             continue;
         }
-        int axis = 0;
-        for (int k = 1; k < 3; ++k)
-            if (chi[k] - clo[k] > chi[axis] - clo[axis])
-                axis = k;
-        const std::uint32_t middle = task.begin + (task.end - task.begin) / 2;
-        std::nth_element(items.begin() + task.begin, items.begin() + middle, items.begin() + task.end,
-                         [axis](const BuildItem& x, const BuildItem& y) {
-                             return x.centre[axis] != y.centre[axis] ? x.centre[axis] < y.centre[axis]
-                                                                     : x.index < y.index;
-                         });
+        std::uint32_t middle = sahSplit(items, task.begin, task.end, clo, chi);
+        if (middle == task.begin || middle == task.end) {
+            // No useful plane (all centres in one bin): split at the median of the longest axis.
+            int axis = 0;
+            for (int k = 1; k < 3; ++k)
+                if (chi[k] - clo[k] > chi[axis] - clo[axis])
+                    axis = k;
+            middle = task.begin + (task.end - task.begin) / 2;
+            std::nth_element(items.begin() + task.begin, items.begin() + middle, items.begin() + task.end,
+                             [axis](const BuildItem& x, const BuildItem& y) {
+                                 return x.centre[axis] != y.centre[axis] ? x.centre[axis] < y.centre[axis]
+                                                                         : x.index < y.index;
+                             });
+        }
         node.first = std::uint32_t(m_nodes.size());
         node.count = 0;
         m_nodes[task.node] = node;
