@@ -89,7 +89,7 @@ std::optional<double> overlapDepth(const Scene& scene, const std::vector<Prepare
     bool inside = false;
     for (const Eigen::Vector3d& x : meshA.vertices) {
         const Eigen::Vector3d p = aInB * x + aInBt;
-        if (closedB && isInsideClosedMesh(treeB.mesh(), p)) {
+        if (closedB && isInsideClosedMesh(treeB, p)) {
             inside = true;
             depth = std::max(depth, treeB.distanceTo(p));
         }

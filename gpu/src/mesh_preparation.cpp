@@ -186,6 +186,13 @@ bool isInsideClosedMesh(const TriangleMesh& mesh, const Eigen::Vector3d& point)
     return rayParityInside(mesh.vertices, mesh.triangles, point);
 }
 
+bool isInsideClosedMesh(const TriangleBvh& tree, const Eigen::Vector3d& point)
+{
+    int crossings = 0;
+    tree.forEachRayHit(point, parityDirection(), [&](std::uint32_t) { ++crossings; });
+    return crossings % 2 == 1;
+}
+
 PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions& options)
 {
     PreparedMesh result;

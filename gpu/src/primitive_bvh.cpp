@@ -58,7 +58,12 @@ std::uint32_t sahSplit(std::vector<BuildItem>& items, std::uint32_t begin, std::
     double bestCost = std::numeric_limits<double>::infinity();
     int bestAxis = -1, bestPlane = 0;
     Bin bins[kBins];
-    for (int axis = 0; axis < 3; ++axis) {
+    // Only along the longest axis of the centres: a third of the binning, nearly the same tree.
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+        if (chi[k] - clo[k] > chi[longest] - clo[longest])
+            longest = k;
+    for (int axis = longest; axis == longest; ++axis) {
         if (!(chi[axis] - clo[axis] > 0))
             continue;
         for (Bin& b : bins)

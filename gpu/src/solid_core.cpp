@@ -54,9 +54,9 @@ bool boxIsClear(const TriangleBvh& tree, const Eigen::Vector3d& lo, const Eigen:
 }
 
 // Parity along two unrelated generic directions: both must say inside.
-bool surelyInside(const TriangleMesh& mesh, const TriangleBvh& tree, const Eigen::Vector3d& p)
+bool surelyInside(const TriangleBvh& tree, const Eigen::Vector3d& p)
 {
-    if (!isInsideClosedMesh(mesh, p))
+    if (!isInsideClosedMesh(tree, p))
         return false;
     int crossings = 0;
     tree.forEachRayHit(p, Eigen::Vector3d(-0.3141592653589793, 0.8602540378443865, -0.4014257279586958).normalized(),
@@ -85,7 +85,7 @@ std::optional<CoreBox> solidCore(const TriangleMesh& mesh)
     mean /= double(mesh.vertices.size());
     const Eigen::Vector3d candidates[2] = {0.5 * (bounds.min + bounds.max), mean};
     for (const Eigen::Vector3d& centre : candidates) {
-        if (!boxIsClear(tree, centre, centre, margin) || !surelyInside(mesh, tree, centre))
+        if (!boxIsClear(tree, centre, centre, margin) || !surelyInside(tree, centre))
             continue;
         // Uniform growth towards the bounding box, then each face on its own.
         double grown = 0, shrunk = 1;

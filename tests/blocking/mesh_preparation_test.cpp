@@ -2,6 +2,7 @@
 #include "test_meshes.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
+#include "unbolt/gpu/triangle_bvh.h"
 
 #include <gtest/gtest.h>
 
@@ -159,6 +160,24 @@ TEST(MeshPreparation, PointInsideClosedMesh)
     const TriangleMesh box = test::box({0, 0, 0}, {1, 1, 1});
     EXPECT_TRUE(isInsideClosedMesh(box, {0.3, 0.6, 0.2}));
     EXPECT_FALSE(isInsideClosedMesh(box, {1.3, 0.6, 0.2}));
+}
+
+TEST(MeshPreparation, PointInsideThroughABvhAgreesWithEveryTriangle)
+{
+    std::mt19937 random(23);
+    std::uniform_real_distribution<double> coordinate(-1.2, 1.2);
+    for (const TriangleMesh& mesh : {test::box({-1, -0.5, -0.2}, {1, 0.5, 0.7}), test::cylinder(0.9, -1, 1, 17)}) {
+        const TriangleBvh tree(mesh);
+        int inside = 0;
+        for (int i = 0; i < 5000; ++i) {
+            const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
+            const bool expected = isInsideClosedMesh(mesh, p);
+            ASSERT_EQ(isInsideClosedMesh(tree, p), expected) << p.transpose();
+            inside += expected;
+        }
+        EXPECT_GT(inside, 500);
+        EXPECT_LT(inside, 4500);
+    }
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 namespace unbolt::gpu {
 
+class TriangleBvh;
+
 struct MeshPreparationOptions {
     // Vertices closer than this fraction of the mesh's bounding-box diagonal are welded.
     double weldTolerance = 1e-7;
@@ -40,6 +42,8 @@ PreparedMesh prepareMesh(const TriangleMesh& input, const MeshPreparationOptions
 
 // Ray-parity point-in-mesh test for a closed mesh (a ray along a fixed generic direction).
 bool isInsideClosedMesh(const TriangleMesh& mesh, const Eigen::Vector3d& point);
+// The same test through a BVH of the mesh (the same ray, the same triangle test).
+bool isInsideClosedMesh(const TriangleBvh& tree, const Eigen::Vector3d& point);
 
 }  // namespace unbolt::gpu
 
