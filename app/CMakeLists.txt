@@ -7,6 +7,7 @@ add_executable(unbolt-cli
   src/cli_generate.cpp
   src/cli_info.cpp
   src/cli_plan.cpp
+  src/cli_recurrences.cpp
 )
 target_link_libraries(unbolt-cli PRIVATE unbolt::model unbolt::examples Qt6::Core)
 target_compile_definitions(unbolt-cli PRIVATE UNBOLT_VERSION="${PROJECT_VERSION}")

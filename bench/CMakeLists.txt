@@ -11,7 +11,7 @@ add_executable(unbolt-bench
 target_link_libraries(unbolt-bench PRIVATE unbolt::blocking unbolt::examples)
 unbolt_target_defaults(unbolt-bench)
 if(TARGET unbolt::model)
-  target_sources(unbolt-bench PRIVATE import_bench.cpp plan_bench.cpp project_bench.cpp)
+  target_sources(unbolt-bench PRIVATE import_bench.cpp plan_bench.cpp project_bench.cpp recurrences_bench.cpp)
   target_link_libraries(unbolt-bench PRIVATE unbolt::model)
   target_compile_definitions(unbolt-bench PRIVATE UNBOLT_BENCH_MODEL=1)
 endif()

@@ -6,6 +6,7 @@ add_library(unbolt_model STATIC
   src/assembly_info.cpp
   src/blocking_scene.cpp
   src/constraint_commands.cpp
+  src/constraint_propagation.cpp
   src/constraint_list_model.cpp
   src/document_commands.cpp
   src/example_assembly.cpp
@@ -24,8 +25,10 @@ add_library(unbolt_model STATIC
   src/planner_stuck.h
   src/project.cpp
   src/project_data.cpp
+  src/recurrences.cpp
   src/sequence_json.cpp
   src/sequence_step_model.cpp
+  src/split_stack.cpp
   include/unbolt/model/constraint_list_model.h
   include/unbolt/model/parts_tree_model.h
   include/unbolt/model/project.h

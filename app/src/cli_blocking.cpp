@@ -150,12 +150,17 @@ std::optional<model::ProjectData> openForCommand(const QString& path, const Prep
     return std::nullopt;
 }
 
-namespace {
-
 QJsonArray jsonVector(const Eigen::Vector3d& v)
 {
     return {v.x(), v.y(), v.z()};
 }
+
+QString formatVector(const Eigen::Vector3d& v)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(v.x(), 0, 'f', 6).arg(v.y(), 0, 'f', 6).arg(v.z(), 0, 'f', 6);
+}
+
+namespace {
 
 QString formatCount(std::size_t n)
 {
@@ -224,11 +229,6 @@ struct SampledMotion {
     QString description;  // for the text output
     std::vector<std::uint32_t> blockers;
 };
-
-QString formatVector(const Eigen::Vector3d& v)
-{
-    return QStringLiteral("(%1, %2, %3)").arg(v.x(), 0, 'f', 6).arg(v.y(), 0, 'f', 6).arg(v.z(), 0, 'f', 6);
-}
 
 // Parses "KA,KB,I".
 std::optional<std::array<int, 3>> parseDual(const QString& text)

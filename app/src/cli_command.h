@@ -6,6 +6,7 @@
 #include "unbolt/model/planner_motions.h"
 #include "unbolt/model/project_file.h"
 
+#include <QJsonArray>
 #include <QStringList>
 
 #include <memory>
@@ -21,6 +22,8 @@ int runPreprocessCommand(const QStringList& arguments);
 int runBlockersCommand(const QStringList& arguments);
 int runStatsCommand(const QStringList& arguments);
 int runPlanCommand(const QStringList& arguments);
+int runRecurrencesCommand(const QStringList& arguments);
+int runSplitStackCommand(const QStringList& arguments);
 
 // Options shared by the commands that may preprocess (cli_blocking.cpp).
 struct PreprocessOptions {
@@ -34,6 +37,23 @@ bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, Preproces
 model::ProjectData openModelOrProject(const QString& path, const PreprocessOptions& options);
 // The same, but a bad file is reported on stderr (one line, as badInput) and gives nullopt.
 std::optional<model::ProjectData> openForCommand(const QString& path, const PreprocessOptions& options);
+
+// An assembly with its contact graph, for the commands that need no blocking data: a
+// project's own contacts, or (a model, a project not yet preprocessed) the contact graph
+// computed alone. A bad file is reported on stderr (one line, as badInput) and gives nullopt.
+struct AssemblyWithContacts {
+    model::ProjectData contents;  // what the file holds (a model: just its assembly)
+    gpu::ContactGraph contacts;
+};
+std::optional<AssemblyWithContacts> openWithContacts(const QString& path);
+
+// "3,5,7" or "3-7,9": sorted, distinct part indices; nullopt for anything else.
+std::optional<std::vector<std::uint32_t>> parseIndices(const QString& text);
+// "3 (name), 5 (name)".
+QString partNames(const model::Assembly& assembly, const std::vector<std::uint32_t>& parts);
+// [x, y, z] for JSON and "(x, y, z)" for text (cli_blocking.cpp).
+QJsonArray jsonVector(const Eigen::Vector3d& v);
+QString formatVector(const Eigen::Vector3d& v);
 
 // A path with the .unbolt suffix.
 bool isProjectFile(const QString& path);

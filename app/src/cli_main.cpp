@@ -25,6 +25,10 @@ QString usage()
         "  stats MODEL|PROJECT                     catalog, exhaustion, primitives, T_prep\n"
         "  plan MODEL|PROJECT [--targets IDS] [--base I] [--local-only] [--json FILE]\n"
         "                                          a disassembly sequence (exit 3: a target is out of reach)\n"
+        "  recurrences MODEL|PROJECT --parts IDS [--tolerance T] [--json FILE] [--apply -o OUT.unbolt]\n"
+        "                                          every instance of the selection's constellation\n"
+        "  split-stack MODEL|PROJECT --separators IDS [--json FILE] [--apply -o OUT.unbolt]\n"
+        "                                          the partitions between and beyond the separators\n"
         "\n"
         "Exit status: 0 success, 2 bad input, 3 target unreachable, 1 anything else.\n");
 }
@@ -61,6 +65,10 @@ int main(int argc, char** argv)
             return unbolt::app::runStatsCommand(arguments);
         if (command == QLatin1String("plan"))
             return unbolt::app::runPlanCommand(arguments);
+        if (command == QLatin1String("recurrences"))
+            return unbolt::app::runRecurrencesCommand(arguments);
+        if (command == QLatin1String("split-stack"))
+            return unbolt::app::runSplitStackCommand(arguments);
         return unbolt::app::badInput(
             QCoreApplication::translate("unbolt::app::Cli", "unknown command \"%1\" (try --help)").arg(command));
     } catch (const std::bad_alloc&) {

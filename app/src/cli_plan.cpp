@@ -23,7 +23,22 @@ QString tr(const char* text)
     return QCoreApplication::translate("unbolt::app::Cli", text);
 }
 
-// "3,5,7" or "3-7,9".
+QString formatMotion(const model::Motion& motion)
+{
+    QStringList segments;
+    for (const gpu::PathSegment& s : motion.segments) {
+        const QString d = QStringLiteral("(%1, %2, %3)")
+                              .arg(s.direction.x(), 0, 'f', 4)
+                              .arg(s.direction.y(), 0, 'f', 4)
+                              .arg(s.direction.z(), 0, 'f', 4);
+        segments << (std::isinf(s.length) ? d : QStringLiteral("%1 × %2").arg(d).arg(s.length, 0, 'g', 6));
+    }
+    return QStringLiteral("%1 %2").arg(QLatin1String(model::motionSourceName(motion.source)),
+                                       segments.join(QStringLiteral(" then ")));
+}
+
+}  // namespace
+
 std::optional<std::vector<std::uint32_t>> parseIndices(const QString& text)
 {
     std::vector<std::uint32_t> indices;
@@ -51,22 +66,6 @@ QString partNames(const model::Assembly& assembly, const std::vector<std::uint32
         names << QStringLiteral("%1 (%2)").arg(p).arg(assembly.parts[p].name);
     return names.join(QStringLiteral(", "));
 }
-
-QString formatMotion(const model::Motion& motion)
-{
-    QStringList segments;
-    for (const gpu::PathSegment& s : motion.segments) {
-        const QString d = QStringLiteral("(%1, %2, %3)")
-                              .arg(s.direction.x(), 0, 'f', 4)
-                              .arg(s.direction.y(), 0, 'f', 4)
-                              .arg(s.direction.z(), 0, 'f', 4);
-        segments << (std::isinf(s.length) ? d : QStringLiteral("%1 × %2").arg(d).arg(s.length, 0, 'g', 6));
-    }
-    return QStringLiteral("%1 %2").arg(QLatin1String(model::motionSourceName(motion.source)),
-                                       segments.join(QStringLiteral(" then ")));
-}
-
-}  // namespace
 
 std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents)
 {

@@ -1,6 +1,8 @@
 // Generated examples as assemblies.
 #include "unbolt/model/example_assembly.h"
 
+#include <algorithm>
+
 namespace unbolt::model {
 
 Assembly assemblyFromExample(const examples::Assembly& example)
@@ -29,6 +31,24 @@ Assembly assemblyFromExample(const examples::Assembly& example)
         assembly.parts.push_back(std::move(part));
     }
     return assembly;
+}
+
+gpu::ContactGraph documentedContacts(const examples::Assembly& example)
+{
+    gpu::ContactGraph graph;
+    graph.partCount = example.parts.size();
+    graph.neighbours.resize(example.parts.size());
+    std::vector<std::array<int, 2>> pairs = example.facts.contacts;
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (const auto& [a, b] : pairs) {
+        graph.contacts.push_back({std::uint32_t(a), std::uint32_t(b), 0, 0, {}});
+        graph.neighbours[std::size_t(a)].push_back(std::uint32_t(b));
+        graph.neighbours[std::size_t(b)].push_back(std::uint32_t(a));
+    }
+    for (std::vector<std::uint32_t>& list : graph.neighbours)
+        std::sort(list.begin(), list.end());
+    return graph;
 }
 
 }  // namespace unbolt::model

@@ -145,21 +145,23 @@ bool sameTriangles(const gpu::TriangleMesh& reference, const gpu::TriangleMesh& 
     return a == b;
 }
 
-}  // namespace
-
-std::optional<RigidTransform> matchGeometry(const gpu::TriangleMesh& reference, const gpu::TriangleMesh& other,
-                                            double tolerance)
+// The rigid motions T with other ≈ T(reference), at most `limit` of them, in the order the
+// anchor candidates give them; `triangles`: the triangles must correspond too, else only the
+// vertices.
+std::vector<RigidTransform> matches(const gpu::TriangleMesh& reference, const gpu::TriangleMesh& other,
+                                    double tolerance, std::size_t limit, bool triangles)
 {
+    std::vector<RigidTransform> found;
     if (reference.vertices.size() != other.vertices.size() || reference.triangles.size() != other.triangles.size() ||
         reference.vertices.size() < 3)
-        return std::nullopt;
+        return found;
     const Eigen::Vector3d cr = vertexCentroid(reference);
     const Eigen::Vector3d co = vertexCentroid(other);
     const auto [r1, r2] = anchors(reference, cr);
     const Eigen::Vector3d a1 = reference.vertices[r1] - cr, a2 = reference.vertices[r2] - cr;
     const std::optional<Eigen::Matrix3d> referenceFrame = anchorFrame(a1, a2);
     if (!referenceFrame)
-        return std::nullopt;
+        return found;
 
     // Candidate images of the anchors: vertices of `other` with the same distances.
     const double slack = 4 * tolerance;
@@ -189,7 +191,7 @@ std::optional<RigidTransform> matchGeometry(const gpu::TriangleMesh& reference, 
             if (!otherFrame)
                 continue;
             if (++tried > kMaximumCandidateFrames)
-                return std::nullopt;
+                return found;
             // other = R (reference − cr) + co, and its inverse maps other's vertices back.
             const Eigen::Matrix3d rotation = *otherFrame * referenceFrame->transpose();
             std::fill(hit.begin(), hit.end(), 0);
@@ -203,15 +205,39 @@ std::optional<RigidTransform> matchGeometry(const gpu::TriangleMesh& reference, 
                     otherToReference[i] = std::uint32_t(j);
                 }
             }
-            if (matches && sameTriangles(reference, other, otherToReference)) {
-                RigidTransform transform;
-                transform.rotation = rotation;
-                transform.translation = co - rotation * cr;
-                return transform;
+            if (matches && (!triangles || sameTriangles(reference, other, otherToReference))) {
+                found.push_back({rotation, co - rotation * cr});
+                if (found.size() == limit)
+                    return found;
             }
         }
     }
-    return std::nullopt;
+    return found;
+}
+
+}  // namespace
+
+std::optional<RigidTransform> matchGeometry(const gpu::TriangleMesh& reference, const gpu::TriangleMesh& other,
+                                            double tolerance)
+{
+    const std::vector<RigidTransform> found = matches(reference, other, tolerance, 1, true);
+    return found.empty() ? std::nullopt : std::optional<RigidTransform>(found.front());
+}
+
+std::vector<RigidTransform> geometrySymmetries(const gpu::TriangleMesh& mesh, double tolerance)
+{
+    std::vector<RigidTransform> symmetries =
+        matches(mesh, mesh, tolerance, std::size_t(kMaximumCandidateFrames), false);
+    const auto distance = [](const RigidTransform& t) {
+        return (t.rotation - Eigen::Matrix3d::Identity()).norm() + t.translation.norm();
+    };
+    const auto identity = std::min_element(symmetries.begin(), symmetries.end(),
+                                           [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+    if (identity == symmetries.end())
+        return {RigidTransform{}};
+    std::iter_swap(symmetries.begin(), identity);
+    symmetries.front() = RigidTransform{};  // exactly
+    return symmetries;
 }
 
 int mergeIdenticalGeometries(Assembly& assembly)

@@ -1,6 +1,10 @@
-// unbolt-cli info and generate: output, JSON, exit status and one-line errors.
+// unbolt-cli info, generate, preprocess, blockers, stats, plan, recurrences and split-stack:
+// output, JSON, exit status and one-line errors.
 #include "test_files.h"
 #include "test_meshes.h"
+
+#include "unbolt/model/assembly_import.h"
+#include "unbolt/model/project_file.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -162,6 +166,114 @@ TEST(Cli, PreprocessBlockersAndStatsOnTheContainer)
                    QStringLiteral("zero")})
                   .status,
               2);
+}
+
+// The index of the part named `name` in the imported file (the CLI's numbering).
+QString indexOf(const unbolt::model::Assembly& assembly, const QString& name)
+{
+    for (std::size_t p = 0; p < assembly.parts.size(); ++p)
+        if (assembly.parts[p].name == name)
+            return QString::number(p);
+    ADD_FAILURE() << "no part named " << name.toStdString();
+    return {};
+}
+
+TEST(Cli, RecurrencesFindsEveryLampAndAppliesTheFuses)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("tower.glb"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("tower"), QStringLiteral("--levels"), QStringLiteral("2"),
+                   QStringLiteral("--bays"), QStringLiteral("8"), QStringLiteral("-o"), model})
+                  .status,
+              0);
+    const unbolt::model::Assembly assembly = unbolt::model::importAssembly(model);
+    const QString lamp = indexOf(assembly, QStringLiteral("lamp.bracket.L1.0")) + QLatin1Char(',') +
+                         indexOf(assembly, QStringLiteral("lamp.ring.L1.0"));
+    const CliRun run = cli({QStringLiteral("recurrences"), model, QStringLiteral("--parts"), lamp,
+                            QStringLiteral("--json"), QStringLiteral("-")});
+    ASSERT_EQ(run.status, 0) << run.err.toStdString();
+    const QJsonObject json = QJsonDocument::fromJson(run.out.toUtf8()).object();
+    EXPECT_EQ(json[QStringLiteral("format")].toString(), QStringLiteral("unbolt-recurrences"));
+    EXPECT_EQ(json[QStringLiteral("count")].toInt(), 16);  // a lamp per bay on each of the two upper floors
+    const QJsonArray instances = json[QStringLiteral("instances")].toArray();
+    ASSERT_EQ(instances.size(), 16);
+    QStringList first;
+    for (const QJsonValue& p : instances[0].toObject()[QStringLiteral("parts")].toArray())
+        first << QString::number(p.toInt());
+    EXPECT_EQ(first.join(QLatin1Char(',')), lamp);
+    for (const QJsonValue& instance : instances) {
+        const QJsonArray parts = instance.toObject()[QStringLiteral("parts")].toArray();
+        ASSERT_EQ(parts.size(), 2);
+        EXPECT_TRUE(assembly.parts[std::size_t(parts[0].toInt())].name.startsWith(QStringLiteral("lamp.bracket.")));
+        EXPECT_TRUE(assembly.parts[std::size_t(parts[1].toInt())].name.startsWith(QStringLiteral("lamp.ring.")));
+    }
+
+    const CliRun text = cli({QStringLiteral("recurrences"), model, QStringLiteral("--parts"), lamp});
+    ASSERT_EQ(text.status, 0) << text.err.toStdString();
+    EXPECT_TRUE(text.out.startsWith(QStringLiteral("16 instances"))) << text.out.toStdString();
+
+    // --apply fuses every instance into the project it writes.
+    const QString project = dir.filePath(QStringLiteral("lamps.unbolt"));
+    const CliRun apply = cli({QStringLiteral("recurrences"), model, QStringLiteral("--parts"), lamp,
+                              QStringLiteral("--apply"), QStringLiteral("-o"), project});
+    ASSERT_EQ(apply.status, 0) << apply.err.toStdString();
+    EXPECT_EQ(unbolt::model::readProjectFile(project).partitions.size(), 16u);
+
+    // Bad input: no parts, parts that do not touch, --apply without an output.
+    const QString apart = indexOf(assembly, QStringLiteral("lamp.bracket.L1.0")) + QStringLiteral(",") +
+                          indexOf(assembly, QStringLiteral("ground"));
+    for (const QStringList& arguments :
+         {QStringList{QStringLiteral("recurrences"), model},
+          QStringList{QStringLiteral("recurrences"), model, QStringLiteral("--parts"), apart},
+          QStringList{QStringLiteral("recurrences"), model, QStringLiteral("--parts"), QStringLiteral("x")},
+          QStringList{QStringLiteral("recurrences"), model, QStringLiteral("--parts"), lamp, QStringLiteral("--apply")},
+          QStringList{QStringLiteral("recurrences"), QStringLiteral("/no/such/file.glb"), QStringLiteral("--parts"),
+                      lamp}}) {
+        const CliRun bad = cli(arguments);
+        EXPECT_EQ(bad.status, 2) << arguments.join(QLatin1Char(' ')).toStdString();
+        EXPECT_EQ(bad.err.trimmed().count(QLatin1Char('\n')), 0) << bad.err.toStdString();
+    }
+}
+
+TEST(Cli, SplitStackPrintsThePartitions)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("studs.glb"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("studs"), QStringLiteral("--columns"),
+                   QStringLiteral("1"), QStringLiteral("--rows"), QStringLiteral("1"), QStringLiteral("--layers"),
+                   QStringLiteral("8"), QStringLiteral("-o"), model})
+                  .status,
+              0);
+    const unbolt::model::Assembly assembly = unbolt::model::importAssembly(model);
+    const auto brick = [&](int l) { return indexOf(assembly, QStringLiteral("brick.L%1.c0.r0").arg(l)); };
+    const QString jsonPath = dir.filePath(QStringLiteral("split.json"));
+    const CliRun run = cli({QStringLiteral("split-stack"), model, QStringLiteral("--separators"),
+                            brick(2) + QLatin1Char(',') + brick(5), QStringLiteral("--json"), jsonPath});
+    ASSERT_EQ(run.status, 0) << run.err.toStdString();
+    EXPECT_TRUE(run.out.contains(QStringLiteral("3 partitions"))) << run.out.toStdString();
+    QFile file(jsonPath);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+    EXPECT_EQ(json[QStringLiteral("format")].toString(), QStringLiteral("unbolt-split-stack"));
+    const QJsonArray partitions = json[QStringLiteral("partitions")].toArray();
+    ASSERT_EQ(partitions.size(), 3);
+    // Below: the base plate and layers 0 and 1; between: layers 3 and 4; above: 6 and 7.
+    const auto names = [&](const QJsonValue& partition) {
+        QStringList list;
+        for (const QJsonValue& p : partition.toObject()[QStringLiteral("parts")].toArray())
+            list << assembly.parts[std::size_t(p.toInt())].name;
+        list.sort();
+        return list.join(QLatin1Char(' '));
+    };
+    EXPECT_EQ(names(partitions[0]), QStringLiteral("base plate brick.L0.c0.r0 brick.L1.c0.r0"));
+    EXPECT_EQ(names(partitions[1]), QStringLiteral("brick.L3.c0.r0 brick.L4.c0.r0"));
+    EXPECT_EQ(names(partitions[2]), QStringLiteral("brick.L6.c0.r0 brick.L7.c0.r0"));
+    EXPECT_TRUE(json[QStringLiteral("sections")].toArray()[0].toObject()[QStringLiteral("from")].isNull());
+
+    // One separator is not enough to find an axis.
+    const CliRun one = cli({QStringLiteral("split-stack"), model, QStringLiteral("--separators"), brick(2)});
+    EXPECT_EQ(one.status, 2);
+    EXPECT_TRUE(one.err.startsWith(QStringLiteral("unbolt-cli: split-stack: "))) << one.err.toStdString();
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 # Tests of the model library: import, geometry identity, glTF output, the project document,
-# its item models and its file.
+# its item models and its file, recurring constellations and split stack.
 include(GoogleTest)
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_package(SQLite3 REQUIRED)
 add_executable(unbolt_model_tests
   assembly_import_test.cpp
   bad_input_test.cpp
+  example_contacts.cpp
+  example_contacts.h
   geometry_identity_test.cpp
   gltf_writer_test.cpp
   item_models_test.cpp
@@ -13,6 +15,8 @@ add_executable(unbolt_model_tests
   project_fixtures.cpp
   project_fixtures.h
   project_undo_test.cpp
+  recurrences_test.cpp
+  split_stack_test.cpp
   sqlite_fault_vfs.cpp
   sqlite_fault_vfs.h
   test_files.cpp

@@ -1,7 +1,8 @@
 // Edits of the planning constraints (DESIGN.md §5): fuse and collapse partitions, designate a
 // removal action or a cascaded path, exclude a direction, set the targets, and the two edits
 // that apply a computed result in one step: propagating a constraint to recurrences and
-// splitting a stack (the searches themselves are the planner's; these take their results).
+// splitting a stack (computed by constraint_propagation.h and split_stack.h; these take their
+// results).
 #pragma once
 
 #include "unbolt/model/project_command.h"
@@ -82,14 +83,16 @@ protected:
 };
 
 // Sets the constraint of one unit on every recurrence of its constellation, as one step:
-// either the same fuse on each recurrence's parts or each recurrence's designated motion.
+// either the same fuse on each recurrence's parts or each recurrence's designated motion
+// (propagatedFuse, propagatedMotion). Undo takes them all back in reverse order.
 class PropagateConstraintCommand : public QUndoCommand {
 public:
     PropagateConstraintCommand(Project* project, const std::vector<Partition>& recurrences);
     PropagateConstraintCommand(Project* project, const std::vector<DesignatedMotion>& recurrences);
 };
 
-// Splits a stack assembly into the partitions the split-stack operator computed, as one step.
+// Splits a stack assembly into the partitions the split-stack operator computed
+// (SplitStack::partitions), as one step.
 class SplitStackCommand : public QUndoCommand {
 public:
     SplitStackCommand(Project* project, const std::vector<Partition>& partitions);
