@@ -3,6 +3,7 @@
 // constraint propagated to them reaches each as one undoable edit.
 #include "example_contacts.h"
 
+#include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_propagation.h"
 #include "unbolt/model/project.h"
@@ -270,16 +271,66 @@ TEST(PropagateConstraint, RadialPlugActionTurnsWithEachCylinder)
                  RecurrenceError);
 }
 
-TEST(PropagateConstraint, SampledMotionsBecomeTheNearestSample)
+TEST(PropagateConstraint, SampledMotionsBecomeTheInstancesOwnSamples)
 {
+    // A small preprocessed radial engine: every kind of sampled motion of unit 1's plug, carried
+    // to the other units, is the sample the planner can test for that unit's plug.
+    const auto radial = exampleWithContacts("radial", {{"cylinders", 3}}, false);
+    gpu::BlockingSettings settings;
+    settings.broadResolution = 9;
+    settings.denseResolution = 5;
+    settings.dualMidpoints = 4;
+    settings.backend = gpu::BackendRequest::Cpu;
+    ProjectData data;
+    data.assembly = radial.assembly;
+    data.blocking = blockingData(gpu::preprocess(blockingScene(radial.assembly), settings));
+    Project project;
+    project.reset(data);
+    const gpu::BlockingStore& store = project.data().blocking->store;
+    const std::vector<std::vector<int>>& units = radial.example.facts.recurringGroups;
+    const Recurrences found = findRecurrences(radial.assembly, radial.contacts, sortedParts(units[0]));
+    ASSERT_EQ(found.instances.size(), 3u);
+    const std::uint32_t plug = std::uint32_t(units[0][2]);
+    const gpu::MotionQueries q = store.motions(plug);
+    const std::uint32_t cone = store.motionLayout().cone.sampleCount();
+
+    const gpu::ConeMotion principal = q.coneSample(2, 1);
+    const gpu::DualMotion dual = q.dualSample(0, 2, 3);
+    const std::uint32_t broad = store.broadSampler().nearest(Eigen::Vector3d(0.3, 0.8, 0.5).normalized());
+    Motion dualMotion;
+    dualMotion.source = MotionSource::Dual;
+    dualMotion.sample = std::int64_t(gpu::dualPairIndex(0, 2)) * 4 + 3;
+    dualMotion.segments = {{dual.first, dual.length}, {dual.second, std::numeric_limits<double>::infinity()}};
+    const std::vector<Motion> motions{
+        translationMotion(MotionSource::Principal, 2 * cone + 1, principal.direction), dualMotion,
+        translationMotion(MotionSource::Broad, broad, store.broadSampler().direction(broad))};
+    const StoreUnitMotions planner(store, radial.assembly.up);
+    for (const Motion& motion : motions) {
+        const std::vector<DesignatedMotion> carried = propagatedMotion(project, found, {{plug}, motion});
+        ASSERT_EQ(carried.size(), 3u);
+        for (std::size_t k = 1; k < carried.size(); ++k) {
+            const Motion& m = carried[k].motion;
+            const Eigen::Matrix3d& turn = found.instances[k].motion.rotation;
+            EXPECT_EQ(m.source, motion.source);
+            ASSERT_EQ(m.segments.size(), motion.segments.size());
+            const double apart = (m.segments[0].direction - turn * motion.segments[0].direction).norm();
+            if (motion.source == MotionSource::Broad) {
+                EXPECT_LT(apart, 0.2);  // the nearest of the coarse world samples
+            } else {
+                // The same sample of a congruent part: the turned direction itself.
+                EXPECT_EQ(m.sample, motion.sample);
+                EXPECT_LT(apart, 1e-9);
+            }
+            EXPECT_NO_THROW(planner.blockers(carried[k].parts, m, {}));
+        }
+    }
+
     // Without a store a broad motion cannot name a turned sample: it becomes a path.
-    Motion broad = translationMotion(MotionSource::Broad, 7, Eigen::Vector3d::UnitX());
     const Eigen::Matrix3d quarter = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    const Motion path = carriedMotion(broad, quarter, std::vector<std::uint32_t>{0}, nullptr);
+    const Motion path = carriedMotion(motions[2], quarter, std::vector<std::uint32_t>{0}, nullptr);
     EXPECT_EQ(path.source, MotionSource::Path);
     ASSERT_EQ(path.segments.size(), 1u);
-    EXPECT_LT((path.segments[0].direction - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
-    EXPECT_TRUE(std::isinf(path.segments[0].length));
+    EXPECT_LT((path.segments[0].direction - quarter * motions[2].segments[0].direction).norm(), 1e-12);
 }
 
 }  // namespace
