@@ -139,7 +139,11 @@ Pattern selectionPattern(const Assembly& assembly, const gpu::ContactGraph& cont
 }
 
 // Grows one instance from a seed: position k is matched among the neighbours of the part that
-// position parent[k] matched, backtracking when a later position finds no match.
+// position parent[k] matched, backtracking when a later position finds no match. Placements
+// leave almost no choice, so backtracking is rare; a bounded number of backtracks per seed
+// keeps a pathological model (many coincident congruent parts) from taking forever.
+constexpr std::size_t kBacktracksPerPosition = 64;
+
 class InstanceSearch {
 public:
     InstanceSearch(const Assembly& assembly, const gpu::ContactGraph& contacts, const Pattern& pattern,
@@ -170,6 +174,7 @@ private:
             m_expected[k] = compose(anchorFrame, m_pattern.relative[k]);
         m_matched[0] = seed;
         m_taken[seed] = 1;
+        m_budget = kBacktracksPerPosition * m_pattern.order.size();
         const bool found = match(1);
         for (std::uint32_t p : m_matched)
             m_taken[p] = 0;
@@ -196,6 +201,9 @@ private:
             if (match(k + 1))
                 return true;
             m_taken[candidate] = 0;
+            if (m_budget == 0)
+                break;
+            --m_budget;
         }
         m_matched[k] = 0;
         return false;
@@ -209,6 +217,7 @@ private:
     std::vector<char> m_taken;
     std::vector<std::uint32_t> m_matched;
     std::vector<RigidTransform> m_expected;
+    std::size_t m_budget = 0;  // backtracks the seed may still take
 };
 
 }  // namespace
