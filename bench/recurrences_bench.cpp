@@ -83,7 +83,8 @@ int runRecurrences(const std::vector<std::string>& arguments)
                     separators.push_back(p);
             Stopwatch watch;
             const model::SplitStack stack = model::splitStack(assembly, contacts, separators);
-            split = formatSeconds(watch.seconds()) + " (" + std::to_string(stack.partitions({}).size()) + " partitions)";
+            split =
+                formatSeconds(watch.seconds()) + " (" + std::to_string(stack.partitions({}).size()) + " partitions)";
         }
         table.addRow({c.label, std::to_string(assembly.parts.size()), std::to_string(selection.size()),
                       (documented ? "documented " : "computed ") + formatSeconds(contactSeconds), std::to_string(found),
