@@ -270,6 +270,14 @@ TEST(Cli, SplitStackPrintsThePartitions)
     EXPECT_EQ(names(partitions[2]), QStringLiteral("brick.L6.c0.r0 brick.L7.c0.r0"));
     EXPECT_TRUE(json[QStringLiteral("sections")].toArray()[0].toObject()[QStringLiteral("from")].isNull());
 
+    // --apply fuses the three into the project it writes.
+    const QString project = dir.filePath(QStringLiteral("split.unbolt"));
+    const CliRun apply =
+        cli({QStringLiteral("split-stack"), model, QStringLiteral("--separators"),
+             brick(2) + QLatin1Char(',') + brick(5), QStringLiteral("--apply"), QStringLiteral("-o"), project});
+    ASSERT_EQ(apply.status, 0) << apply.err.toStdString();
+    EXPECT_EQ(unbolt::model::readProjectFile(project).partitions.size(), 3u);
+
     // One separator is not enough to find an axis.
     const CliRun one = cli({QStringLiteral("split-stack"), model, QStringLiteral("--separators"), brick(2)});
     EXPECT_EQ(one.status, 2);

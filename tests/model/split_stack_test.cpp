@@ -142,6 +142,22 @@ TEST(SplitStack, TowerSplitsAtTwoFloorRings)
     EXPECT_TRUE(sameProject(project.data(), before));
 }
 
+TEST(SplitStack, ComponentsReachingAcrossALayerStayUnfused)
+{
+    // Two bricks per layer: separating at one of each pair leaves the other to tie the layers
+    // below and above together, so nothing lies wholly between the separators.
+    const auto studs = exampleWithContacts("studs", {{"columns", 2}, {"rows", 1}, {"layers", 8}}, false);
+    const std::vector<std::uint32_t> separators{test::partNamed(studs.assembly, QStringLiteral("brick.L2.c0.r0")),
+                                                test::partNamed(studs.assembly, QStringLiteral("brick.L5.c0.r0"))};
+    const SplitStack stack = splitStack(studs.assembly, studs.contacts, separators);
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t p = 0; p < studs.assembly.parts.size(); ++p)
+        if (p != separators[0] && p != separators[1])
+            others.push_back(p);
+    EXPECT_EQ(stack.unassigned, others);
+    EXPECT_TRUE(stack.partitions(QStringLiteral("Stack")).empty());
+}
+
 TEST(SplitStack, NeedsSeparatorsAtTwoPlaces)
 {
     const auto studs = exampleWithContacts("studs", {{"columns", 1}, {"rows", 1}, {"layers", 4}}, false);
