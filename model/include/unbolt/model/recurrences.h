@@ -31,7 +31,7 @@ struct Recurrence {
 struct Recurrences {
     std::vector<std::uint32_t> selection;  // sorted
     std::uint32_t anchor = 0;              // the selected part the search seeds from
-    std::vector<Recurrence> instances;     // the selection itself first, then by anchor index
+    std::vector<Recurrence> instances;     // the selection itself first, then by seed index
 };
 
 // Placement errors are measured as the largest displacement of a corner of the part's local
@@ -46,10 +46,10 @@ constexpr double kDefaultRecurrenceTolerance = 1e-3;
 // a symmetry of p's geometry (T_a′ likewise up to one of the anchor's: files whose instances
 // were detected may turn congruent parts' frames by one). Seeds are the parts with the
 // anchor's geometry (the selected geometry with the fewest parts, then vertices), grown along
-// contacts in breadth-first order with backtracking. Instances are
-// disjoint: the selection comes first, then instances are accepted greedily by ascending seed
-// index, each the first complete mapping found. Throws RecurrenceError for a bad selection
-// (a selection of two or more parts must be connected in `contacts`).
+// contacts in breadth-first order with (bounded) backtracking. Instances are disjoint: the
+// selection comes first, then instances are accepted greedily by ascending seed index, each
+// the first complete mapping found. Throws RecurrenceError for a bad selection (a selection
+// of two or more parts must be connected in `contacts`).
 Recurrences findRecurrences(const Assembly& assembly, const gpu::ContactGraph& contacts,
                             std::span<const std::uint32_t> selection, double tolerance = kDefaultRecurrenceTolerance);
 
