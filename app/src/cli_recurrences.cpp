@@ -105,22 +105,24 @@ std::optional<int> writeJson(const QString& path, const QJsonObject& json)
     return std::nullopt;
 }
 
-// Applies the fuses to the document as one undoable edit and writes it to `output`.
-std::optional<int> applyFuses(AssemblyWithContacts& opened, const QString& output,
+// Applies the fuses to the document as one undoable edit and writes it to `output`; says so
+// on standard output unless the JSON goes there.
+std::optional<int> applyFuses(AssemblyWithContacts& opened, const EditOptions& options,
                               const std::function<QUndoCommand*(model::Project&)>& edit)
 {
     model::Project project;
     project.reset(std::move(opened.contents));
     project.undoStack()->push(edit(project));
     try {
-        model::writeProjectFile(output, project.data());
+        model::writeProjectFile(options.output, project.data());
     } catch (const model::ProjectFileError& error) {
         return badInput(QString::fromUtf8(error.what()));
     }
-    QTextStream(stdout) << tr("Applied \"%1\": %2 partitions, written to %3\n")
-                               .arg(project.undoStack()->text(0))
-                               .arg(project.data().partitions.size())
-                               .arg(output);
+    if (options.jsonPath != QLatin1String("-"))
+        QTextStream(stdout) << tr("Applied \"%1\": %2 partitions, written to %3\n")
+                                   .arg(project.undoStack()->text(0))
+                                   .arg(project.data().partitions.size())
+                                   .arg(options.output);
     return std::nullopt;
 }
 
@@ -215,7 +217,7 @@ int runRecurrencesCommand(const QStringList& arguments)
         if (found.selection.size() < 2)
             return badInput(tr("recurrences: --apply fuses each instance, which needs two or more parts"));
         const model::Partition fuse{tr("Recurrence"), found.selection};
-        if (const auto status = applyFuses(*opened, options.output, [&](model::Project& project) {
+        if (const auto status = applyFuses(*opened, options, [&](model::Project& project) {
                 return new model::PropagateConstraintCommand(&project, model::propagatedFuse(project, found, fuse));
             }))
             return *status;
@@ -283,7 +285,7 @@ int runSplitStackCommand(const QStringList& arguments)
         out << tr("%1 partitions\n").arg(partitions.size());
     }
     if (options.apply)
-        if (const auto status = applyFuses(*opened, options.output, [&](model::Project& project) {
+        if (const auto status = applyFuses(*opened, options, [&](model::Project& project) {
                 std::vector<model::Partition> accepted;
                 for (const model::Partition& p : partitions)
                     if (project.partitionProblem(p.parts).isEmpty())
