@@ -10,9 +10,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <tuple>
 
 namespace unbolt::gpu {
@@ -58,9 +60,66 @@ SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
     return out;
 }
 
+// Entries with more feature-pair candidates than this are generated and held one at a time:
+// two such entries side by side are what exhausts memory, one alone fits.
+constexpr double kHugeEntryCandidates = 2e8;
+
+double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
+{
+    return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
+           double(a.mesh.triangles.size()) * double(b.mesh.vertices.size()) +
+           double(a.edges.size()) * double(b.edges.size());
+}
+
+// A single slot, taken by the thread that builds a huge entry and given back by whichever
+// thread finishes that entry's last chunk (so not a mutex). Once a chunk fails or is
+// cancelled the slot is abandoned: waiting threads stop waiting, and the stage ends with the
+// first error.
+class HugeEntryGate {
+public:
+    // Waits for the slot; a cancelled run stops waiting (the chunks that would have given the
+    // slot back are then skipped).
+    void take(const TaskControl* control)
+    {
+        std::unique_lock lock(m_mutex);
+        while (m_taken && !m_abandoned) {
+            m_free.wait_for(lock, std::chrono::milliseconds(50));
+            if (control)
+                control->throwIfCancelled();
+        }
+        if (m_abandoned)
+            throw std::runtime_error("sampling was abandoned");
+        m_taken = true;
+    }
+    void give()
+    {
+        update([&] { m_taken = false; });
+    }
+    void abandon()
+    {
+        update([&] { m_abandoned = true; });
+    }
+
+private:
+    template <typename Change>
+    void update(Change change)
+    {
+        {
+            std::lock_guard lock(m_mutex);
+            change();
+        }
+        m_free.notify_all();
+    }
+
+    std::mutex m_mutex;
+    std::condition_variable m_free;
+    bool m_taken = false, m_abandoned = false;
+};
+
 // One catalog entry while its chunks are sampled.
 struct EntryWork {
     std::once_flag built;
+    bool huge = false;  // holds the HugeEntryGate until its last chunk is done
     std::optional<PrimitiveBvh> bvh;
     RayShortcuts shortcuts;
     std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
@@ -75,17 +134,19 @@ struct PairChunk {
 
 // Everything chunks share: the inputs, the entries and the results they merge.
 struct Stage {
-    Stage(const SamplingInputs& inputs, std::size_t entryCount, Backend backend, BlockingStore& results,
-          PreprocessStatistics& statistics)
-        : in(inputs), sampler(results.broadSampler()), entries(std::make_unique<EntryWork[]>(entryCount)),
-          executors(backend), store(results), stats(statistics)
+    Stage(const SamplingInputs& inputs, const TaskControl* task, std::size_t entryCount, Backend backend,
+          BlockingStore& results, PreprocessStatistics& statistics)
+        : in(inputs), control(task), sampler(results.broadSampler()),
+          entries(std::make_unique<EntryWork[]>(entryCount)), executors(backend), store(results), stats(statistics)
     {
     }
 
     const SamplingInputs& in;
+    const TaskControl* control;
     const CubeMapSampler& sampler;
     std::unique_ptr<EntryWork[]> entries;
     RayExecutorPool executors;
+    HugeEntryGate hugeEntries;
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
@@ -178,11 +239,21 @@ private:
     {
         EntryWork& work = m_work;
         std::call_once(work.built, [&] {
+            // Chunks are taken in entry order, so every chunk of the entry holding the gate is
+            // already on a worker that needs nothing more: the wait always ends.
+            work.huge = candidatePairs(m_ga, m_gb) > kHugeEntryCandidates;
+            if (work.huge)
+                m_stage.hugeEntries.take(m_stage.control);
             const auto start = std::chrono::steady_clock::now();
-            EntryPrimitives primitives =
-                generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives);
-            work.bvh.emplace(primitives.primitives);
-            primitives.primitives = {};  // the BVH holds its own packed copy
+            EntryPrimitives primitives;
+            try {
+                primitives = generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives);
+                work.bvh.emplace(std::move(primitives.primitives));
+            } catch (...) {
+                if (work.huge)
+                    m_stage.hugeEntries.give();
+                throw;
+            }
             work.counts = std::move(primitives);
             if (m_in.settings.solidCores) {
                 work.shortcuts.root = work.bvh->empty() ? nullptr : &work.bvh->nodes().front();
@@ -247,6 +318,8 @@ private:
             stats.tiedFacePairs += counts.tiedFacePairs;
             stats.coverPrimitives += counts.coverPrimitives;
             m_work.bvh.reset();
+            if (m_work.huge)
+                m_stage.hugeEntries.give();
         }
     }
 
@@ -276,7 +349,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
                            PreprocessStatistics& stats, TaskControl* control)
 {
     const std::vector<PairList> groups = inputs.catalog.pairsByEntry();
-    Stage stage(inputs, groups.size(), backend, store, stats);
+    Stage stage(inputs, control, groups.size(), backend, store, stats);
     std::vector<PairChunk> chunks;
     for (std::uint32_t e = 0; e < groups.size(); ++e) {
         for (std::size_t begin = 0; begin < groups[e].size(); begin += kPairsPerChunk)
@@ -288,7 +361,12 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
         chunks.size(),
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t c = begin; c < end; ++c) {
-                ChunkSampler(stage, chunks[c]).run(groups[chunks[c].entry], chunks[c]);
+                try {
+                    ChunkSampler(stage, chunks[c]).run(groups[chunks[c].entry], chunks[c]);
+                } catch (...) {
+                    stage.hugeEntries.abandon();  // an entry this chunk held may never finish now
+                    throw;
+                }
                 const std::size_t finished = ++done;
                 if (control)
                     control->report(0.2 + 0.8 * double(finished) / double(chunks.size()), "sampling blocking");

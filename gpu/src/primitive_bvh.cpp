@@ -101,11 +101,27 @@ std::uint32_t sahSplit(std::vector<BuildItem>& items, std::uint32_t begin, std::
 
 }  // namespace
 
-PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
+PrimitiveBvh::PrimitiveBvh(std::vector<CSpacePrimitive> primitives)
 {
     const std::size_t n = primitives.size();
     if (n == 0)
         return;
+    // Packed first and the input freed, so that an entry of tens of millions of primitives
+    // never holds both forms while its tree is built (DESIGN.md §3: memory bounded).
+    m_primitives.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const CSpacePrimitive& source = primitives[i];
+        PackedPrimitive& p = m_primitives[i];
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 3; ++k)
+                p.corners[c][k] = source.corners[std::size_t(c)][k];
+        for (int k = 0; k < 3; ++k)
+            p.normal[k] = source.normal[k];
+        p.cornerCount = std::uint8_t(source.cornerCount());
+        p.twoSided = source.twoSided ? 1 : 0;
+    }
+    primitives = {};
+
     std::vector<BuildItem> items(n);
     double scale = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -115,11 +131,12 @@ PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
             item.lo[k] = std::numeric_limits<double>::infinity();
             item.hi[k] = -item.lo[k];
         }
-        for (int c = 0; c < primitives[i].cornerCount(); ++c)
+        const PackedPrimitive& p = m_primitives[i];
+        for (int c = 0; c < p.cornerCount; ++c)
             for (int k = 0; k < 3; ++k) {
-                item.lo[k] = std::min(item.lo[k], primitives[i].corners[std::size_t(c)][k]);
-                item.hi[k] = std::max(item.hi[k], primitives[i].corners[std::size_t(c)][k]);
-                scale = std::max(scale, std::abs(primitives[i].corners[std::size_t(c)][k]));
+                item.lo[k] = std::min(item.lo[k], p.corners[c][k]);
+                item.hi[k] = std::max(item.hi[k], p.corners[c][k]);
+                scale = std::max(scale, std::abs(p.corners[c][k]));
             }
         for (int k = 0; k < 3; ++k)
             item.centre[k] = 0.5 * (item.lo[k] + item.hi[k]);
@@ -127,7 +144,7 @@ PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
     // Boxes grow by a hair so that rounding in the slab test can never lose a hit.
     const double pad = 1e-12 * std::max(scale, 1e-300);
 
-    m_nodes.reserve(2 * n / kLeafSize + 2);
+    m_nodes.reserve(n + 2);  // surface-area splits leave about 0.65 nodes per primitive
     struct Task {
         std::uint32_t node, begin, end;
     };
@@ -178,17 +195,23 @@ PrimitiveBvh::PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives)
         tasks.push_back({node.first + 1, middle, task.end});
     }
 
-    m_primitives.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const CSpacePrimitive& source = primitives[items[i].index];
-        PackedPrimitive& p = m_primitives[i];
-        for (int c = 0; c < 4; ++c)
-            for (int k = 0; k < 3; ++k)
-                p.corners[c][k] = source.corners[std::size_t(c)][k];
-        for (int k = 0; k < 3; ++k)
-            p.normal[k] = source.normal[k];
-        p.cornerCount = std::uint8_t(source.cornerCount());
-        p.twoSided = source.twoSided ? 1 : 0;
+    // Into leaf order in place, cycle by cycle: slot i takes the primitive items[i] names.
+    std::vector<bool> placed(n, false);
+    for (std::size_t start = 0; start < n; ++start) {
+        if (placed[start])
+            continue;
+        const PackedPrimitive first = m_primitives[start];
+        std::size_t slot = start;
+        while (true) {
+            placed[slot] = true;
+            const std::size_t source = items[slot].index;
+            if (source == start) {
+                m_primitives[slot] = first;
+                break;
+            }
+            m_primitives[slot] = m_primitives[source];
+            slot = source;
+        }
     }
 }
 

@@ -14,7 +14,7 @@ namespace unbolt::gpu {
 class PrimitiveBvh {
 public:
     PrimitiveBvh() = default;
-    explicit PrimitiveBvh(const std::vector<CSpacePrimitive>& primitives);
+    explicit PrimitiveBvh(std::vector<CSpacePrimitive> primitives);
 
     bool empty() const { return m_primitives.empty(); }
     std::size_t size() const { return m_primitives.size(); }
