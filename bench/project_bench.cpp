@@ -6,6 +6,7 @@
 #include "bench_table.h"
 
 #include "unbolt/examples/generators.h"
+#include "unbolt/gpu/contact_serialization.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/example_assembly.h"
 #include "unbolt/model/project_file.h"
@@ -53,6 +54,54 @@ void generateAndPreprocess(model::ProjectData& data, const examples::Parameters&
                   formatSeconds(preprocessWatch.seconds()), "", ""});
 }
 
+int failed(const model::ProjectFileError& error)
+{
+    std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
+    return 1;
+}
+
+int printed(const Table& table)
+{
+    std::printf("%s", table.toString().c_str());
+    std::printf("peak memory %s MiB\n", formatCount(peakMemoryMiB()).c_str());
+    return 0;
+}
+
+// Reopens `path` and breaks the time down: the store and the contacts decoded alone (from
+// their bytes in memory), the rest (SQLite reads, checksums, meshes, document) by difference.
+int reopenOnly(const QString& path)
+{
+    Table table({"step", "time", "file", "notes"});
+    try {
+        Stopwatch watch;
+        const model::ProjectData data = model::readProjectFile(path);
+        const double total = watch.seconds();
+        table.addRow({"reopen", formatSeconds(total), megabytes(QFileInfo(path).size()),
+                      std::to_string(data.assembly.parts.size()) + " parts" +
+                          (total <= 2 ? ", target <= 2 s met" : ", target <= 2 s MISSED")});
+        if (data.blocking) {
+            const std::vector<std::uint8_t> store = data.blocking->store.serialize();
+            Stopwatch storeWatch;
+            const gpu::BlockingStore decoded = gpu::BlockingStore::deserialize(store);
+            const double storeSeconds = storeWatch.seconds();
+            const std::vector<std::uint8_t> contacts = gpu::serializeContacts(data.blocking->contacts);
+            Stopwatch contactsWatch;
+            const gpu::ContactGraph graph = gpu::deserializeContacts(contacts);
+            const double contactsSeconds = contactsWatch.seconds();
+            table.addRow({"  the store decoded alone", formatSeconds(storeSeconds), megabytes(qint64(store.size())),
+                          std::to_string(decoded.storedDirectedPairs()) + " directed pairs, " +
+                              megabytes(qint64(decoded.byteSize())) + " in memory"});
+            table.addRow({"  the contacts decoded alone", formatSeconds(contactsSeconds),
+                          megabytes(qint64(contacts.size())), ""});
+            table.addRow({"  the rest (SQLite, checksums, meshes, document)",
+                          formatSeconds(total - storeSeconds - contactsSeconds), "", "by difference"});
+        }
+    } catch (const model::ProjectFileError& error) {
+        return failed(error);
+    }
+    return printed(table);
+}
+
 int runProject(const std::vector<std::string>& arguments)
 {
     examples::Parameters tower{{"levels", 10}, {"bays", 32}};
@@ -61,18 +110,8 @@ int runProject(const std::vector<std::string>& arguments)
     settings.denseResolution = 9;
     settings.dualMidpoints = 4;
     std::string keep, from;
-    if (arguments.size() == 2 && arguments[0] == "--reopen") {  // time reopening an existing file only
-        Stopwatch watch;
-        try {
-            const model::ProjectData data = model::readProjectFile(QString::fromStdString(arguments[1]));
-            std::printf("reopened %zu parts in %s\n", data.assembly.parts.size(),
-                        formatSeconds(watch.seconds()).c_str());
-        } catch (const model::ProjectFileError& error) {
-            std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
-            return 1;
-        }
-        return 0;
-    }
+    if (arguments.size() == 2 && arguments[0] == "--reopen")  // time reopening an existing file only
+        return reopenOnly(QString::fromStdString(arguments[1]));
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
         if (i + 1 == arguments.size()) {
@@ -113,8 +152,7 @@ int runProject(const std::vector<std::string>& arguments)
         try {
             data = model::readProjectFile(QString::fromStdString(from));
         } catch (const model::ProjectFileError& error) {
-            std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
-            return 1;
+            return failed(error);
         }
         settings = data.preprocessing;
     } else {
@@ -166,12 +204,9 @@ int runProject(const std::vector<std::string>& arguments)
         table.addRow({"  the store decoded alone", formatSeconds(decodeWatch.seconds()),
                       megabytes(qint64(bytes.size())), "gpu::BlockingStore::deserialize, timed on its own"});
     } catch (const model::ProjectFileError& error) {
-        std::fprintf(stderr, "unbolt-bench project: %s\n", error.what());
-        return 1;
+        return failed(error);
     }
-    std::printf("%s", table.toString().c_str());
-    std::printf("peak memory %s MiB\n", formatCount(peakMemoryMiB()).c_str());
-    return 0;
+    return printed(table);
 }
 
 const bool registered = [] {

@@ -9,7 +9,10 @@ namespace unbolt::gpu {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4B4C4255;  // "UBLK"
-constexpr std::uint32_t kVersion = 2;         // 1: broad samples only (still read)
+// 1: broad samples only; 2: directed records with a 5-byte header per mask (both still read);
+// 3: records grouped by moving part, the seven mask encodings packed in 14 bits and a word
+// count only for run lists (about 40% of version 2's bytes).
+constexpr std::uint32_t kVersion = 3;
 
 class Writer {
 public:
@@ -18,6 +21,11 @@ public:
     {
         const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
         m_bytes.insert(m_bytes.end(), p, p + sizeof(T));
+    }
+    void putWords(std::span<const std::uint32_t> words)
+    {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(words.data());
+        m_bytes.insert(m_bytes.end(), p, p + words.size_bytes());
     }
     std::vector<std::uint8_t> take() { return std::move(m_bytes); }
 
@@ -37,6 +45,16 @@ public:
         std::memcpy(&value, m_bytes.data() + m_offset, sizeof(T));
         m_offset += sizeof(T);
         return value;
+    }
+    // Appends `count` 32-bit words to `out`.
+    void getWords(std::size_t count, std::vector<std::uint32_t>& out)
+    {
+        if (count > remaining() / 4)
+            throw StoreFormatError("blocking data is truncated");
+        const std::size_t at = out.size();
+        out.resize(at + count);
+        std::memcpy(out.data() + at, m_bytes.data() + m_offset, count * 4);
+        m_offset += count * 4;
     }
     std::size_t remaining() const { return m_bytes.size() - m_offset; }
 
@@ -96,52 +114,69 @@ void BlockingStore::finish()
         m_neighbours[m_pairs[i].lower].push_back({m_pairs[i].higher, i});
         m_neighbours[m_pairs[i].higher].push_back({m_pairs[i].lower, i});
     }
-    m_directed.resize(m_partCount);
-    for (std::vector<DirectedBlocking>& records : m_directed)
-        std::sort(records.begin(), records.end(),
+    if (std::all_of(m_unfinished.begin(), m_unfinished.end(),
+                    [](const std::vector<DirectedBlocking>& part) { return part.empty(); }))
+        return;
+    // Records already laid out (a second finish) join the new ones, part by part.
+    DirectedRecords records(m_records.coneSamples(), m_records.dualSamples());
+    std::vector<std::uint64_t> first(m_partCount + 1, 0);
+    for (std::uint32_t p = 0; p < m_partCount; ++p) {
+        std::vector<DirectedBlocking> part =
+            p < m_unfinished.size() ? std::move(m_unfinished[p]) : std::vector<DirectedBlocking>();
+        for (const DirectedRecord r : partRecords(p))
+            part.push_back(r.toBlocking());
+        std::sort(part.begin(), part.end(),
                   [](const DirectedBlocking& x, const DirectedBlocking& y) { return x.blocker < y.blocker; });
+        first[p] = records.size();
+        for (const DirectedBlocking& r : part)
+            records.append(r);
+    }
+    first[m_partCount] = records.size();
+    m_records = std::move(records);
+    m_firstRecord = std::move(first);
+    m_unfinished.clear();
 }
 
 void BlockingStore::setMotionLayout(MotionLayout layout, std::vector<MotionAxes> axes)
 {
     m_layout = std::move(layout);
     m_axes = std::move(axes);
-    m_directed.assign(m_partCount, {});
+    m_records = DirectedRecords(m_layout.cone.sampleCount(), m_layout.dualSampleCount());
+    m_firstRecord.assign(m_partCount + 1, 0);
+    m_unfinished.clear();
 }
 
 void BlockingStore::setDirected(std::uint32_t moving, DirectedBlocking blocking)
 {
     if (blocking.empty())
         return;
-    if (m_directed.size() < m_partCount)
-        m_directed.resize(m_partCount);
-    m_directed[moving].push_back(std::move(blocking));
+    if (m_unfinished.size() < m_partCount)
+        m_unfinished.resize(m_partCount);
+    m_unfinished[moving].push_back(std::move(blocking));
+}
+
+DirectedRecordRange BlockingStore::partRecords(std::uint32_t moving) const
+{
+    if (std::size_t(moving) + 1 >= m_firstRecord.size())
+        return m_records.range(0, 0);
+    return m_records.range(m_firstRecord[moving], m_firstRecord[moving + 1]);
 }
 
 MotionQueries BlockingStore::motions(std::uint32_t moving) const
 {
     static const MotionAxes noAxes;
-    return MotionQueries(m_layout, m_axes.empty() ? noAxes : m_axes[moving],
-                         moving < m_directed.size() ? std::span<const DirectedBlocking>(m_directed[moving])
-                                                    : std::span<const DirectedBlocking>());
+    return MotionQueries(m_layout, moving < m_axes.size() ? m_axes[moving] : noAxes, partRecords(moving));
 }
 
-const DirectedBlocking* BlockingStore::directed(std::uint32_t moving, std::uint32_t blocker) const
+std::optional<DirectedRecord> BlockingStore::directed(std::uint32_t moving, std::uint32_t blocker) const
 {
-    if (moving >= m_directed.size())
-        return nullptr;
-    const std::vector<DirectedBlocking>& records = m_directed[moving];
-    auto it = std::lower_bound(records.begin(), records.end(), blocker,
-                               [](const DirectedBlocking& r, std::uint32_t b) { return r.blocker < b; });
-    return it != records.end() && it->blocker == blocker ? &*it : nullptr;
-}
-
-std::size_t BlockingStore::storedDirectedPairs() const
-{
-    std::size_t n = 0;
-    for (const std::vector<DirectedBlocking>& records : m_directed)
-        n += records.size();
-    return n;
+    const DirectedRecordRange records = partRecords(moving);
+    const std::span<const DirectedEntry> entries = records.entries();
+    auto it = std::lower_bound(entries.begin(), entries.end(), blocker,
+                               [](const DirectedEntry& e, std::uint32_t b) { return e.blocker < b; });
+    if (it == entries.end() || it->blocker != blocker)
+        return std::nullopt;
+    return records[std::size_t(it - entries.begin())];
 }
 
 std::vector<std::uint32_t> BlockingStore::broadBlockers(std::span<const std::uint32_t> members, std::uint32_t sample,
@@ -181,15 +216,15 @@ StoreSizes BlockingStore::sizes() const
     StoreSizes sizes;
     for (const PairEntry& p : m_pairs)
         sizes.broad += sizeof(PairEntry) + p.broad.words().size() * sizeof(std::uint64_t);
-    for (const std::vector<DirectedBlocking>& records : m_directed)
-        for (const DirectedBlocking& r : records) {
-            for (const CompactMask& m : r.dense)
-                sizes.dense += m.byteSize();
-            sizes.depth += sizeof(r.depth) + sizeof(r.blocker);
-            sizes.dual += r.dual.byteSize();
-        }
+    // A record's entry counts as depth (blocker, flags, offsets); its words as dense or dual.
+    for (const DirectedRecord r : m_records.range()) {
+        for (int k = 0; k < 6; ++k)
+            sizes.dense += r.dense(k).data().size() * sizeof(std::uint32_t);
+        sizes.dual += r.dual().data().size() * sizeof(std::uint32_t);
+    }
+    sizes.depth = m_records.size() * sizeof(DirectedEntry) + m_records.depthCount() * sizeof(double);
     sizes.total = sizeof(*this) + sizes.broad + sizes.dense + sizes.depth + sizes.dual +
-                  m_axes.size() * sizeof(MotionAxes) + m_directed.size() * sizeof(std::vector<DirectedBlocking>);
+                  m_axes.size() * sizeof(MotionAxes) + m_firstRecord.size() * sizeof(std::uint64_t);
     return sizes;
 }
 
@@ -271,24 +306,141 @@ SampleMask BlockingStore::freeBroadSamples(std::uint32_t moving, const std::vect
 
 namespace {
 
-void putMask(Writer& out, const CompactMask& mask)
+constexpr std::uint16_t encodingBits(const std::array<MaskEncoding, 7>& encoding)
 {
-    out.put(std::uint8_t(mask.encoding()));
-    out.put(std::uint32_t(mask.data().size()));
-    for (std::uint32_t w : mask.data())
-        out.put(w);
+    std::uint16_t bits = 0;
+    for (std::size_t k = 0; k < 7; ++k)
+        bits |= std::uint16_t(unsigned(encoding[k]) << (2 * k));
+    return bits;
 }
 
-CompactMask getMask(Reader& in, std::uint32_t size)
+std::uint8_t finiteFlags(const DirectedRecord& r)
 {
-    const auto encoding = in.get<std::uint8_t>();
-    const auto count = in.get<std::uint32_t>();
-    if (count > in.remaining() / 4)
+    std::uint8_t finite = 0;
+    for (int k = 0; k < 6; ++k)
+        finite |= std::uint8_t((r.depth(k) < DirectedBlocking::infinity() ? 1 : 0) << k);
+    return finite;
+}
+
+// The finite depths that `finite` flags, in axis order.
+void readDepths(Reader& in, std::uint8_t finite, std::vector<double>& depths)
+{
+    depths.clear();
+    for (int k = 0; k < 6; ++k)
+        if (finite & (1 << k))
+            depths.push_back(in.get<double>());
+}
+
+// Reads the directed records of version 2: (moving, blocker, flags, depths, then per mask its
+// encoding, word count and words), sorted by (moving, blocker).
+void readDirectedV2(Reader& in, std::uint32_t parts, DirectedRecords& flat, std::vector<std::uint64_t>& first)
+{
+    const std::uint64_t records = in.get<std::uint64_t>();
+    if (records > in.remaining() / 44)
         throw StoreFormatError("blocking data is truncated");
-    std::vector<std::uint32_t> data(count);
-    for (std::uint32_t& w : data)
-        w = in.get<std::uint32_t>();
-    return CompactMask::fromParts(CompactMask::Encoding(encoding), size, std::move(data));
+    flat.reserve(records, std::min<std::uint64_t>(6 * records, in.remaining() / 8), in.remaining() / 4);
+    std::uint32_t previousMoving = 0, previousBlocker = 0;
+    std::vector<double> depths;
+    std::vector<std::uint32_t> words;
+    for (std::uint64_t i = 0; i < records; ++i) {
+        const std::uint32_t moving = in.get<std::uint32_t>();
+        const std::uint32_t blocker = in.get<std::uint32_t>();
+        if (moving >= parts || blocker >= parts || moving == blocker ||
+            (i > 0 && std::tie(moving, blocker) <= std::tie(previousMoving, previousBlocker)))
+            throw StoreFormatError("blocking data is corrupt (directed pair out of order or range)");
+        for (std::uint32_t p = i > 0 ? previousMoving + 1 : 0; p <= moving; ++p)
+            first[p] = i;
+        previousMoving = moving;
+        previousBlocker = blocker;
+        const std::uint8_t finite = in.get<std::uint8_t>();
+        if (finite >= 64)
+            throw StoreFormatError("blocking data is corrupt (depth flags)");
+        readDepths(in, finite, depths);
+        std::array<MaskEncoding, 7> encoding;
+        std::array<std::uint32_t, 7> counts;
+        words.clear();
+        for (std::size_t k = 0; k < 7; ++k) {
+            encoding[k] = MaskEncoding(in.get<std::uint8_t>());
+            counts[k] = in.get<std::uint32_t>();
+            in.getWords(counts[k], words);
+        }
+        flat.appendChecked(blocker, finite, depths, encoding, counts, words);
+    }
+    for (std::uint32_t p = records > 0 ? previousMoving + 1 : 0; p <= parts; ++p)
+        first[p] = records;
+}
+
+void writeDirectedV3(Writer& out, std::uint32_t parts, const std::vector<std::uint64_t>& first,
+                     const DirectedRecords& records)
+{
+    out.put(std::uint64_t(records.size()));
+    for (std::uint32_t p = 0; p < parts; ++p)
+        out.put(std::uint32_t(first[p + 1] - first[p]));
+    for (const DirectedRecord r : records.range()) {
+        std::array<MaskEncoding, 7> encoding;
+        for (int k = 0; k < 7; ++k)
+            encoding[std::size_t(k)] = (k < 6 ? r.dense(k) : r.dual()).encoding();
+        const std::uint8_t finite = finiteFlags(r);
+        out.put(r.blocker());
+        out.put(finite);
+        out.put(encodingBits(encoding));
+        for (int k = 0; k < 6; ++k)
+            if (finite & (1 << k))
+                out.put(r.depth(k));
+        for (int k = 0; k < 7; ++k)
+            if (encoding[std::size_t(k)] == MaskEncoding::Runs)
+                out.put(std::uint32_t((k < 6 ? r.dense(k) : r.dual()).data().size()));
+        for (int k = 0; k < 7; ++k)
+            out.putWords((k < 6 ? r.dense(k) : r.dual()).data());
+    }
+}
+
+// Version 3: the record count, each part's number of records, then per record the blocker,
+// the depth flags, the packed encodings, the finite depths, the run lists' word counts and the
+// masks' words.
+void readDirectedV3(Reader& in, std::uint32_t parts, DirectedRecords& flat, std::vector<std::uint64_t>& first)
+{
+    const std::uint64_t records = in.get<std::uint64_t>();
+    if (records > in.remaining() / 7 || std::uint64_t(parts) * 4 > in.remaining())
+        throw StoreFormatError("blocking data is truncated");
+    std::uint64_t total = 0;
+    for (std::uint32_t p = 0; p < parts; ++p) {
+        first[p] = total;
+        total += in.get<std::uint32_t>();
+    }
+    first[parts] = total;
+    if (total != records)
+        throw StoreFormatError("blocking data is corrupt (record counts)");
+    flat.reserve(records, std::min<std::uint64_t>(6 * records, in.remaining() / 8), in.remaining() / 4);
+    const std::uint32_t bitWords[2] = {(flat.coneSamples() + 31) / 32, (flat.dualSamples() + 31) / 32};
+    std::vector<double> depths;
+    std::vector<std::uint32_t> words;
+    for (std::uint32_t moving = 0; moving < parts; ++moving)
+        for (std::uint64_t i = first[moving]; i < first[moving + 1]; ++i) {
+            const std::uint32_t blocker = in.get<std::uint32_t>();
+            if (blocker >= parts || blocker == moving ||
+                (i > first[moving] && blocker <= flat[std::size_t(i - 1)].blocker()))
+                throw StoreFormatError("blocking data is corrupt (directed pair out of order or range)");
+            const std::uint8_t finite = in.get<std::uint8_t>();
+            const std::uint16_t packed = in.get<std::uint16_t>();
+            if (finite >= 64 || packed >> 14 != 0)
+                throw StoreFormatError("blocking data is corrupt (record flags)");
+            readDepths(in, finite, depths);
+            std::array<MaskEncoding, 7> encoding;
+            std::array<std::uint32_t, 7> counts{};
+            std::uint64_t count = 0;
+            for (std::size_t k = 0; k < 7; ++k) {
+                encoding[k] = MaskEncoding(packed >> (2 * k) & 3);
+                if (encoding[k] == MaskEncoding::Bits)
+                    counts[k] = bitWords[k < 6 ? 0 : 1];
+                else if (encoding[k] == MaskEncoding::Runs)
+                    counts[k] = in.get<std::uint32_t>();
+                count += counts[k];
+            }
+            words.clear();
+            in.getWords(count, words);
+            flat.appendChecked(blocker, finite, depths, encoding, counts, words);
+        }
 }
 
 }  // namespace
@@ -321,22 +473,7 @@ std::vector<std::uint8_t> BlockingStore::serialize() const
         for (int i = 0; i < 3; ++i)
             out.put(a.extent[i]);
     }
-    out.put(std::uint64_t(storedDirectedPairs()));
-    for (std::uint32_t moving = 0; moving < m_directed.size(); ++moving)
-        for (const DirectedBlocking& r : m_directed[moving]) {
-            out.put(moving);
-            out.put(r.blocker);
-            std::uint8_t finite = 0;
-            for (int k = 0; k < 6; ++k)
-                finite |= std::uint8_t((r.depth[std::size_t(k)] < DirectedBlocking::infinity() ? 1 : 0) << k);
-            out.put(finite);
-            for (int k = 0; k < 6; ++k)
-                if (finite & (1 << k))
-                    out.put(r.depth[std::size_t(k)]);
-            for (const CompactMask& m : r.dense)
-                putMask(out, m);
-            putMask(out, r.dual);
-        }
+    writeDirectedV3(out, m_partCount, m_firstRecord, m_records);
     return out.take();
 }
 
@@ -346,7 +483,7 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
     if (in.get<std::uint32_t>() != kMagic)
         throw StoreFormatError("blocking data has an unknown format");
     const std::uint32_t version = in.get<std::uint32_t>();
-    if (version != kVersion && version != 1)
+    if (version < 1 || version > kVersion)
         throw StoreFormatError("blocking data has version " + std::to_string(version) +
                                ", this build reads versions 1 to " + std::to_string(kVersion));
     const std::uint32_t parts = in.get<std::uint32_t>();
@@ -392,47 +529,9 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
             if (!a.axes.allFinite() || !a.extent.allFinite())
                 throw StoreFormatError("blocking data is corrupt (principal axes)");
         }
-        const std::uint32_t coneSamples = layout.cone.sampleCount(), dualSamples = layout.dualSampleCount();
         store.setMotionLayout(std::move(layout), std::move(axes));
-        const std::uint64_t records = in.get<std::uint64_t>();
-        if (records > in.remaining() / 44)
-            throw StoreFormatError("blocking data is truncated");
-        std::uint32_t previousMoving = 0, previousBlocker = 0;
-        // Records come sorted by moving part: collect each part's run in one reused buffer and
-        // move it into place with one allocation, rather than growing every part's vector.
-        std::vector<DirectedBlocking> run;
-        auto flush = [&](std::uint32_t moving) {
-            store.m_directed[moving].assign(std::make_move_iterator(run.begin()), std::make_move_iterator(run.end()));
-            run.clear();
-        };
-        for (std::uint64_t i = 0; i < records; ++i) {
-            const std::uint32_t moving = in.get<std::uint32_t>();
-            DirectedBlocking r;
-            r.blocker = in.get<std::uint32_t>();
-            if (moving >= parts || r.blocker >= parts || moving == r.blocker ||
-                (i > 0 && std::tie(moving, r.blocker) <= std::tie(previousMoving, previousBlocker)))
-                throw StoreFormatError("blocking data is corrupt (directed pair out of order or range)");
-            if (i > 0 && moving != previousMoving)
-                flush(previousMoving);
-            previousMoving = moving;
-            previousBlocker = r.blocker;
-            const std::uint8_t finite = in.get<std::uint8_t>();
-            if (finite >= 64)
-                throw StoreFormatError("blocking data is corrupt (depth flags)");
-            for (int k = 0; k < 6; ++k)
-                if (finite & (1 << k)) {
-                    const double depth = in.get<double>();
-                    if (!(depth >= 0) || !std::isfinite(depth))
-                        throw StoreFormatError("blocking data is corrupt (depth)");
-                    r.depth[std::size_t(k)] = depth;
-                }
-            for (CompactMask& m : r.dense)
-                m = getMask(in, coneSamples);
-            r.dual = getMask(in, dualSamples);
-            run.push_back(std::move(r));
-        }
-        if (!run.empty())
-            flush(previousMoving);
+        // Straight into the flat layout: no allocation per record.
+        (version == 2 ? readDirectedV2 : readDirectedV3)(in, parts, store.m_records, store.m_firstRecord);
     }
     if (in.remaining() != 0)
         throw StoreFormatError("blocking data has trailing bytes");
@@ -456,30 +555,17 @@ bool BlockingStore::operator==(const BlockingStore& other) const
     for (std::size_t p = 0; p < m_axes.size(); ++p)
         if (m_axes[p].axes != other.m_axes[p].axes || m_axes[p].extent != other.m_axes[p].extent)
             return false;
-    const std::vector<DirectedBlocking> none;
-    for (std::size_t p = 0; p < std::max(m_directed.size(), other.m_directed.size()); ++p)
-        if ((p < m_directed.size() ? m_directed[p] : none) !=
-            (p < other.m_directed.size() ? other.m_directed[p] : none))
+    for (std::uint32_t p = 0; p < m_partCount; ++p)
+        if (partRecords(p).size() != other.partRecords(p).size())
             return false;
-    return true;
+    return m_records == other.m_records;
 }
 
 bool BlockingStore::equivalent(const BlockingStore& other, double depthTolerance) const
 {
-    BlockingStore a = *this, b = other;
-    const double tolerance = depthTolerance * std::max(m_layout.diameter, 1e-300);
-    for (std::size_t p = 0; p < a.m_directed.size() && p < b.m_directed.size(); ++p) {
-        if (a.m_directed[p].size() != b.m_directed[p].size())
-            return false;
-        for (std::size_t i = 0; i < a.m_directed[p].size(); ++i)
-            for (std::size_t k = 0; k < 6; ++k) {
-                double& x = a.m_directed[p][i].depth[k];
-                double& y = b.m_directed[p][i].depth[k];
-                if (std::abs(x - y) <= tolerance)
-                    y = x;
-            }
-    }
-    return a == b;
+    BlockingStore b = other;
+    b.m_records.snapDepths(m_records, depthTolerance * std::max(m_layout.diameter, 1e-300));
+    return *this == b;
 }
 
 namespace {
@@ -497,8 +583,8 @@ void compareMasks(const SampleMask& x, const SampleMask& y, std::size_t& compare
 }
 
 // Walks two lists sorted by `key`, calling both(x, y), left(x) or right(y).
-template <typename T, typename Key, typename Both, typename One>
-void mergeWalk(const std::vector<T>& xs, const std::vector<T>& ys, Key key, Both both, One one)
+template <typename List, typename Key, typename Both, typename One>
+void mergeWalk(const List& xs, const List& ys, Key key, Both both, One one)
 {
     std::size_t i = 0, j = 0;
     while (i < xs.size() || j < ys.size()) {
@@ -521,28 +607,28 @@ StoreDifferences BlockingStore::differences(const BlockingStore& other) const
         m_pairs, other.m_pairs, [](const PairEntry& p) { return std::make_pair(p.lower, p.higher); },
         [&](const PairEntry& x, const PairEntry& y) { compareMasks(x.broad, y.broad, d.compared, d.broad); },
         [&](const PairEntry& x) { compareMasks(x.broad, noBroad, d.compared, d.broad); });
-    const MotionLayout& layout = m_layout;
-    const DirectedBlocking none;
-    const auto compareRecords = [&](const DirectedBlocking& x, const DirectedBlocking& y) {
-        for (std::size_t k = 0; k < 6; ++k) {
-            const SampleMask empty(layout.cone.sampleCount());
-            compareMasks(x.dense[k].any() ? x.dense[k].expand() : empty, y.dense[k].any() ? y.dense[k].expand() : empty,
-                         d.compared, d.dense);
-            ++d.compared;
-            d.depth += std::memcmp(&x.depth[k], &y.depth[k], sizeof(double)) != 0 ? 1 : 0;
-        }
-        const SampleMask empty(layout.dualSampleCount());
-        compareMasks(x.dual.any() ? x.dual.expand() : empty, y.dual.any() ? y.dual.expand() : empty, d.compared,
-                     d.dual);
+    // A record missing on one side compares with one that blocks nothing.
+    const SampleMask noCone(m_layout.cone.sampleCount()), noDual(m_layout.dualSampleCount());
+    const auto expand = [](const DirectedRecord* r, const MaskView& m, const SampleMask& none) {
+        return r && m.any() ? m.expand() : none;
     };
-    for (std::size_t p = 0; p < std::max(m_directed.size(), other.m_directed.size()); ++p) {
-        static const std::vector<DirectedBlocking> nothing;
-        const auto& xs = p < m_directed.size() ? m_directed[p] : nothing;
-        const auto& ys = p < other.m_directed.size() ? other.m_directed[p] : nothing;
+    const auto compareRecords = [&](const DirectedRecord* x, const DirectedRecord* y) {
+        for (int k = 0; k < 6; ++k) {
+            compareMasks(expand(x, x ? x->dense(k) : MaskView(), noCone),
+                         expand(y, y ? y->dense(k) : MaskView(), noCone), d.compared, d.dense);
+            ++d.compared;
+            const double a = x ? x->depth(k) : DirectedBlocking::infinity();
+            const double b = y ? y->depth(k) : DirectedBlocking::infinity();
+            d.depth += std::memcmp(&a, &b, sizeof(double)) != 0 ? 1 : 0;
+        }
+        compareMasks(expand(x, x ? x->dual() : MaskView(), noDual), expand(y, y ? y->dual() : MaskView(), noDual),
+                     d.compared, d.dual);
+    };
+    for (std::uint32_t p = 0; p < std::max(m_partCount, other.m_partCount); ++p)
         mergeWalk(
-            xs, ys, [](const DirectedBlocking& r) { return r.blocker; }, compareRecords,
-            [&](const DirectedBlocking& r) { compareRecords(r, none); });
-    }
+            partRecords(p), other.partRecords(p), [](const DirectedRecord& r) { return r.blocker(); },
+            [&](const DirectedRecord& x, const DirectedRecord& y) { compareRecords(&x, &y); },
+            [&](const DirectedRecord& r) { compareRecords(&r, nullptr); });
     return d;
 }
 

@@ -2,6 +2,8 @@
 #include "unbolt/gpu/motion_queries.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 
 namespace unbolt::gpu {
 
@@ -11,6 +13,110 @@ bool DirectedBlocking::empty() const
         if (dense[std::size_t(k)].any() || depth[std::size_t(k)] < infinity())
             return false;
     return !dual.any();
+}
+
+std::array<double, 6> DirectedRecord::depths() const
+{
+    std::array<double, 6> d;
+    for (int k = 0; k < 6; ++k)
+        d[std::size_t(k)] = depth(k);
+    return d;
+}
+
+DirectedBlocking DirectedRecord::toBlocking() const
+{
+    DirectedBlocking r;
+    r.blocker = blocker();
+    r.depth = depths();
+    const auto compact = [](const MaskView& m) {
+        return CompactMask::fromParts(m.encoding(), m.size(),
+                                      std::vector<std::uint32_t>(m.data().begin(), m.data().end()));
+    };
+    for (int k = 0; k < 6; ++k)
+        r.dense[std::size_t(k)] = compact(dense(k));
+    r.dual = compact(dual());
+    return r;
+}
+
+void DirectedRecords::reserve(std::size_t records, std::size_t depths, std::size_t words)
+{
+    m_entries.reserve(records);
+    m_depths.reserve(depths);
+    m_words.reserve(words);
+}
+
+void DirectedRecords::append(const DirectedBlocking& r)
+{
+    DirectedEntry e;
+    e.blocker = r.blocker;
+    e.depths = m_depths.size();
+    e.words = m_words.size();
+    for (int k = 0; k < 6; ++k)
+        if (r.depth[std::size_t(k)] < DirectedBlocking::infinity()) {
+            e.finite |= std::uint8_t(1u << k);
+            m_depths.push_back(r.depth[std::size_t(k)]);
+        }
+    for (std::size_t k = 0; k < 7; ++k) {
+        const CompactMask& m = k < 6 ? r.dense[k] : r.dual;
+        e.encoding[k] = m.encoding();
+        m_words.insert(m_words.end(), m.data().begin(), m.data().end());
+        e.ends[k] = std::uint32_t(m_words.size() - e.words);
+    }
+    m_entries.push_back(e);
+}
+
+void DirectedRecords::appendChecked(std::uint32_t blocker, std::uint8_t finite, std::span<const double> depths,
+                                    const std::array<MaskEncoding, 7>& encoding,
+                                    const std::array<std::uint32_t, 7>& counts, std::span<const std::uint32_t> masks)
+{
+    if (finite >= 64 || std::size_t(std::popcount(unsigned(finite))) != depths.size())
+        throw StoreFormatError("blocking data is corrupt (depth flags)");
+    for (double d : depths)
+        if (!(d >= 0) || !std::isfinite(d))
+            throw StoreFormatError("blocking data is corrupt (depth)");
+    DirectedEntry e;
+    e.blocker = blocker;
+    e.finite = finite;
+    e.encoding = encoding;
+    e.depths = m_depths.size();
+    e.words = m_words.size();
+    std::uint64_t end = 0;
+    for (std::size_t k = 0; k < 7; ++k) {
+        if (end + counts[k] > masks.size())
+            throw StoreFormatError("blocking data is corrupt (mask words)");
+        MaskView::validate(encoding[k], k < 6 ? m_coneSamples : m_dualSamples, masks.subspan(end, counts[k]));
+        end += counts[k];
+        e.ends[k] = std::uint32_t(end);
+    }
+    if (end != masks.size())
+        throw StoreFormatError("blocking data is corrupt (mask words)");
+    m_depths.insert(m_depths.end(), depths.begin(), depths.end());
+    m_words.insert(m_words.end(), masks.begin(), masks.end());
+    m_entries.push_back(e);
+}
+
+bool DirectedRecords::operator==(const DirectedRecords& other) const
+{
+    // Entries hold offsets that follow from the contents, so equal contents give equal bytes.
+    if (m_coneSamples != other.m_coneSamples || m_dualSamples != other.m_dualSamples ||
+        m_entries.size() != other.m_entries.size() || m_depths != other.m_depths || m_words != other.m_words)
+        return false;
+    for (std::size_t i = 0; i < m_entries.size(); ++i) {
+        const DirectedEntry &x = m_entries[i], &y = other.m_entries[i];
+        if (x.blocker != y.blocker || x.finite != y.finite || x.encoding != y.encoding || x.depths != y.depths ||
+            x.words != y.words || x.ends != y.ends)
+            return false;
+    }
+    return true;
+}
+
+void DirectedRecords::snapDepths(const DirectedRecords& reference, double tolerance)
+{
+    if (m_depths.size() != reference.m_depths.size())
+        return;
+    for (std::size_t i = 0; i < m_depths.size(); ++i)
+        if (std::abs(m_depths[i] - reference.m_depths[i]) <= tolerance)
+            m_depths[i] = reference.m_depths[i];
 }
 
 ConeMotion MotionQueries::coneSample(int axis, std::uint32_t sample) const
@@ -32,9 +138,9 @@ SampleMask MotionQueries::freeConeSamples(int axis, const std::vector<char>& pre
 {
     const std::uint32_t n = m_layout->cone.sampleCount();
     SampleMask blocked(n);
-    for (const DirectedBlocking& r : m_records)
+    for (const DirectedRecord r : m_records)
         if (counts(r, present))
-            r.dense[std::size_t(axis)].orInto(blocked);
+            r.dense(axis).orInto(blocked);
     SampleMask free(n);
     for (std::uint32_t s = 0; s < n; ++s)
         if (!blocked.test(s))
@@ -54,9 +160,9 @@ std::optional<ConeMotion> MotionQueries::coneMotion(int axis, const std::vector<
 double MotionQueries::primaryDepth(int axis, const std::vector<char>& present) const
 {
     double depth = DirectedBlocking::infinity();
-    for (const DirectedBlocking& r : m_records)
+    for (const DirectedRecord r : m_records)
         if (counts(r, present))
-            depth = std::min(depth, r.depth[std::size_t(axis)]);
+            depth = std::min(depth, r.depth(axis));
     return depth;
 }
 
@@ -72,8 +178,8 @@ SampleMask MotionQueries::feasibleDualMidpoints(int axisA, int axisB, const std:
         if (!(m_layout->midpoint(*m_axes, axisA, i) < depth))
             break;  // s_i grows with i
         bool blocked = false;
-        for (const DirectedBlocking& r : m_records)
-            if (counts(r, present) && r.dual.test(base + std::uint32_t(i))) {
+        for (const DirectedRecord r : m_records)
+            if (counts(r, present) && r.dual().test(base + std::uint32_t(i))) {
                 blocked = true;
                 break;
             }
@@ -100,9 +206,9 @@ std::vector<std::uint32_t> MotionQueries::coneBlockers(int axis, std::uint32_t s
                                                        const std::vector<char>& present) const
 {
     std::vector<std::uint32_t> blockers;
-    for (const DirectedBlocking& r : m_records)
-        if (counts(r, present) && r.dense[std::size_t(axis)].test(sample))
-            blockers.push_back(r.blocker);
+    for (const DirectedRecord r : m_records)
+        if (counts(r, present) && r.dense(axis).test(sample))
+            blockers.push_back(r.blocker());
     std::sort(blockers.begin(), blockers.end());
     return blockers;
 }
@@ -115,9 +221,9 @@ std::vector<std::uint32_t> MotionQueries::dualBlockers(int axisA, int axisB, int
         return blockers;
     const std::uint32_t id = std::uint32_t(dualPairIndex(axisA, axisB) * m_layout->dualMidpoints + midpoint);
     const double s = m_layout->midpoint(*m_axes, axisA, midpoint);
-    for (const DirectedBlocking& r : m_records)
-        if (counts(r, present) && (r.depth[std::size_t(axisA)] <= s || r.dual.test(id)))
-            blockers.push_back(r.blocker);
+    for (const DirectedRecord r : m_records)
+        if (counts(r, present) && (r.depth(axisA) <= s || r.dual().test(id)))
+            blockers.push_back(r.blocker());
     std::sort(blockers.begin(), blockers.end());
     return blockers;
 }

@@ -81,6 +81,7 @@ UnitBlocking sampleUnit(const Scene& scene, const std::vector<PreparedGeometry>&
                         const PrimitiveOptions& options, ThreadPool* pool)
 {
     UnitBlocking unit;
+    unit.records = DirectedRecords(layout.cone.sampleCount(), layout.dualSampleCount());
     unit.members.assign(members.begin(), members.end());
     unit.axes = unitAxes(scene, geometries, members);
     const auto pairs = unitPairs(scene, members, present);
@@ -111,7 +112,7 @@ UnitBlocking sampleUnit(const Scene& scene, const std::vector<PreparedGeometry>&
         if (byBlocker[b]) {
             DirectedBlocking record = byBlocker[b]->compact(b);
             if (!record.empty())
-                unit.records.push_back(std::move(record));
+                unit.records.append(record);
         }
     return unit;
 }

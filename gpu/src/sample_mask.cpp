@@ -63,19 +63,26 @@ CompactMask::CompactMask(const SampleMask& mask) : m_size(mask.size())
 
 CompactMask CompactMask::fromParts(Encoding encoding, std::uint32_t size, std::vector<std::uint32_t> data)
 {
+    MaskView::validate(encoding, size, data);
     CompactMask mask;
     mask.m_encoding = encoding;
     mask.m_size = size;
+    mask.m_data = std::move(data);
+    return mask;
+}
+
+void MaskView::validate(Encoding encoding, std::uint32_t size, std::span<const std::uint32_t> data)
+{
     switch (encoding) {
     case Encoding::Empty:
     case Encoding::Full:
         if (!data.empty())
             throw StoreFormatError("blocking data is corrupt (mask with unexpected data)");
-        break;
+        return;
     case Encoding::Bits:
         if (data.size() != (std::size_t(size) + 31) / 32)
             throw StoreFormatError("blocking data is corrupt (bit mask of the wrong length)");
-        break;
+        return;
     case Encoding::Runs: {
         if (data.size() % 2 != 0 || data.empty())
             throw StoreFormatError("blocking data is corrupt (odd run list)");
@@ -86,16 +93,13 @@ CompactMask CompactMask::fromParts(Encoding encoding, std::uint32_t size, std::v
                 throw StoreFormatError("blocking data is corrupt (runs out of order or range)");
             previousEnd = end;
         }
-        break;
+        return;
     }
-    default:
-        throw StoreFormatError("blocking data is corrupt (unknown mask encoding)");
     }
-    mask.m_data = std::move(data);
-    return mask;
+    throw StoreFormatError("blocking data is corrupt (unknown mask encoding)");
 }
 
-bool CompactMask::test(std::uint32_t i) const
+bool MaskView::test(std::uint32_t i) const
 {
     switch (m_encoding) {
     case Encoding::Empty:
@@ -120,7 +124,7 @@ bool CompactMask::test(std::uint32_t i) const
     return false;
 }
 
-void CompactMask::orInto(SampleMask& mask) const
+void MaskView::orInto(SampleMask& mask) const
 {
     switch (m_encoding) {
     case Encoding::Empty:
@@ -143,7 +147,7 @@ void CompactMask::orInto(SampleMask& mask) const
     }
 }
 
-SampleMask CompactMask::expand() const
+SampleMask MaskView::expand() const
 {
     SampleMask mask(m_size);
     orInto(mask);

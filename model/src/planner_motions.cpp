@@ -236,10 +236,10 @@ std::span<const StoreUnitMotions::ConeSummary> StoreUnitMotions::coneSummary(std
 {
     auto summarize = [&](std::vector<ConeSummary>& out) {
         out.clear();
-        for (const gpu::DirectedBlocking& r : q.records()) {
-            ConeSummary c{r.blocker, 0, 0};
+        for (const gpu::DirectedRecord r : q.records()) {
+            ConeSummary c{r.blocker(), 0, 0};
             for (int k = 0; k < 6; ++k) {
-                const gpu::CompactMask::Encoding e = r.dense[std::size_t(k)].encoding();
+                const gpu::CompactMask::Encoding e = r.dense(k).encoding();
                 if (e == gpu::CompactMask::Encoding::Full)
                     c.full |= std::uint8_t(1u << k);
                 else if (e != gpu::CompactMask::Encoding::Empty)
@@ -267,17 +267,16 @@ const StoreUnitMotions::DualSummary& StoreUnitMotions::dualSummary(std::span<con
     auto summarize = [&](DualSummary& out) {
         out = {};
         const std::uint32_t samples = std::uint32_t(gpu::kDualPairs * q.layout().dualMidpoints);
-        for (const gpu::DirectedBlocking& r : q.records()) {
-            const bool anyDepth = std::any_of(r.depth.begin(), r.depth.end(),
-                                              [](double d) { return d < gpu::DirectedBlocking::infinity(); });
-            if (!anyDepth && !r.dual.any())
+        for (const gpu::DirectedRecord r : q.records()) {
+            const gpu::MaskView dual = r.dual();
+            if (!r.anyDepth() && !dual.any())
                 continue;
-            out.blockers.push_back(r.blocker);
-            out.depths.push_back(r.depth);
-            out.full.push_back(r.dual.encoding() == gpu::CompactMask::Encoding::Full);
+            out.blockers.push_back(r.blocker());
+            out.depths.push_back(r.depths());
+            out.full.push_back(dual.encoding() == gpu::CompactMask::Encoding::Full);
             gpu::SampleMask bits(samples);
-            if (r.dual.any() && !out.full.back())
-                r.dual.orInto(bits);
+            if (dual.any() && !out.full.back())
+                dual.orInto(bits);
             out.bits.insert(out.bits.end(), bits.words().begin(), bits.words().end());
         }
     };
@@ -372,8 +371,8 @@ std::vector<std::uint32_t> StoreUnitMotions::storedPotential(std::span<const std
             list.insert(list.end(), partners.begin(), partners.end());
         }
     if (const std::optional<gpu::MotionQueries> dense = denseQueries(unit))
-        for (const gpu::DirectedBlocking& r : dense->records())
-            list.push_back(r.blocker);
+        for (const gpu::DirectedRecord r : dense->records())
+            list.push_back(r.blocker());
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
     std::erase_if(list, [&](std::uint32_t p) { return std::binary_search(unit.begin(), unit.end(), p); });

@@ -172,7 +172,7 @@ TEST(MotionExamples, FusedPartsMoveTogether)
     const MotionQueries q = unit.queries(layout);
     // Members never block each other; only the plate remains as a blocker.
     ASSERT_EQ(unit.records.size(), 1u);
-    EXPECT_EQ(unit.records[0].blocker, 0u);
+    EXPECT_EQ(unit.records[0].blocker(), 0u);
     const auto lift = q.coneMotion(up);
     ASSERT_TRUE(lift);
     EXPECT_EQ(lift->direction, unit.axes.direction(up));

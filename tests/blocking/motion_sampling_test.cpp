@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <optional>
 #include <random>
 
 namespace unbolt::gpu {
@@ -109,9 +111,8 @@ TEST(MotionSampling, StoreEqualsDirectRecomputation)
                 if (a == b)
                     continue;
                 const DirectPair& d = direct[a][b];
-                const DirectedBlocking* stored = model.store.directed(a, b);
-                const DirectedBlocking none{};
-                const DirectedBlocking& r = stored ? *stored : none;
+                const std::optional<DirectedRecord> stored = model.store.directed(a, b);
+                const DirectedBlocking r = stored ? stored->toBlocking() : DirectedBlocking{};
                 for (std::size_t k = 0; k < 6; ++k) {
                     for (std::uint32_t s = 0; s < layout.cone.sampleCount(); ++s) {
                         EXPECT_EQ(r.dense[k].test(s), bool(d.dense[k][s]))
@@ -191,19 +192,21 @@ TEST(MotionSampling, StoreEqualsDirectRecomputation)
             for (std::uint32_t b = 0; b < n; ++b) {
                 if (b == a)
                     continue;
-                const DirectedBlocking* stored = model.store.directed(a, b);
-                auto it = std::find_if(unit.records.begin(), unit.records.end(),
-                                       [b](const DirectedBlocking& r) { return r.blocker == b; });
-                ASSERT_EQ(stored != nullptr, it != unit.records.end()) << a << " " << b;
-                if (!stored)
+                const std::optional<DirectedRecord> inStore = model.store.directed(a, b);
+                const DirectedRecordRange records = unit.records.range();
+                auto found = std::find_if(records.begin(), records.end(),
+                                          [b](const DirectedRecord& r) { return r.blocker() == b; });
+                ASSERT_EQ(inStore.has_value(), found != records.end()) << a << " " << b;
+                if (!inStore)
                     continue;
-                EXPECT_EQ(stored->dense, it->dense);
-                EXPECT_EQ(stored->dual, it->dual);
+                const DirectedBlocking stored = inStore->toBlocking(), onDemand = (*found).toBlocking();
+                EXPECT_EQ(stored.dense, onDemand.dense);
+                EXPECT_EQ(stored.dual, onDemand.dual);
                 for (std::size_t k = 0; k < 6; ++k) {
-                    if (stored->depth[k] < DirectedBlocking::infinity()) {
-                        EXPECT_NEAR(stored->depth[k], it->depth[k], 1e-9);
+                    if (stored.depth[k] < DirectedBlocking::infinity()) {
+                        EXPECT_NEAR(stored.depth[k], onDemand.depth[k], 1e-9);
                     } else {
-                        EXPECT_EQ(stored->depth[k], it->depth[k]);
+                        EXPECT_EQ(stored.depth[k], onDemand.depth[k]);
                     }
                 }
             }
@@ -293,6 +296,53 @@ TEST(MotionSampling, StoreSerializesAndRejectsDamage)
     EXPECT_GT(sizes.dense, 0u);
     EXPECT_GT(sizes.dual, 0u);
     EXPECT_EQ(sizes.total, model.store.byteSize());
+}
+
+// Projects saved with version 2 of the store (a 5-byte header per mask) still open, to the same
+// store; their truncations are refused.
+TEST(MotionSampling, StoreReadsVersion2)
+{
+    std::mt19937 random(53);
+    const BlockingModel model = preprocess(randomScene(random, 5), motionSettings());
+    const BlockingStore& store = model.store;
+    ASSERT_GT(store.storedDirectedPairs(), 0u);
+    std::vector<std::uint8_t> bytes = store.serialize();
+    const auto put = [&bytes](const auto& value) {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
+        bytes.insert(bytes.end(), p, p + sizeof value);
+    };
+    // Versions 2 and 3 agree up to the directed records.
+    const std::size_t broadWords = (store.broadSampler().sampleCount() + 63) / 64;
+    bytes.resize(24 + store.storedPairs() * (8 + 8 * broadWords) + 1 + 24 + store.partCount() * 96);
+    const std::uint32_t version = 2;
+    std::memcpy(bytes.data() + 4, &version, 4);
+    put(std::uint64_t(store.storedDirectedPairs()));
+    for (std::uint32_t moving = 0; moving < store.partCount(); ++moving)
+        for (const DirectedRecord r : store.motions(moving).records()) {
+            put(moving);
+            put(r.blocker());
+            std::uint8_t finite = 0;
+            for (int k = 0; k < 6; ++k)
+                finite |= std::uint8_t((r.depth(k) < DirectedBlocking::infinity() ? 1 : 0) << k);
+            put(finite);
+            for (int k = 0; k < 6; ++k)
+                if (finite >> k & 1)
+                    put(r.depth(k));
+            for (int k = 0; k < 7; ++k) {
+                const MaskView m = k < 6 ? r.dense(k) : r.dual();
+                put(std::uint8_t(m.encoding()));
+                put(std::uint32_t(m.data().size()));
+                for (std::uint32_t w : m.data())
+                    put(w);
+            }
+        }
+    EXPECT_EQ(BlockingStore::deserialize(bytes), store);
+    EXPECT_GT(bytes.size(), store.serialize().size());
+    for (std::size_t cut : {bytes.size() / 2, bytes.size() - 1})
+        EXPECT_THROW(BlockingStore::deserialize(std::span(bytes.data(), cut)), StoreFormatError) << cut;
+    const std::uint32_t unknown = 4;
+    std::memcpy(bytes.data() + 4, &unknown, 4);
+    EXPECT_THROW(BlockingStore::deserialize(bytes), StoreFormatError);
 }
 
 TEST(CompactMask, EncodingsRoundTrip)

@@ -36,6 +36,7 @@ add_executable(unbolt_project_file_asan_test
   ${_root}/model/src/project_data.cpp
   ${_root}/gpu/src/blocking_store.cpp
   ${_root}/gpu/src/contact_serialization.cpp
+  ${_root}/gpu/src/motion_queries.cpp
   ${_root}/gpu/src/sample_mask.cpp
   project_file_corruption_test.cpp
   project_fixtures.cpp

@@ -2,7 +2,8 @@
 // the other. Only pairs that block something are kept. Broad samples are stored for the lower
 // part index moving; the other order is the antipodal remap (C_BA = −C_AB). Dense cones, depths
 // and dual midpoints depend on the moving part's own principal frame, so they are stored per
-// ordered pair (DirectedBlocking) and answered through MotionQueries.
+// ordered pair (flat DirectedRecords, by moving part, then blocker) and answered through
+// MotionQueries.
 #pragma once
 
 #include "unbolt/gpu/direction_samplers.h"
@@ -10,6 +11,7 @@
 #include "unbolt/gpu/sample_mask.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -42,7 +44,8 @@ public:
     void setMotionLayout(MotionLayout layout, std::vector<MotionAxes> axes);
     // Records the dense, depth and dual blocking of `moving` against blocking.blocker, if any.
     void setDirected(std::uint32_t moving, DirectedBlocking blocking);
-    // Call once after the last set*: sorts and builds the per-part index.
+    // Call once after the last set*: sorts, lays the directed records out flat and builds the
+    // per-part index.
     void finish();
 
     bool broadBlocked(std::uint32_t moving, std::uint32_t blocker, std::uint32_t sample) const;
@@ -66,11 +69,11 @@ public:
     bool hasMotionSamples() const { return !m_axes.empty(); }
     const MotionAxes& axes(std::uint32_t part) const { return m_axes[part]; }
     MotionQueries motions(std::uint32_t moving) const;
-    // The directed record of `moving` against `blocker`, or nullptr when it blocks nothing.
-    const DirectedBlocking* directed(std::uint32_t moving, std::uint32_t blocker) const;
+    // The directed record of `moving` against `blocker`, or nullopt when it blocks nothing.
+    std::optional<DirectedRecord> directed(std::uint32_t moving, std::uint32_t blocker) const;
 
     std::size_t storedPairs() const { return m_pairs.size(); }
-    std::size_t storedDirectedPairs() const;
+    std::size_t storedDirectedPairs() const { return m_records.size(); }
     std::size_t byteSize() const { return sizes().total; }
     StoreSizes sizes() const;
 
@@ -99,9 +102,13 @@ private:
     CubeMapSampler m_broad{0};
     std::vector<PairEntry> m_pairs;  // sorted by (lower, higher) after finish()
     std::vector<std::vector<Neighbour>> m_neighbours;
+    DirectedRecordRange partRecords(std::uint32_t moving) const;
+
     MotionLayout m_layout;
-    std::vector<MotionAxes> m_axes;                         // per part; empty: no motion samples
-    std::vector<std::vector<DirectedBlocking>> m_directed;  // per moving part, sorted by blocker
+    std::vector<MotionAxes> m_axes;                           // per part; empty: no motion samples
+    DirectedRecords m_records;                                // by moving part, then blocker
+    std::vector<std::uint64_t> m_firstRecord;                 // per part, and the end: index into m_records
+    std::vector<std::vector<DirectedBlocking>> m_unfinished;  // set by setDirected, until finish()
 };
 
 }  // namespace unbolt::gpu

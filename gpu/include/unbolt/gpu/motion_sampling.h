@@ -32,9 +32,9 @@ MotionAxes unitAxes(const Scene& scene, const std::vector<PreparedGeometry>& geo
 struct UnitBlocking {
     std::vector<std::uint32_t> members;
     MotionAxes axes;
-    std::vector<DirectedBlocking> records;  // by blocker; only blockers that block something
+    DirectedRecords records;  // by blocker; only blockers that block something
 
-    MotionQueries queries(const MotionLayout& layout) const { return {layout, axes, records}; }
+    MotionQueries queries(const MotionLayout& layout) const { return {layout, axes, records.range()}; }
 };
 
 // Samples `members` moving as one against every non-member with present[p] (all when

@@ -1,9 +1,11 @@
 // Bit sets over the samples of one sampler: SampleMask (plain words, for queries that OR many
-// masks) and CompactMask (the stored form: empty, full, raw bits or runs, whichever is smallest;
-// dense cones and dual midpoints are mostly all-free or all-blocked).
+// masks), CompactMask (the stored form: empty, full, raw bits or runs, whichever is smallest;
+// dense cones and dual midpoints are mostly all-free or all-blocked) and MaskView (a compact
+// mask whose words live in a store's flat buffer).
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -35,10 +37,40 @@ private:
     std::vector<std::uint64_t> m_words;
 };
 
+// Runs: the data holds (first, length) of each run of set bits, ascending. Bits: 32-bit words.
+enum class MaskEncoding : std::uint8_t { Empty, Full, Bits, Runs };
+
+// A compact mask read in place: its encoding, size and words (held by someone else).
+class MaskView {
+public:
+    using Encoding = MaskEncoding;
+
+    MaskView() = default;
+    MaskView(Encoding encoding, std::uint32_t size, std::span<const std::uint32_t> data)
+        : m_encoding(encoding), m_size(size), m_data(data)
+    {
+    }
+    // Throws StoreFormatError unless `data` is what `encoding` needs for `size` samples.
+    static void validate(Encoding encoding, std::uint32_t size, std::span<const std::uint32_t> data);
+
+    Encoding encoding() const { return m_encoding; }
+    std::uint32_t size() const { return m_size; }
+    std::span<const std::uint32_t> data() const { return m_data; }
+    bool any() const { return m_encoding != Encoding::Empty; }
+    bool test(std::uint32_t i) const;
+    // mask |= this (mask.size() == size()).
+    void orInto(SampleMask& mask) const;
+    SampleMask expand() const;
+
+private:
+    Encoding m_encoding = Encoding::Empty;
+    std::uint32_t m_size = 0;
+    std::span<const std::uint32_t> m_data;
+};
+
 class CompactMask {
 public:
-    // Runs: data holds (first, length) of each run of set bits, ascending. Bits: 32-bit words.
-    enum class Encoding : std::uint8_t { Empty, Full, Bits, Runs };
+    using Encoding = MaskEncoding;
 
     CompactMask() = default;
     explicit CompactMask(const SampleMask& mask);
@@ -49,10 +81,10 @@ public:
     std::uint32_t size() const { return m_size; }
     const std::vector<std::uint32_t>& data() const { return m_data; }
     bool any() const { return m_encoding != Encoding::Empty; }
-    bool test(std::uint32_t i) const;
-    // mask |= this (mask.size() == size()).
-    void orInto(SampleMask& mask) const;
-    SampleMask expand() const;
+    MaskView view() const { return {m_encoding, m_size, m_data}; }
+    bool test(std::uint32_t i) const { return view().test(i); }
+    void orInto(SampleMask& mask) const { view().orInto(mask); }
+    SampleMask expand() const { return view().expand(); }
     std::size_t byteSize() const { return sizeof(*this) + m_data.size() * sizeof(std::uint32_t); }
     bool operator==(const CompactMask&) const = default;
 
