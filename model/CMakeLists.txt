@@ -20,6 +20,8 @@ add_library(unbolt_model STATIC
   src/planner_graph.cpp
   src/planner_graph.h
   src/planner_motions.cpp
+  src/planner_order.cpp
+  src/planner_order.h
   src/planner_stuck.cpp
   src/planner_stuck.h
   src/project.cpp

@@ -7,6 +7,7 @@
 
 #include "planner_cache.h"
 #include "planner_graph.h"
+#include "planner_order.h"
 #include "planner_stuck.h"
 
 #include <Eigen/Geometry>
@@ -90,6 +91,7 @@ Watchers buildWatchers(std::size_t levelParts, const std::vector<const PartList*
 // What one plan() call shares between its levels.
 struct Planner::Context {
     const PlanConstraints& constraints;
+    std::vector<PartList> partitions;  // the constraints' partitions, each sorted
     bool full = true;
     std::vector<char> targetParts;
     PlanResult& result;
@@ -157,9 +159,21 @@ PlanResult Planner::plan(const PlanConstraints& constraints, gpu::TaskControl* c
     PlanResult result;
     PlanCache scratch;
     PlanCache& cache = options.cache ? *options.cache : scratch;
-    Context context{
-        constraints,   constraints.targets.empty(),       std::vector<char>(m_partCount, 0), result, control, options,
-        *cache.m_data, std::vector<char>(m_partCount, 0), std::vector<char>(m_partCount, 0), {},     {},      {}};
+    Context context{constraints,
+                    constraints.partitions,
+                    constraints.targets.empty(),
+                    std::vector<char>(m_partCount, 0),
+                    result,
+                    control,
+                    options,
+                    *cache.m_data,
+                    std::vector<char>(m_partCount, 0),
+                    std::vector<char>(m_partCount, 0),
+                    {},
+                    {},
+                    {}};
+    for (PartList& p : context.partitions)
+        std::sort(p.begin(), p.end());
     for (std::uint32_t t : constraints.targets)
         context.targetParts[t] = 1;
     for (std::uint32_t p = 0; p < m_partCount; ++p) {
@@ -220,21 +234,20 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
     // Units: the maximal partitions strictly inside this level, then single parts.
     std::vector<PartList> units;
     {
-        std::vector<PartList> partitions;
-        for (PartList p : constraints.partitions) {
-            std::sort(p.begin(), p.end());
+        std::vector<const PartList*> partitions;
+        for (const PartList& p : context.partitions)
             // A sub-assembly's own partition is what it is planned without.
-            if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) && isSubset(p, parts))
-                partitions.push_back(std::move(p));
-        }
+            if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) && scratch.local[p.front()] >= 0 &&
+                isSubset(p, parts))
+                partitions.push_back(&p);
         std::stable_sort(partitions.begin(), partitions.end(),
-                         [](const PartList& a, const PartList& b) { return a.size() > b.size(); });
-        for (const PartList& p : partitions) {
-            if (std::any_of(p.begin(), p.end(), [&](std::uint32_t q) { return unitOf[q] >= 0; }))
+                         [](const PartList* a, const PartList* b) { return a->size() > b->size(); });
+        for (const PartList* p : partitions) {
+            if (std::any_of(p->begin(), p->end(), [&](std::uint32_t q) { return unitOf[q] >= 0; }))
                 continue;  // nested in a larger one (or a repeat)
-            for (std::uint32_t q : p)
+            for (std::uint32_t q : *p)
                 unitOf[q] = 0;
-            units.push_back(p);
+            units.push_back(*p);
         }
         for (std::uint32_t p : parts)
             if (unitOf[p] < 0) {
@@ -262,8 +275,8 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
         if (members.size() >= 2)
             if (std::string notice = m_motions->limitation(members); !notice.empty())
                 result.notes.push_back(std::move(notice));
-    auto rulesFor = [&](int u) {
-        return MotionRules{designated[std::size_t(u)], constraints.excluded, constraints.dualMotions};
+    auto rulesFor = [&](int u) {  // u = −1: the rules of a unit with no designated motion
+        return MotionRules{u < 0 ? nullptr : designated[std::size_t(u)], constraints.excluded, constraints.dualMotions};
     };
     const UnitGraph graph(*m_contacts, units, unitOf);
     const std::vector<int> component = graph.components(std::vector<char>(units.size(), 1));
@@ -307,28 +320,41 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
                                " is (in the unit of) the base part and stays in place");
     }
 
-    // Potential blockers: who must leave before a unit's answer can change.
+    // Potential blockers: who must leave before a unit's answer can change. The cache keeps,
+    // per part, the entries that watch it; this level's units mark theirs with the level.
     std::vector<PlanCache::Data::UnitEntry*> entries(units.size());
-    std::vector<const PartList*> globalLists(units.size()), localLists;
+    std::vector<const PartList*> localLists;
     std::vector<PartList> localPotential;
     std::vector<PlanCache::Data::AbsentKey> absent(units.size());
     const UnitMotions* local = context.options.localComparison;
-    for (int u = 0; u < unitCount; ++u) {
-        entries[std::size_t(u)] = &context.cache.entry(*m_motions, units[std::size_t(u)], rulesFor(u));
-        globalLists[std::size_t(u)] = &entries[std::size_t(u)]->potential;
-        for (std::uint32_t p : entries[std::size_t(u)]->potential)
-            if (!present[p]) {
-                absent[std::size_t(u)].a ^= context.zobristA[p];
-                absent[std::size_t(u)].b ^= context.zobristB[p];
-            }
+    const std::uint64_t level = ++context.cache.levels;
+    const std::vector<double> plainSignature = rulesSignature(rulesFor(-1));
+    PlanCache::Data::AbsentKey levelKey;  // names the parts of this level
+    for (std::uint32_t p : parts) {
+        levelKey.a ^= context.zobristA[p];
+        levelKey.b ^= context.zobristB[p];
     }
+    for (int u = 0; u < unitCount; ++u) {
+        const MotionRules rules = rulesFor(u);
+        PlanCache::Data::UnitEntry& e = context.cache.entry(*m_motions, units[std::size_t(u)], rules,
+                                                            rules.designated ? rulesSignature(rules) : plainSignature);
+        entries[std::size_t(u)] = &e;
+        e.level = level;
+        e.unit = u;
+        if (parts.size() < m_partCount)  // at the top level every part is present
+            for (std::uint32_t p : e.potential)
+                if (!present[p]) {
+                    absent[std::size_t(u)].a ^= context.zobristA[p];
+                    absent[std::size_t(u)].b ^= context.zobristB[p];
+                }
+    }
+    context.cache.indexWatchers();
     if (local) {
         for (int u = 0; u < unitCount; ++u)
             localPotential.push_back(local->potentialBlockers(units[std::size_t(u)], rulesFor(u)));
         for (const PartList& list : localPotential)
             localLists.push_back(&list);
     }
-    const Watchers globalWatchers = buildWatchers(parts.size(), globalLists, scratch.local);
     const Watchers localWatchers = buildWatchers(parts.size(), localLists, scratch.local);
 
     // 1. Peel, then prune and stabilise, resuming the peel until nothing new becomes a target.
@@ -353,6 +379,15 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
                  .first;
         ++context.cache.answers;
         return &it->second;
+    };
+    // The blockers of a removal in the whole level, remembered per unit, motion and level.
+    auto blockersInLevel = [&](int u, const Motion& m) {
+        const PlanCache::Data::BlockersKey key{levelKey.a, levelKey.b, m.sample, std::uint8_t(m.source)};
+        auto& known = entries[std::size_t(u)]->blockers;
+        auto it = known.find(key);
+        if (it == known.end())
+            it = known.emplace(key, m_motions->blockers(units[std::size_t(u)], m, whole)).first;
+        return it->second;
     };
     for (int fixedPoint = 0; fixedPoint <= unitCount; ++fixedPoint) {
         for (;;) {
@@ -386,7 +421,7 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
                     present[p] = 0;
                     leaving.push_back(p);
                 }
-                blockerParts[std::size_t(u)] = m_motions->blockers(units[std::size_t(u)], *m, whole);
+                blockerParts[std::size_t(u)] = blockersInLevel(u, *m);
                 std::vector<int>& by = blockerUnits[std::size_t(u)];
                 for (std::uint32_t b : blockerParts[std::size_t(u)])
                     if (unitOf[b] >= 0 && unitOf[b] != u)
@@ -406,10 +441,13 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
             ++result.peelRounds;
             for (std::uint32_t p : leaving) {
                 snapshot[p] = 0;
-                for (int w : globalWatchers.of(scratch.local[p])) {
-                    dirty[std::size_t(w)] = 1;
-                    absent[std::size_t(w)].a ^= context.zobristA[p];
-                    absent[std::size_t(w)].b ^= context.zobristB[p];
+                for (const PlanCache::Data::UnitEntry* e : context.cache.watchers[p]) {
+                    if (e->level != level)
+                        continue;  // an entry of another level or plan
+                    const std::size_t w = std::size_t(e->unit);
+                    dirty[w] = 1;
+                    absent[w].a ^= context.zobristA[p];
+                    absent[w].b ^= context.zobristB[p];
                 }
                 for (int w : localWatchers.of(scratch.local[p]))
                     dirty[std::size_t(w)] = 1;
@@ -505,51 +543,37 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
             for (int b : blockerUnits[std::size_t(u)])
                 ++pendingCount[std::size_t(b)];
         }
+    NearestCandidate candidates(centroid);
     auto addToFoundation = [&](int u) {
         for (std::uint32_t p : units[std::size_t(u)]) {
             centroidSum += m_masses[p].centroid;
             ++foundationParts;
         }
-        for (int v : graph.neighbours(u))
+        for (int v : graph.neighbours(u)) {
             touches[std::size_t(v)] = 1;
+            candidates.setTouching(v);
+        }
     };
     for (int u = 0; u < unitCount; ++u)
         if (!takenOut(u))
             addToFoundation(u);
-    std::vector<int> candidates;
     for (int u = 0; u < unitCount; ++u)
         if (takenOut(u) && pendingCount[std::size_t(u)] == 0)
-            candidates.push_back(u);
+            candidates.insert(u, touches[std::size_t(u)] != 0);
     std::vector<int> assembly;
     while (int(assembly.size()) < toAttach && !candidates.empty()) {
         if (control && assembly.size() % 256 == 0)
             control->throwIfCancelled();
         const Eigen::Vector3d mean =
             foundationParts ? Eigen::Vector3d(centroidSum / double(foundationParts)) : Eigen::Vector3d::Zero();
-        std::size_t bestIndex = 0;
-        int best = -1;
-        double bestKey = 0;
-        bool bestTouches = false;
-        for (std::size_t i = 0; i < candidates.size(); ++i) {
-            const int x = candidates[i];
-            const double key = (centroid[std::size_t(x)] - mean).squaredNorm();
-            const bool t = touches[std::size_t(x)] != 0;
-            if (best < 0 || (t && !bestTouches) ||
-                (t == bestTouches && (key < bestKey || (key == bestKey && x < best)))) {
-                best = x;
-                bestIndex = i;
-                bestKey = key;
-                bestTouches = t;
-            }
-        }
-        candidates[bestIndex] = candidates.back();
-        candidates.pop_back();
+        const int best = candidates.best(mean);
+        candidates.erase(best);
         attached[std::size_t(best)] = 1;
         assembly.push_back(best);
         addToFoundation(best);
         for (int b : blockerUnits[std::size_t(best)])
             if (--pendingCount[std::size_t(b)] == 0 && takenOut(b) && !attached[std::size_t(b)])
-                candidates.push_back(b);
+                candidates.insert(b, touches[std::size_t(b)] != 0);
     }
 
     // The sequence: the attachments reversed; a separated partition is then taken apart.

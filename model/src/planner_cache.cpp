@@ -59,21 +59,44 @@ std::size_t PlanCache::Data::UnitKeyHash::operator()(const UnitKey& key) const
 }
 
 PlanCache::Data::UnitEntry& PlanCache::Data::entry(const UnitMotions& queries, const std::vector<std::uint32_t>& unit,
-                                                   const MotionRules& rules)
+                                                   const MotionRules& rules, const std::vector<double>& signature)
 {
     if (motions != &queries) {
         units.clear();
+        watchers.assign(queries.partCount(), {});
+        m_unindexed.clear();
         answers = 0;
         motions = &queries;
     }
-    UnitKey key{unit, rulesSignature(rules)};
-    auto it = units.find(key);
+    m_probe.unit.assign(unit.begin(), unit.end());
+    m_probe.rules.assign(signature.begin(), signature.end());
+    auto it = units.find(m_probe);
     if (it == units.end()) {
         UnitEntry fresh;
         fresh.potential = queries.potentialBlockers(unit, rules);
-        it = units.emplace(std::move(key), std::move(fresh)).first;
+        it = units.emplace(m_probe, std::move(fresh)).first;
+        m_unindexed.push_back(&it->second);
     }
     return it->second;
+}
+
+void PlanCache::Data::indexWatchers()
+{
+    if (m_unindexed.empty())
+        return;
+    std::vector<std::uint32_t> added(watchers.size(), 0);
+    for (const UnitEntry* e : m_unindexed)
+        for (std::uint32_t p : e->potential)
+            if (p < watchers.size())
+                ++added[p];
+    for (std::size_t p = 0; p < watchers.size(); ++p)
+        if (added[p])
+            watchers[p].reserve(watchers[p].size() + added[p]);
+    for (UnitEntry* e : m_unindexed)
+        for (std::uint32_t p : e->potential)
+            if (p < watchers.size())
+                watchers[p].push_back(e);
+    m_unindexed.clear();
 }
 
 PlanCache::PlanCache() : m_data(std::make_unique<Data>()) {}

@@ -5,12 +5,14 @@
 #include "planned_example.h"
 
 #include "planner_graph.h"
+#include "planner_order.h"
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/model/plan_job.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <random>
 #include <sstream>
@@ -140,6 +142,63 @@ TEST(PlannerIncremental, SecondPlanIsAnsweredFromTheCache)
     EXPECT_EQ(fingerprint(first), fingerprint(second));
     EXPECT_EQ(second.statistics.cachedAnswers, second.statistics.motionQueries);
     EXPECT_GT(cache.answers(), 0u);
+}
+
+// The ordering's k-d tree against the plain pass over the candidates it replaces: touching
+// candidates first, then the squared distance to the mean, then the lower index; points on a
+// coarse grid make exact ties common.
+TEST(PlannerOrder, NearestCandidateAgreesWithAScan)
+{
+    std::mt19937 random(17);
+    for (int trial = 0; trial < 40; ++trial) {
+        const int n = 1 + int(random() % 300);
+        std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(n));
+        for (Eigen::Vector3d& p : points)
+            p = Eigen::Vector3d(double(random() % 7), double(random() % 5), double(random() % 3)) * 0.25;
+        model::NearestCandidate tree(points);
+        std::vector<int> kind(std::size_t(n), -1);  // −1 not a candidate, 0, 1 touching
+        for (int step = 0; step < 4 * n; ++step) {
+            const int u = int(random() % std::uint32_t(n));
+            switch (random() % 3) {
+            case 0:
+                if (kind[std::size_t(u)] < 0) {
+                    kind[std::size_t(u)] = int(random() % 2);
+                    tree.insert(u, kind[std::size_t(u)] == 1);
+                }
+                break;
+            case 1:
+                if (kind[std::size_t(u)] == 0) {
+                    kind[std::size_t(u)] = 1;
+                    tree.setTouching(u);
+                }
+                break;
+            default:
+                kind[std::size_t(u)] = -1;
+                tree.erase(u);
+            }
+            const bool any = std::any_of(kind.begin(), kind.end(), [](int k) { return k >= 0; });
+            ASSERT_EQ(tree.empty(), !any);
+            if (!any)
+                continue;
+            const Eigen::Vector3d mean(double(random() % 9) * 0.25, double(random() % 9) * 0.125, 0.5);
+            int best = -1;
+            double bestKey = 0;
+            bool bestTouches = false;
+            for (int x = 0; x < n; ++x) {
+                if (kind[std::size_t(x)] < 0)
+                    continue;
+                const double key = (points[std::size_t(x)] - mean).squaredNorm();
+                const bool t = kind[std::size_t(x)] == 1;
+                if (best < 0 || (t && !bestTouches) ||
+                    (t == bestTouches && (key < bestKey || (key == bestKey && x < best)))) {
+                    best = x;
+                    bestKey = key;
+                    bestTouches = t;
+                }
+            }
+            ASSERT_EQ(tree.best(mean), best) << "trial " << trial << " step " << step;
+        }
+    }
 }
 
 // The split check against a plain search: removing u splits what it touches iff its present
