@@ -2,6 +2,8 @@
 add_library(unbolt_views STATIC
   include/unbolt/views/assembly_tree.h
   src/assembly_tree.cpp
+  include/unbolt/views/part_selection.h
+  src/part_selection.cpp
 )
 add_library(unbolt::views ALIAS unbolt_views)
 target_include_directories(unbolt_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
