@@ -9,6 +9,7 @@
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/example_assembly.h"
 #include "unbolt/model/planner.h"
+#include "unbolt/model/planning_context.h"
 #include "unbolt/model/project_file.h"
 
 #include <QDir>
@@ -207,7 +208,7 @@ Scenario scenario(const examples::Assembly& example, const model::Planner& plann
 int runPlan(const std::vector<std::string>& arguments)
 {
     QString directory = QStringLiteral("/tmp/unbolt-plan-bench");
-    bool onlyCached = false, preprocessOnly = false, fuseTowerLamps = true;
+    bool onlyCached = false, preprocessOnly = false, fuseTowerLamps = true, shareBvhs = true;
     int repeats = 5;
     std::vector<PlanCase> cases;
     std::optional<gpu::BlockingSettings> settings;
@@ -218,6 +219,8 @@ int runPlan(const std::vector<std::string>& arguments)
             directory = QString::fromStdString(arguments[++i]);
         } else if (a == "--only-cached") {
             onlyCached = true;
+        } else if (a == "--no-sharing") {
+            shareBvhs = false;
         } else if (a == "--unfused") {
             fuseTowerLamps = false;
         } else if (a == "--preprocess-only") {
@@ -246,7 +249,8 @@ int runPlan(const std::vector<std::string>& arguments)
         } else {
             std::fprintf(
                 stderr,
-                "unbolt-bench plan [--cache DIR] [--only-cached] [--preprocess-only] [--repeat N] [--unfused]\n"
+                "unbolt-bench plan [--cache DIR] [--only-cached] [--preprocess-only] [--repeat N] [--unfused] "
+                "[--no-sharing]\n"
                 "                  [--settings default|paper|reduced|coarse] [--case KIND[:NAME=VALUE,...]]...\n");
             return 2;
         }
@@ -272,14 +276,10 @@ int runPlan(const std::vector<std::string>& arguments)
         if (!contents || preprocessOnly)
             continue;
         const model::BlockingData& blocking = *contents->blocking;
-        const gpu::Scene scene = model::blockingScene(contents->assembly);
-        const std::vector<gpu::PreparedGeometry> geometries =
-            model::preparedGeometries(scene, blocking.geometryReports);
-        gpu::PrimitiveOptions primitives;
-        primitives.filter = blocking.filter;
-        const model::StoreUnitMotions motions(blocking.store, contents->assembly.up,
-                                              model::OnDemandGeometry{&scene, &geometries, primitives});
-        const model::Planner planner(motions, blocking.contacts, model::partMasses(scene));
+        const model::PlanningContext context(contents->assembly, blocking, shareBvhs);
+        const gpu::Scene& scene = context.scene();
+        const model::StoreUnitMotions& motions = context.motions();
+        const model::Planner& planner = context.planner();
         const Scenario s = scenario(example, planner, blocking.contacts, fuseTowerLamps);
 
         // The first plan samples the fused groups on demand (cached by `motions` from then on).

@@ -4,6 +4,7 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
+#include "unbolt/model/planning_context.h"
 #include "unbolt/model/project_file.h"
 
 #include <QCoreApplication>
@@ -475,9 +476,9 @@ int runStatsCommand(const QStringList& arguments)
     const model::PlanConstraints constraints = contents.planConstraints();
     const int interactions = int(constraints.partitions.size() + constraints.designated.size() +
                                  constraints.excluded.size() + constraints.targets.size() + (constraints.base ? 1 : 0));
-    const model::StoreUnitMotions global(b.store, contents.assembly.up);
+    const model::PlanningContext global(contents.assembly, b);
     const std::unique_ptr<model::LocalUnitMotions> local = localMotions(contents);
-    const model::Planner planner(global, b.contacts, model::partMasses(model::blockingScene(contents.assembly)));
+    const model::Planner& planner = global.planner();
     model::PlanOptions compare;
     compare.localComparison = local.get();
     compare.tableStatistics = true;

@@ -4,6 +4,7 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
+#include "unbolt/model/planning_context.h"
 #include "unbolt/model/sequence_json.h"
 
 #include <QCoreApplication>
@@ -133,7 +134,6 @@ int runPlanCommand(const QStringList& arguments)
     model::ProjectData& contents = *opened;
     const model::Assembly& assembly = contents.assembly;
     const model::BlockingData& blocking = *contents.blocking;
-    const gpu::Scene scene = model::blockingScene(assembly);
     // The project's own constraints and settings; --targets and --base replace theirs.
     model::PlanConstraints constraints = contents.planConstraints();
     if (targets)
@@ -141,12 +141,18 @@ int runPlanCommand(const QStringList& arguments)
     if (base)
         constraints.base = *base;
 
-    std::unique_ptr<model::UnitMotions> queries;
-    if (localOnly)
-        queries = localMotions(contents);
-    else
-        queries = std::make_unique<model::StoreUnitMotions>(blocking.store, assembly.up);
-    const model::Planner planner(*queries, blocking.contacts, model::partMasses(scene));
+    // Global blocking with fused groups' own samples on demand, or local blocking alone.
+    std::unique_ptr<model::PlanningContext> global;
+    std::unique_ptr<model::LocalUnitMotions> local;
+    std::unique_ptr<model::Planner> localPlanner;
+    if (localOnly) {
+        local = localMotions(contents);
+        localPlanner = std::make_unique<model::Planner>(*local, blocking.contacts,
+                                                        model::partMasses(model::blockingScene(assembly)));
+    } else {
+        global = std::make_unique<model::PlanningContext>(assembly, blocking);
+    }
+    const model::Planner& planner = localOnly ? *localPlanner : global->planner();
     model::PlanResult result;
     QElapsedTimer timer;
     timer.start();

@@ -146,6 +146,11 @@ SampleMask sampleBroadPair(const Scene& scene, const std::vector<PreparedGeometr
     return mask;
 }
 
+double catalogTolerance(const Scene& scene, double epsilon, double factor)
+{
+    return factor * std::max(epsilon, 1e-12 * worldBoundingBox(scene).diagonal());
+}
+
 BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control)
 {
     if (const std::string problem = settingsProblem(settings); !problem.empty())
@@ -187,7 +192,7 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
     if (control)
         control->report(0.05, "building the constellation catalog");
     model.catalog = ConstellationCatalog::build(
-        scene, {settings.catalogToleranceFactor * std::max(model.epsilon, 1e-12 * diagonal), settings.catalog});
+        scene, {catalogTolerance(scene, model.epsilon, settings.catalogToleranceFactor), settings.catalog});
     stats.catalogEntries = model.catalog.entries().size();
     stats.pairs = model.catalog.pairCount();
     stats.exhaustion = model.catalog.exhaustion();

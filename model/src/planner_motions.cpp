@@ -135,11 +135,20 @@ std::optional<gpu::MotionQueries> StoreUnitMotions::denseQueries(std::span<const
     std::vector<std::uint32_t> key(unit.begin(), unit.end());
     auto it = m_groups.find(key);
     if (it == m_groups.end()) {
-        gpu::UnitBlocking sampled = gpu::sampleUnit(*m_onDemand->scene, *m_onDemand->geometries,
-                                                    m_store->motionLayout(), unit, {}, m_onDemand->primitives);
+        gpu::UnitBlocking sampled =
+            gpu::sampleUnit(*m_onDemand->scene, *m_onDemand->geometries, m_store->motionLayout(), unit, {},
+                            m_onDemand->primitives, nullptr, &sharedBvhs());
         it = m_groups.emplace(std::move(key), std::move(sampled)).first;
     }
     return it->second.queries(m_store->motionLayout());
+}
+
+gpu::SharedPairBvhs& StoreUnitMotions::sharedBvhs() const
+{
+    if (!m_sharedBvhs)
+        m_sharedBvhs = std::make_unique<gpu::SharedPairBvhs>(*m_onDemand->scene, *m_onDemand->geometries,
+                                                             m_onDemand->primitives, m_onDemand->sharingTolerance);
+    return *m_sharedBvhs;
 }
 
 std::vector<int> StoreUnitMotions::principalOrder(const gpu::MotionAxes& axes) const
@@ -566,8 +575,9 @@ std::vector<std::uint32_t> StoreUnitMotions::blockers(std::span<const std::uint3
     auto it = m_paths.find(key);
     if (it == m_paths.end()) {
         std::vector<std::uint32_t> all;
-        for (const std::vector<std::uint32_t>& segment : gpu::pathBlockers(
-                 *m_onDemand->scene, *m_onDemand->geometries, unit, motion.segments, {}, m_onDemand->primitives))
+        for (const std::vector<std::uint32_t>& segment :
+             gpu::pathBlockers(*m_onDemand->scene, *m_onDemand->geometries, unit, motion.segments, {},
+                               m_onDemand->primitives, nullptr, &sharedBvhs()))
             all.insert(all.end(), segment.begin(), segment.end());
         std::sort(all.begin(), all.end());
         all.erase(std::unique(all.begin(), all.end()), all.end());

@@ -434,5 +434,71 @@ TEST(BlockingSettings, ValidationRejectsBadValues)
     EXPECT_FALSE(off.store.motions(1).feasibleDualMidpoints(4, 0).any());
 }
 
+// A row of congruent fused groups (a box through a ring of cylinders, each on its own plate),
+// translated copies of one another: sharing pair BVHs gives every group exactly what it gets
+// with BVHs of its own, builds the obstacles of a repeated neighbourhood once, and stays right
+// when its byte limit evicts everything.
+TEST(SharedPairBvhs, CongruentGroupsReuseObstaclesAndGetTheSameBlocking)
+{
+    Scene scene;
+    scene.geometries.push_back(test::box({-1, -0.3, -0.3}, {1, 0.3, 0.3}));
+    scene.geometries.push_back(test::cylinder(0.35, -0.5, 0.5, 8));
+    scene.geometries.push_back(test::box({-1.2, -1.2, -0.2}, {1.2, 1.2, 0.2}));
+    // Four copies in a row, and a fifth turned about z (its pairs have other K: they must not
+    // take the others' obstacles).
+    constexpr int kGroups = 5;
+    std::vector<std::vector<std::uint32_t>> groups;
+    for (int g = 0; g < kGroups; ++g) {
+        const Eigen::Vector3d at(2.3 * g, 0, 0);
+        const Eigen::Matrix3d r =
+            g == 4 ? Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+        const std::uint32_t first = std::uint32_t(scene.parts.size());
+        scene.parts.push_back({0, r, at});
+        scene.parts.push_back({1, r, at + r * Eigen::Vector3d(0.6, 0, 0.9)});
+        scene.parts.push_back({2, r, at + r * Eigen::Vector3d(0, 0, -0.5)});
+        groups.push_back({first, first + 1});
+    }
+    const BlockingModel model = preprocess(scene, motionSettings());
+    const MotionLayout& layout = model.store.motionLayout();
+    const double tolerance = catalogTolerance(scene, model.epsilon);
+
+    SharedPairBvhs shared(scene, model.geometries, {}, tolerance);
+    SharedPairBvhs evicting(scene, model.geometries, {}, tolerance, 1);
+    std::size_t builtAfterFirst = 0;
+    for (int g = 0; g < kGroups; ++g) {
+        const UnitBlocking own = sampleUnit(scene, model.geometries, layout, groups[std::size_t(g)]);
+        const UnitBlocking fromShared =
+            sampleUnit(scene, model.geometries, layout, groups[std::size_t(g)], {}, {}, nullptr, &shared);
+        const UnitBlocking fromEvicting =
+            sampleUnit(scene, model.geometries, layout, groups[std::size_t(g)], {}, {}, nullptr, &evicting);
+        for (const UnitBlocking* other : {&fromShared, &fromEvicting}) {
+            ASSERT_EQ(own.records.size(), other->records.size()) << "group " << g;
+            std::size_t i = 0;
+            for (const DirectedRecord r : other->records.range()) {
+                const DirectedBlocking a = own.records[i++].toBlocking(), b = r.toBlocking();
+                EXPECT_EQ(a.blocker, b.blocker);
+                EXPECT_EQ(a.dense, b.dense);
+                EXPECT_EQ(a.dual, b.dual);
+                EXPECT_EQ(a.depth, b.depth);
+            }
+        }
+        if (g == 0)
+            builtAfterFirst = shared.built();
+        if (g == 3) {
+            EXPECT_EQ(shared.built(), builtAfterFirst);
+        }
+    }
+    // The obstacle depends on the two geometries and K alone: one BVH per ordered pair of
+    // geometries and K; the first group builds those of K = I and K = R (against the turned
+    // group), the turned group those of K = Rᵀ, and nobody else builds any.
+    EXPECT_GT(builtAfterFirst, 6u);
+    EXPECT_LE(builtAfterFirst, 12u);
+    EXPECT_GT(shared.built(), builtAfterFirst);
+    EXPECT_LE(shared.built(), builtAfterFirst + 6);
+    EXPECT_GT(shared.reused(), 0u);
+    EXPECT_GT(evicting.built(), shared.built());
+    EXPECT_EQ(shared.representative(groups[3][0], groups[3][1] + 1), shared.representative(0, 2));
+}
+
 }  // namespace
 }  // namespace unbolt::gpu

@@ -99,6 +99,10 @@ struct BlockingModel {
 
 BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control = nullptr);
 
+// The absolute tolerance within which pairs share a catalog entry: factor · ε (at least
+// 1e-12 of the scene's diagonal). On-demand sampling shares pair BVHs by the same rule.
+double catalogTolerance(const Scene& scene, double epsilon, double factor = BlockingSettings{}.catalogToleranceFactor);
+
 // The broad blocking mask of `moving` against `blocker` computed directly from the prepared
 // geometries, without catalog or store (for tests and on-demand checks).
 SampleMask sampleBroadPair(const Scene& scene, const std::vector<PreparedGeometry>& geometries,

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -119,6 +120,9 @@ struct OnDemandGeometry {
     const gpu::Scene* scene = nullptr;
     const std::vector<gpu::PreparedGeometry>* geometries = nullptr;
     gpu::PrimitiveOptions primitives;
+    // Pairs within this tolerance share pair BVHs (gpu::SharedPairBvhs; preprocessing's
+    // gpu::catalogTolerance when its catalog was on); 0: every pair builds its own.
+    double sharingTolerance = 0;
 };
 
 // The prepared geometries on-demand queries need, for a project reopened from its file (the
@@ -168,6 +172,7 @@ public:
 private:
     // Dense and dual queries for a unit, if there are any.
     std::optional<gpu::MotionQueries> denseQueries(std::span<const std::uint32_t> unit) const;
+    gpu::SharedPairBvhs& sharedBvhs() const;  // needs m_onDemand
     std::vector<int> principalOrder(const gpu::MotionAxes& axes) const;
     Motion coneMotion(const gpu::MotionQueries& q, int axis, std::uint32_t sample) const;
     Motion dualMotion(const gpu::MotionQueries& q, int axisA, int axisB, int midpoint) const;
@@ -180,9 +185,10 @@ private:
     const gpu::BlockingStore* m_store;
     Eigen::Vector3d m_up;
     std::optional<OnDemandGeometry> m_onDemand;
-    std::vector<std::uint32_t> m_worldAxes;   // broad samples nearest to the world axes
-    std::vector<std::uint32_t> m_broadOrder;  // every broad sample, most upward first, ties by id
-    std::vector<char> m_isWorldAxis;          // per broad sample
+    std::vector<std::uint32_t> m_worldAxes;                     // broad samples nearest to the world axes
+    std::vector<std::uint32_t> m_broadOrder;                    // every broad sample, most upward first, ties by id
+    std::vector<char> m_isWorldAxis;                            // per broad sample
+    mutable std::unique_ptr<gpu::SharedPairBvhs> m_sharedBvhs;  // for on-demand queries
     mutable std::map<std::vector<std::uint32_t>, gpu::UnitBlocking> m_groups;        // fused groups sampled so far
     mutable std::vector<std::optional<std::vector<std::uint32_t>>> m_partPotential;  // per part, once asked
     mutable std::vector<std::optional<std::vector<ConeSummary>>> m_coneSummaries;    // per part, once asked
