@@ -16,9 +16,17 @@ unbolt_qt_defaults(unbolt-cli)
 if(UNBOLT_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Concurrent)
   add_library(unbolt_editor STATIC
+    src/auto_planner.cpp
+    src/auto_planner.h
     src/main_window.cpp
     src/main_window.h
+    src/main_window_actions.cpp
+    src/main_window_central.cpp
+    src/main_window_docks.cpp
+    src/main_window_planning.cpp
     src/main_window_project.cpp
+    src/preprocess_dialog.cpp
+    src/preprocess_dialog.h
   )
   add_library(unbolt::editor ALIAS unbolt_editor)
   target_include_directories(unbolt_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

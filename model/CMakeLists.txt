@@ -27,6 +27,7 @@ add_library(unbolt_model STATIC
   src/planner_stuck.h
   src/project.cpp
   src/project_data.cpp
+  src/project_statistics.cpp
   src/recurrences.cpp
   src/sequence_json.cpp
   src/sequence_step_model.cpp

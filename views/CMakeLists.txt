@@ -1,9 +1,17 @@
 # Widgets, the 3D viewport and the panels of the editor.
 add_library(unbolt_views STATIC
-  include/unbolt/views/assembly_tree.h
-  src/assembly_tree.cpp
+  include/unbolt/views/constraints_panel.h
+  src/constraints_panel.cpp
+  include/unbolt/views/diagnostics_panel.h
+  src/diagnostics_panel.cpp
   include/unbolt/views/part_selection.h
   src/part_selection.cpp
+  include/unbolt/views/parts_panel.h
+  src/parts_panel.cpp
+  include/unbolt/views/statistics_panel.h
+  src/statistics_panel.cpp
+  include/unbolt/views/steps_panel.h
+  src/steps_panel.cpp
 )
 add_library(unbolt::views ALIAS unbolt_views)
 target_include_directories(unbolt_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,6 +5,7 @@
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
 #include "unbolt/model/project_file.h"
+#include "unbolt/model/project_statistics.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -421,13 +422,8 @@ int runStatsCommand(const QStringList& arguments)
     const model::BlockingData& b = *contents.blocking;
     const gpu::PreprocessStatistics& s = b.statistics;
     const gpu::StoreSizes sizes = b.store.sizes();
-    int thin = 0, unEroded = 0;
-    for (const gpu::GeometryReport& r : b.geometryReports) {
-        thin += r.thin ? 1 : 0;
-        unEroded += r.status != gpu::ErosionStatus::Eroded ? 1 : 0;
-    }
-    const double reduction =
-        s.primitivesKept.total() ? double(s.primitivesCandidates.total()) / double(s.primitivesKept.total()) : 0.0;
+    const model::GeometryProblemCounts problems = model::geometryProblems(b);
+    const double reduction = model::primitiveReduction(s);
     QTextStream out(stdout);
     out << tr("Parts:                  %1\n").arg(s.parts)
         << tr("Placed triangles:       %1\n").arg(formatCount(s.placedTriangles))
@@ -456,7 +452,7 @@ int runStatsCommand(const QStringList& arguments)
                         : tr("off"))
         << tr("Contacts:               %1\n").arg(b.contacts.contacts.size())
         << tr("Overlapping pairs:      %1\n").arg(b.overlaps.size())
-        << tr("Thin or un-eroded geometries: %1 / %2\n").arg(thin).arg(unEroded)
+        << tr("Thin or un-eroded geometries: %1 / %2\n").arg(problems.thin).arg(problems.unEroded)
         << tr("Store:                  %1 pairs, %2 directed pairs, %3 bytes "
               "(broad %4, dense %5, depth %6, dual %7)\n")
                .arg(b.store.storedPairs())
@@ -472,29 +468,16 @@ int runStatsCommand(const QStringList& arguments)
                .arg(QLatin1String(gpu::backendName(s.backend)));
     // The interference and runtime columns of the paper's Table 1, from a full disassembly
     // with the project's constraints.
-    const model::PlanConstraints constraints = contents.planConstraints();
-    const int interactions = int(constraints.partitions.size() + constraints.designated.size() +
-                                 constraints.excluded.size() + constraints.targets.size() + (constraints.base ? 1 : 0));
-    const model::StoreUnitMotions global(b.store, contents.assembly.up);
-    const std::unique_ptr<model::LocalUnitMotions> local = localMotions(contents);
-    const model::Planner planner(global, b.contacts, model::partMasses(model::blockingScene(contents.assembly)));
-    model::PlanOptions compare;
-    compare.localComparison = local.get();
-    compare.tableStatistics = true;
-    const model::PlanResult compared = planner.plan(constraints, nullptr, compare);
-    QElapsedTimer timer;
-    timer.start();
-    const model::PlanResult plan = planner.plan(constraints);
-    const double planSeconds = double(timer.nsecsElapsed()) * 1e-9;
+    const model::InterferenceStatistics interference = model::interferenceStatistics(contents);
     out << tr("Global:                 %1 parts locally free but globally blocked at some stage\n")
-               .arg(compared.statistics.locallyFreeGloballyBlocked.size())
+               .arg(interference.global)
         << tr("Dual:                   %1 parts removed by a dual motion with no straight one free\n")
-               .arg(compared.statistics.neededDual.size())
-        << tr("Interaction:            %1 constraints\n").arg(interactions)
+               .arg(interference.dual)
+        << tr("Interaction:            %1 constraints\n").arg(model::interactionCount(contents.planConstraints()))
         << tr("T_plan:                 %1 ms (full disassembly: %2 steps, %3 stuck, one thread)\n")
-               .arg(planSeconds * 1e3, 0, 'f', 2)
-               .arg(plan.steps.size())
-               .arg(plan.stuck.size());
+               .arg(interference.planSeconds * 1e3, 0, 'f', 2)
+               .arg(interference.steps)
+               .arg(interference.stuck);
     for (const gpu::OverlapReport& o : b.overlaps)
         out << tr("  overlap: %1 and %2 by %3\n")
                    .arg(contents.assembly.parts[o.a].name, contents.assembly.parts[o.b].name)

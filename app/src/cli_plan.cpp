@@ -4,6 +4,7 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
+#include "unbolt/model/project_statistics.h"
 #include "unbolt/model/sequence_json.h"
 
 #include <QCoreApplication>
@@ -69,14 +70,7 @@ QString partNames(const model::Assembly& assembly, const std::vector<std::uint32
 
 std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents)
 {
-    const model::BlockingData& blocking = *contents.blocking;
-    std::vector<gpu::MotionAxes> axes;
-    if (blocking.store.hasMotionSamples())
-        for (std::uint32_t p = 0; p < blocking.store.partCount(); ++p)
-            axes.push_back(blocking.store.axes(p));
-    return std::make_unique<model::LocalUnitMotions>(blocking.contacts, contents.assembly.up,
-                                                     blocking.broadResolution > 0 ? blocking.broadResolution : 15,
-                                                     std::move(axes));
+    return model::localUnitMotions(*contents.blocking, contents.assembly.up);
 }
 
 int runPlanCommand(const QStringList& arguments)

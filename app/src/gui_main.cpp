@@ -15,12 +15,20 @@ int main(int argc, char** argv)
     parser.setApplicationDescription(QCoreApplication::translate("main", "Interactive disassembly planning"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("model"), QCoreApplication::translate("main", "A model to import."));
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QCoreApplication::translate("main", "A project to open or a model to import."));
     parser.process(application);
 
     unbolt::app::MainWindow window;
     window.show();
-    if (!parser.positionalArguments().isEmpty())
-        window.importModel(parser.positionalArguments().front());
+    if (parser.positionalArguments().isEmpty()) {
+        window.offerCrashRecovery();
+    } else {
+        const QString file = parser.positionalArguments().front();
+        if (file.endsWith(QLatin1String(".unbolt"), Qt::CaseInsensitive))
+            window.openProject(file);  // offers that project's unsaved edits itself
+        else
+            window.importModel(file);
+    }
     return application.exec();
 }

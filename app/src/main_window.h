@@ -1,4 +1,9 @@
-// The editor's main window: menus, toolbar, dockable panels around the viewport.
+// The editor's main window: menus, toolbar, status bar and dockable panels around the central
+// view. Split by concern: main_window.cpp (construction, layout, closing),
+// main_window_actions.cpp (menus, toolbar, shortcuts, recent files), main_window_docks.cpp
+// (the panels), main_window_central.cpp (the central view), main_window_project.cpp (project
+// files, autosave, crash recovery), main_window_planning.cpp (import, preprocessing, the
+// background plan and its status).
 #pragma once
 
 #include "unbolt/model/project.h"
@@ -7,14 +12,23 @@
 
 #include <memory>
 
+class QAction;
 class QLabel;
+class QMenu;
 class QTimer;
 
 namespace unbolt::views {
-class AssemblyTree;
-}
+class ConstraintsPanel;
+class DiagnosticsPanel;
+class PartSelection;
+class PartsPanel;
+class StatisticsPanel;
+class StepsPanel;
+}  // namespace unbolt::views
 
 namespace unbolt::app {
+
+class AutoPlanner;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -23,38 +37,100 @@ public:
     ~MainWindow() override;
 
     // Imports a model file off the GUI thread with a progress dialog (an undoable edit of the
-    // project); false if it failed.
+    // project), then preprocesses it; false if the import failed.
     bool importModel(const QString& path);
+    // Computes the blocking data with the project's preprocessing settings in the
+    // preprocessing dialog (an undoable edit); false if cancelled or failed.
+    bool preprocess();
     const model::Assembly* assembly() const;
     model::Project* project() const { return m_project; }
+    views::PartSelection* partSelection() const { return m_selection; }
+    AutoPlanner* autoPlanner() const { return m_planner; }
 
     // Opens a project file; when a crash left unsaved edits of it, offers to restore them.
     bool openProject(const QString& path);
     bool saveProject();
     bool saveProjectAs(const QString& path);
+    // Closes the project (asking to save unsaved edits); false if the user cancelled.
+    bool closeProject();
+    // On start: offers to restore the edits a crash left of a recently used project.
+    void offerCrashRecovery();
+    // File ▸ Open Recent, most recent first (at most kMaxRecentFiles).
+    QStringList recentFiles() const;
+    static constexpr int kMaxRecentFiles = 10;
 
 protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // main_window_actions.cpp
     void createActions();
-    void createDocks();
-    void showAssembly();
-    void chooseModelToImport();
+    void createFileMenu();
+    void createEditMenu();
+    void createViewMenu();
+    void createPlanMenu();
+    void createHelpMenu();
+    void createToolBar();
+    void addRecentFile(const QString& path);
+    void showRecentFiles();
+    void openRecentFile(const QString& path);
+    void deleteSelection();
+    void findPart();
     void showAbout();
-    // main_window_project.cpp: the project file, undo and autosave.
-    void createProjectActions(QMenu* file);
+    // main_window_docks.cpp
+    void createDocks();
+    QDockWidget* addPanel(const QString& title, const QString& name, QWidget* panel, Qt::DockWidgetArea area);
+    // main_window_central.cpp: the one place that makes the central view, so the 3D viewport
+    // can take the placeholder's place.
+    QWidget* createCentralView();
+    void updateCentralView();
+    // main_window_project.cpp
     void chooseProjectToOpen();
     void chooseProjectToSaveAs();
+    bool confirmDiscardingEdits();
+    bool askToRestore(const QString& projectPath);
     void autosave();
     void projectChanged(const model::ProjectChange& change);
     void updateTitle();
+    // main_window_planning.cpp
+    void chooseModelToImport();
+    void choosePreprocessingSettings();
+    void showPlanStatus();
+    void showSelectionStatus();
 
     model::Project* m_project = nullptr;
+    views::PartSelection* m_selection = nullptr;
+    AutoPlanner* m_planner = nullptr;
     QTimer* m_autosaveTimer = nullptr;
-    views::AssemblyTree* m_partsTree = nullptr;
-    QLabel* m_viewportPlaceholder = nullptr;
+
+    views::PartsPanel* m_partsPanel = nullptr;
+    views::ConstraintsPanel* m_constraintsPanel = nullptr;
+    views::StepsPanel* m_stepsPanel = nullptr;
+    views::DiagnosticsPanel* m_diagnosticsPanel = nullptr;
+    views::StatisticsPanel* m_statisticsPanel = nullptr;
+    QWidget* m_centralView = nullptr;
+    QLabel* m_centralPlaceholder = nullptr;
+    QLabel* m_planStatus = nullptr;
+    QLabel* m_selectionStatus = nullptr;
+
+    QMenu* m_fileMenu = nullptr;
+    QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
+    QMenu* m_panelsMenu = nullptr;
+    QAction* m_importAction = nullptr;
+    QAction* m_openAction = nullptr;
+    QAction* m_saveAction = nullptr;
+    QAction* m_saveAsAction = nullptr;
+    QAction* m_closeAction = nullptr;
+    QAction* m_undoAction = nullptr;
+    QAction* m_redoAction = nullptr;
+    QAction* m_deleteAction = nullptr;
+    QAction* m_selectAllAction = nullptr;
+    QAction* m_findAction = nullptr;
+    QAction* m_zoomInAction = nullptr;  // for the central view: the viewport connects them
+    QAction* m_zoomOutAction = nullptr;
+    QAction* m_preprocessAction = nullptr;
+    QAction* m_dualAction = nullptr;
 };
 
 }  // namespace unbolt::app

@@ -150,6 +150,74 @@ bool SetTargetsCommand::sameTarget(const ChangeValueCommand&) const
     return false;
 }
 
+SetConstraintEnabledCommand::SetConstraintEnabledCommand(Project* project, ConstraintKind kind, std::size_t item,
+                                                         bool enabled, QUndoCommand* parent)
+    : ChangeValueCommand(project, enabled ? undoText("Enable Constraint") : undoText("Disable Constraint"), enabled,
+                         CommandId::NoMerge, parent),
+      m_kind(kind), m_item(item)
+{
+}
+
+bool SetConstraintEnabledCommand::isEnabled(const ProjectData& data, ConstraintKind kind, std::size_t item)
+{
+    switch (kind) {
+    case ConstraintKind::Partition:
+        return data.partitions.at(item).enabled;
+    case ConstraintKind::Designated:
+        return data.constraints.designated.at(item).enabled;
+    case ConstraintKind::Excluded:
+        return data.constraints.excluded.at(item).enabled;
+    case ConstraintKind::Targets:
+        return data.constraints.targetsEnabled;
+    case ConstraintKind::Base:
+        return data.planning.baseEnabled;
+    }
+    return true;
+}
+
+void SetConstraintEnabledCommand::set(ProjectData& data, bool value) const
+{
+    switch (m_kind) {
+    case ConstraintKind::Partition:
+        data.partitions.at(m_item).enabled = value;
+        break;
+    case ConstraintKind::Designated:
+        data.constraints.designated.at(m_item).enabled = value;
+        break;
+    case ConstraintKind::Excluded:
+        data.constraints.excluded.at(m_item).enabled = value;
+        break;
+    case ConstraintKind::Targets:
+        data.constraints.targetsEnabled = value;
+        break;
+    case ConstraintKind::Base:
+        data.planning.baseEnabled = value;
+        break;
+    }
+}
+
+ProjectChange SetConstraintEnabledCommand::change() const
+{
+    switch (m_kind) {
+    case ConstraintKind::Partition:
+        return {PartitionsChanged, project()->data().partitions.at(m_item).parts, {}};
+    case ConstraintKind::Designated:
+        return {ConstraintsChanged, project()->data().constraints.designated.at(m_item).parts, {}};
+    case ConstraintKind::Excluded:
+        return {ConstraintsChanged, {}, {}};
+    case ConstraintKind::Targets:
+        return {TargetsChanged, {}, {}};
+    case ConstraintKind::Base:
+        return {PlanningSettingsChanged, {}, {}};
+    }
+    return {ConstraintsChanged, {}, {}};
+}
+
+bool SetConstraintEnabledCommand::sameTarget(const ChangeValueCommand&) const
+{
+    return false;  // never merges: each switch is a step of its own
+}
+
 PropagateConstraintCommand::PropagateConstraintCommand(Project* project, const std::vector<Partition>& recurrences)
     : QUndoCommand(undoText("Propagate Fuse to %n Recurrence(s)", int(recurrences.size())))
 {

@@ -64,6 +64,12 @@ std::vector<std::uint32_t> ConstraintListModel::partsOf(int row) const
     return {};
 }
 
+bool ConstraintListModel::isEnabled(int row) const
+{
+    const Row& r = m_rows[std::size_t(row)];
+    return SetConstraintEnabledCommand::isEnabled(m_project->data(), r.kind, r.item);
+}
+
 QString ConstraintListModel::partList(const std::vector<std::uint32_t>& parts) const
 {
     QStringList names;
@@ -97,6 +103,15 @@ QVariant ConstraintListModel::data(const QModelIndex& index, int role) const
     }
     if (role == Qt::EditRole && r.kind == Kind::Partition)
         return d.partitions[r.item].name;
+    if (role == Qt::CheckStateRole)
+        return isEnabled(index.row()) ? Qt::Checked : Qt::Unchecked;
+    if (role == Qt::ToolTipRole) {
+        QStringList names;
+        for (std::uint32_t p : partsOf(index.row()))
+            names << m_project->assembly().parts[p].name;
+        return names.isEmpty() ? tr("Applies to every part")
+                               : tr("Applies to: %1").arg(names.join(QStringLiteral(", ")));
+    }
     if (role != Qt::DisplayRole)
         return {};
     switch (r.kind) {
@@ -123,6 +138,14 @@ QVariant ConstraintListModel::data(const QModelIndex& index, int role) const
 
 bool ConstraintListModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
+    if (index.isValid() && role == Qt::CheckStateRole) {
+        const Row& r = m_rows[std::size_t(index.row())];
+        const bool enabled = value.toInt() == int(Qt::Checked);
+        if (enabled == isEnabled(index.row()))
+            return false;
+        m_project->undoStack()->push(new SetConstraintEnabledCommand(m_project, r.kind, r.item, enabled));
+        return true;
+    }
     if (!index.isValid() || role != Qt::EditRole || m_rows[std::size_t(index.row())].kind != Kind::Partition)
         return false;
     const std::size_t partition = m_rows[std::size_t(index.row())].item;
@@ -137,7 +160,7 @@ Qt::ItemFlags ConstraintListModel::flags(const QModelIndex& index) const
 {
     if (!index.isValid())
         return Qt::NoItemFlags;
-    Qt::ItemFlags f = Qt::ItemIsSelectable | Qt::ItemIsEnabled;
+    Qt::ItemFlags f = Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable;
     if (m_rows[std::size_t(index.row())].kind == Kind::Partition)
         f |= Qt::ItemIsEditable;
     return f;

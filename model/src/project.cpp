@@ -97,6 +97,12 @@ void Project::recover(const QString& recoveryPath)
     m_undoStack.resetClean();  // never clean: the recovered edits are not in any project file
 }
 
+void Project::installComputedSequence(std::optional<PlanResult> sequence)
+{
+    m_data.sequence = std::move(sequence);
+    announce({SequenceChanged, {}, {}});
+}
+
 QString Project::partitionProblem(const std::vector<std::uint32_t>& parts) const
 {
     if (parts.size() < 2)

@@ -42,11 +42,18 @@ PlanConstraints ProjectData::planConstraints() const
 {
     PlanConstraints c;
     for (const Partition& p : partitions)
-        c.partitions.push_back(p.parts);
-    c.designated = constraints.designated;
-    c.excluded = constraints.excluded;
-    c.targets = constraints.targets;
-    c.base = planning.base;
+        if (p.enabled)
+            c.partitions.push_back(p.parts);
+    for (const DesignatedMotion& d : constraints.designated)
+        if (d.enabled)
+            c.designated.push_back(d);
+    for (const ExcludedDirection& e : constraints.excluded)
+        if (e.enabled)
+            c.excluded.push_back(e);
+    if (constraints.targetsEnabled)
+        c.targets = constraints.targets;
+    if (planning.baseEnabled)
+        c.base = planning.base;
     c.dualMotions = planning.dualMotions;
     return c;
 }
@@ -58,12 +65,12 @@ QString newRevision()
 
 bool operator==(const DesignatedMotion& a, const DesignatedMotion& b)
 {
-    return a.parts == b.parts && a.motion == b.motion;
+    return a.parts == b.parts && a.motion == b.motion && a.enabled == b.enabled;
 }
 
 bool operator==(const ExcludedDirection& a, const ExcludedDirection& b)
 {
-    return a.direction == b.direction && a.tolerance == b.tolerance;
+    return a.direction == b.direction && a.tolerance == b.tolerance && a.enabled == b.enabled;
 }
 
 bool sameAssembly(const Assembly& a, const Assembly& b)
@@ -176,7 +183,8 @@ bool sameProject(const ProjectData& a, const ProjectData& b)
 {
     if (!sameAssembly(a.assembly, b.assembly) || a.modelRevision != b.modelRevision || a.partitions != b.partitions ||
         a.constraints.designated != b.constraints.designated || a.constraints.excluded != b.constraints.excluded ||
-        a.constraints.targets != b.constraints.targets || !(a.preprocessing == b.preprocessing) ||
+        a.constraints.targets != b.constraints.targets ||
+        a.constraints.targetsEnabled != b.constraints.targetsEnabled || !(a.preprocessing == b.preprocessing) ||
         !(a.planning == b.planning) || a.blockingRevision != b.blockingRevision ||
         a.blocking.has_value() != b.blocking.has_value() || a.sequence.has_value() != b.sequence.has_value() ||
         a.annotations != b.annotations)

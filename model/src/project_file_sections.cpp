@@ -333,6 +333,34 @@ void writeBlocking(Database& db, const ProjectData& data)
     storeSection(db, "blocking", data.blocking ? data.blockingRevision : QString(), hash);
 }
 
+namespace {
+
+// Switched-off constraints are kept as settings ("0,3": the indices of those off), so files
+// without these keys (every constraint on) read as before and need no new schema version.
+template <typename Constraint>
+QString disabledIndices(const std::vector<Constraint>& constraints)
+{
+    QStringList indices;
+    for (std::size_t i = 0; i < constraints.size(); ++i)
+        if (!constraints[i].enabled)
+            indices << QString::number(i);
+    return indices.join(QLatin1Char(','));
+}
+
+template <typename Constraint>
+void readDisabledIndices(const QString& text, std::vector<Constraint>& constraints)
+{
+    for (const QString& field : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const qulonglong i = field.toULongLong(&ok);
+        if (!ok || i >= constraints.size())
+            throw DamagedSection{tr("the disabled constraints")};
+        constraints[std::size_t(i)].enabled = false;
+    }
+}
+
+}  // namespace
+
 void writeDocument(Database& db, const ProjectData& data)
 {
     clear(db, {"parts", "partitions", "designated", "excluded", "targets", "settings", "sequence", "step_notes"});
@@ -380,18 +408,24 @@ void writeDocument(Database& db, const ProjectData& data)
         targets.bind(1, std::int64_t(t)).run();
     const PreprocessingSettings& pre = data.preprocessing;
     const PlanningSettings& plan = data.planning;
-    putKeyValues(db, "settings",
-                 {{QStringLiteral("preprocess.epsilon"), optionalNumber(pre.epsilon)},
-                  {QStringLiteral("preprocess.broad_resolution"), QString::number(pre.broadResolution)},
-                  {QStringLiteral("preprocess.dense_resolution"), QString::number(pre.denseResolution)},
-                  {QStringLiteral("preprocess.cone_angle"), number(pre.coneAngle)},
-                  {QStringLiteral("preprocess.dual_midpoints"), QString::number(pre.dualMidpoints)},
-                  {QStringLiteral("preprocess.catalog"), QString::number(int(pre.catalog))},
-                  {QStringLiteral("preprocess.filter"), QString::number(int(pre.filter))},
-                  {QStringLiteral("preprocess.contact_delta"), optionalNumber(pre.contactDelta)},
-                  {QStringLiteral("plan.base"), plan.base ? QString::number(*plan.base) : QString()},
-                  {QStringLiteral("plan.dual_motions"), QString::number(int(plan.dualMotions))}},
-                 &hash);
+    putKeyValues(
+        db, "settings",
+        {{QStringLiteral("preprocess.epsilon"), optionalNumber(pre.epsilon)},
+         {QStringLiteral("preprocess.broad_resolution"), QString::number(pre.broadResolution)},
+         {QStringLiteral("preprocess.dense_resolution"), QString::number(pre.denseResolution)},
+         {QStringLiteral("preprocess.cone_angle"), number(pre.coneAngle)},
+         {QStringLiteral("preprocess.dual_midpoints"), QString::number(pre.dualMidpoints)},
+         {QStringLiteral("preprocess.catalog"), QString::number(int(pre.catalog))},
+         {QStringLiteral("preprocess.filter"), QString::number(int(pre.filter))},
+         {QStringLiteral("preprocess.contact_delta"), optionalNumber(pre.contactDelta)},
+         {QStringLiteral("plan.base"), plan.base ? QString::number(*plan.base) : QString()},
+         {QStringLiteral("plan.base_enabled"), QString::number(int(plan.baseEnabled))},
+         {QStringLiteral("constraints.disabled_partitions"), disabledIndices(data.partitions)},
+         {QStringLiteral("constraints.disabled_designated"), disabledIndices(data.constraints.designated)},
+         {QStringLiteral("constraints.disabled_excluded"), disabledIndices(data.constraints.excluded)},
+         {QStringLiteral("constraints.targets_enabled"), QString::number(int(data.constraints.targetsEnabled))},
+         {QStringLiteral("plan.dual_motions"), QString::number(int(plan.dualMotions))}},
+        &hash);
     if (data.sequence) {
         Statement sequence(db, "INSERT INTO sequence VALUES (1, ?)");
         sequence.hashInto(&hash).bind(1, std::span<const std::uint8_t>(codec::encodePlan(*data.sequence))).run();
@@ -614,6 +648,11 @@ void readDocument(Database& db, ProjectData& data)
         const QString base = value("plan.base");
         data.planning.base = base.isEmpty() ? std::nullopt : std::optional<std::uint32_t>(base.toUInt());
         data.planning.dualMotions = value("plan.dual_motions") != QLatin1String("0");
+        data.planning.baseEnabled = value("plan.base_enabled") != QLatin1String("0");
+        c.targetsEnabled = value("constraints.targets_enabled") != QLatin1String("0");
+        readDisabledIndices(value("constraints.disabled_partitions"), data.partitions);
+        readDisabledIndices(value("constraints.disabled_designated"), c.designated);
+        readDisabledIndices(value("constraints.disabled_excluded"), c.excluded);
         if (data.planning.base && *data.planning.base >= partCount)
             throw DamagedSection{tr("the base part")};
         data.sequence.reset();

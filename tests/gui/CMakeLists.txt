@@ -1,10 +1,18 @@
-# GUI tests: drive the real main window under a virtual display (xvfb-run) and keep screenshots.
+# GUI tests: drive the real main window under a virtual display (xvfb-run) and keep
+# screenshots of the window and each panel in $UNBOLT_SCREENSHOT_DIR.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(unbolt_gui_tests main_window_test.cpp ../model/test_files.cpp)
-target_link_libraries(unbolt_gui_tests PRIVATE unbolt::editor Qt6::Test)
-target_include_directories(unbolt_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../model ${CMAKE_CURRENT_SOURCE_DIR}/../blocking)
-set_target_properties(unbolt_gui_tests PROPERTIES AUTOMOC ON)
-unbolt_qt_defaults(unbolt_gui_tests)
-add_test(NAME unbolt_gui_tests COMMAND unbolt_gui_tests)
-set_tests_properties(unbolt_gui_tests PROPERTIES
-  ENVIRONMENT "UNBOLT_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+add_library(unbolt_gui_test_support STATIC gui_test_support.cpp gui_test_support.h ../model/test_files.cpp)
+target_link_libraries(unbolt_gui_test_support PUBLIC unbolt::editor unbolt::examples Qt6::Test)
+target_include_directories(unbolt_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/../model ${CMAKE_CURRENT_SOURCE_DIR}/../blocking)
+unbolt_qt_defaults(unbolt_gui_test_support)
+
+foreach(name main_window_test panels_test)
+  add_executable(unbolt_gui_${name} ${name}.cpp)
+  target_link_libraries(unbolt_gui_${name} PRIVATE unbolt_gui_test_support)
+  set_target_properties(unbolt_gui_${name} PROPERTIES AUTOMOC ON)
+  unbolt_qt_defaults(unbolt_gui_${name})
+  add_test(NAME unbolt_gui_${name} COMMAND unbolt_gui_${name})
+  set_tests_properties(unbolt_gui_${name} PROPERTIES
+    ENVIRONMENT "UNBOLT_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+endforeach()

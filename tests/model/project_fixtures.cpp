@@ -51,6 +51,7 @@ ProjectData richContainer()
                      {Eigen::Vector3d(0, 0, 1), std::numeric_limits<double>::infinity()}};
     d.constraints.designated.push_back({{n - 2}, path});
     d.constraints.excluded.push_back({Eigen::Vector3d(0, -1, 0), 0.1});
+    d.constraints.designated[1].enabled = false;  // switched off: saved, but not planned with
     d.constraints.targets = {n - 1};
     d.preprocessing.epsilon = 1e-4;
     d.planning.base = 0;

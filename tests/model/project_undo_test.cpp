@@ -309,5 +309,39 @@ TEST(ProjectUndo, ModifiedIsTheCleanStateAndChangesAreTyped)
     EXPECT_TRUE(sameProject(project.data(), reopened.data()));
 }
 
+TEST(ProjectUndo, SwitchedOffConstraintsStayButAreNotPlannedWith)
+{
+    QTemporaryDir dir;
+    Project project;
+    project.reset(test::richContainer());
+    const PlanConstraints before = project.data().planConstraints();
+    ASSERT_EQ(before.partitions.size(), 1u);
+    ASSERT_EQ(before.designated.size(), 1u);  // the fixture's path is switched off
+    ASSERT_TRUE(before.base.has_value());
+    QUndoStack* stack = project.undoStack();
+    stack->push(new SetConstraintEnabledCommand(&project, ConstraintKind::Partition, 0, false));
+    stack->push(new SetConstraintEnabledCommand(&project, ConstraintKind::Base, 0, false));
+    stack->push(new SetConstraintEnabledCommand(&project, ConstraintKind::Targets, 0, false));
+    stack->push(new SetConstraintEnabledCommand(&project, ConstraintKind::Designated, 1, true));
+    EXPECT_EQ(stack->count(), 4);
+    const PlanConstraints after = project.data().planConstraints();
+    EXPECT_TRUE(after.partitions.empty());
+    EXPECT_FALSE(after.base.has_value());
+    EXPECT_TRUE(after.targets.empty());
+    EXPECT_EQ(after.designated.size(), 2u);
+    EXPECT_EQ(project.data().partitions.size(), 1u);  // kept, only switched off
+
+    const QString path = dir.filePath(QStringLiteral("switched.unbolt"));
+    project.saveAs(path);
+    Project reopened;
+    reopened.open(path);
+    EXPECT_TRUE(sameProject(project.data(), reopened.data()));
+    EXPECT_FALSE(reopened.data().partitions[0].enabled);
+
+    while (stack->canUndo())
+        stack->undo();
+    EXPECT_TRUE(sameProject(project.data(), test::richContainer()));
+}
+
 }  // namespace
 }  // namespace unbolt::model

@@ -9,6 +9,9 @@
 
 namespace unbolt::model {
 
+// The kinds of constraint the user adds (the rows of ConstraintListModel).
+enum class ConstraintKind { Partition, Designated, Excluded, Targets, Base };
+
 // Adds a partition; Project::partitionProblem() must have accepted its parts.
 class FusePartsCommand : public ProjectCommand {
 public:
@@ -80,6 +83,26 @@ protected:
     void set(ProjectData& data, std::vector<std::uint32_t> value) const override;
     ProjectChange change() const override;
     bool sameTarget(const ChangeValueCommand& other) const override;
+};
+
+// Switches one constraint on or off: it stays in the project and its file, but the planner is
+// given only the constraints switched on (ProjectData::planConstraints). `item` indexes the
+// partitions, designated motions or excluded directions; the targets and the base are one each.
+class SetConstraintEnabledCommand : public ChangeValueCommand<bool> {
+public:
+    SetConstraintEnabledCommand(Project* project, ConstraintKind kind, std::size_t item, bool enabled,
+                                QUndoCommand* parent = nullptr);
+    static bool isEnabled(const ProjectData& data, ConstraintKind kind, std::size_t item);
+
+protected:
+    bool get(const ProjectData& data) const override { return isEnabled(data, m_kind, m_item); }
+    void set(ProjectData& data, bool value) const override;
+    ProjectChange change() const override;
+    bool sameTarget(const ChangeValueCommand& other) const override;
+
+private:
+    ConstraintKind m_kind;
+    std::size_t m_item;
 };
 
 // Sets the constraint of one unit on every recurrence of its constellation, as one step:

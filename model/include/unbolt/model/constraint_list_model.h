@@ -1,9 +1,11 @@
 // Every constraint the user added, as one list: partitions, designated removal actions and
 // paths, excluded directions, the targets and the base part. Each row knows its parts
 // (PartsRole), and ConstraintSelectionLink selects them in the parts tree when a row is
-// selected. Removing rows pushes the commands that remove the constraints.
+// selected. The check box switches a constraint on or off (SetConstraintEnabledCommand);
+// removing rows pushes the commands that remove the constraints.
 #pragma once
 
+#include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/item_roles.h"
 #include "unbolt/model/project.h"
 
@@ -17,7 +19,7 @@ class PartsTreeModel;
 class ConstraintListModel : public QAbstractListModel {
     Q_OBJECT
 public:
-    enum class Kind { Partition, Designated, Excluded, Targets, Base };
+    using Kind = ConstraintKind;
     explicit ConstraintListModel(Project* project, QObject* parent = nullptr);
 
     int rowCount(const QModelIndex& parent = {}) const override;
@@ -27,6 +29,7 @@ public:
     bool removeRows(int row, int count, const QModelIndex& parent = {}) override;
 
     Kind kind(int row) const { return m_rows[std::size_t(row)].kind; }
+    bool isEnabled(int row) const;
     std::vector<std::uint32_t> partsOf(int row) const;
 
 private:

@@ -26,6 +26,9 @@ namespace unbolt::model {
 struct DesignatedMotion {
     std::vector<std::uint32_t> parts;
     Motion motion;
+    // false: the user switched it off; the project keeps it, ProjectData::planConstraints()
+    // leaves it out (the planner itself is only ever given enabled constraints).
+    bool enabled = true;
 };
 
 struct PlanConstraints {

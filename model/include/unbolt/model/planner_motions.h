@@ -70,6 +70,7 @@ struct CandidateMotion {
 struct ExcludedDirection {
     Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
     double tolerance = 0;
+    bool enabled = true;  // as DesignatedMotion::enabled
     bool excludes(const Eigen::Vector3d& d) const;
 };
 

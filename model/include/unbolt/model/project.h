@@ -68,6 +68,13 @@ public:
     // Opens what the recovery file holds; the result is modified (not yet saved).
     void recover(const QString& recoveryPath);
 
+    // The sequence is derived data: the editor plans again after every edit, undo and redo
+    // and installs the result here, outside the undo stack. So an automatic plan is no undo
+    // step of its own, and undo returns exactly the earlier document (whose sequence the
+    // deterministic planner computes again). Announces SequenceChanged; "modified" stays as
+    // it was. SetSequenceCommand remains for an install the user wants to undo.
+    void installComputedSequence(std::optional<PlanResult> sequence);
+
     // Why `parts` cannot become a partition (out of range, fewer than two, crossing an
     // existing partition, already one), or empty when they can.
     QString partitionProblem(const std::vector<std::uint32_t>& parts) const;

@@ -40,6 +40,7 @@ BlockingData blockingData(const gpu::BlockingModel& model);
 struct Partition {
     QString name;
     std::vector<std::uint32_t> parts;  // sorted
+    bool enabled = true;               // false: switched off, kept but not planned with
     bool operator==(const Partition&) const = default;
 };
 
@@ -48,6 +49,7 @@ struct PlanningConstraints {
     std::vector<DesignatedMotion> designated;  // one per unit; a cascaded path is a Path motion
     std::vector<ExcludedDirection> excluded;   // never used by any unit
     std::vector<std::uint32_t> targets;        // sorted; empty: full disassembly
+    bool targetsEnabled = true;                // false: switched off, a full disassembly is planned
 };
 
 // The preprocessing settings the editor offers (the rest of gpu::BlockingSettings stays at
@@ -68,6 +70,7 @@ struct PreprocessingSettings {
 
 struct PlanningSettings {
     std::optional<std::uint32_t> base;  // never moves; empty: the largest component
+    bool baseEnabled = true;            // false: switched off, planned as without a base
     bool dualMotions = true;
     bool operator==(const PlanningSettings&) const = default;
 };
@@ -94,7 +97,7 @@ struct ProjectData {
     std::optional<PlanResult> sequence;
     std::map<StepKey, StepAnnotation> annotations;
 
-    // The planner's view of the constraints and settings.
+    // The planner's view of the constraints and settings: only those switched on.
     PlanConstraints planConstraints() const;
 };
 

@@ -1,0 +1,64 @@
+// The main window's panels (see main_window.h): each in a dock that can be closed, moved,
+// floated and tabbed; the layout is saved on close and restored on start (main_window.cpp).
+#include "main_window.h"
+
+#include "unbolt/views/constraints_panel.h"
+#include "unbolt/views/diagnostics_panel.h"
+#include "unbolt/views/parts_panel.h"
+#include "unbolt/views/statistics_panel.h"
+#include "unbolt/views/steps_panel.h"
+
+#include <QDockWidget>
+#include <QMenu>
+#include <QUndoView>
+
+namespace unbolt::app {
+
+QDockWidget* MainWindow::addPanel(const QString& title, const QString& name, QWidget* panel, Qt::DockWidgetArea area)
+{
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);
+    dock->setWidget(panel);
+    dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                      QDockWidget::DockWidgetFloatable);
+    addDockWidget(area, dock);
+    m_panelsMenu->addAction(dock->toggleViewAction());
+    return dock;
+}
+
+void MainWindow::createDocks()
+{
+    m_panelsMenu = new QMenu(tr("&Panels"), this);
+    m_partsPanel = new views::PartsPanel(m_project, m_selection, this);
+    m_constraintsPanel = new views::ConstraintsPanel(m_project, m_selection, this);
+    m_stepsPanel = new views::StepsPanel(m_project, m_selection, this);
+    m_diagnosticsPanel = new views::DiagnosticsPanel(m_project, m_selection, this);
+    m_statisticsPanel = new views::StatisticsPanel(m_project, this);
+    auto* history = new QUndoView(m_project->undoStack(), this);
+    history->setObjectName(QStringLiteral("undoHistory"));
+    history->setEmptyLabel(tr("<original>"));
+
+    QDockWidget* parts = addPanel(tr("Parts"), QStringLiteral("partsDock"), m_partsPanel, Qt::LeftDockWidgetArea);
+    QDockWidget* constraints =
+        addPanel(tr("Constraints"), QStringLiteral("constraintsDock"), m_constraintsPanel, Qt::LeftDockWidgetArea);
+    QDockWidget* steps = addPanel(tr("Steps"), QStringLiteral("stepsDock"), m_stepsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* diagnostics =
+        addPanel(tr("Diagnostics"), QStringLiteral("diagnosticsDock"), m_diagnosticsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* statistics =
+        addPanel(tr("Statistics"), QStringLiteral("statisticsDock"), m_statisticsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* undo =
+        addPanel(tr("Undo History"), QStringLiteral("undoHistoryDock"), history, Qt::LeftDockWidgetArea);
+    // The default layout: the tree and its constraints on the left, the sequence on the right
+    // with its diagnostics and figures as tabs beneath, the history tabbed with constraints.
+    splitDockWidget(parts, constraints, Qt::Vertical);
+    tabifyDockWidget(constraints, undo);
+    constraints->raise();
+    splitDockWidget(steps, diagnostics, Qt::Vertical);
+    tabifyDockWidget(diagnostics, statistics);
+    diagnostics->raise();
+    resizeDocks({parts, steps}, {300, 560}, Qt::Horizontal);
+    resizeDocks({parts, constraints}, {460, 240}, Qt::Vertical);
+    resizeDocks({steps, diagnostics}, {460, 280}, Qt::Vertical);
+}
+
+}  // namespace unbolt::app

@@ -1,0 +1,235 @@
+// The editor's panels with real content (the press and interlock examples): constraints
+// switched off and on and deleted, a step's title edited and undone, the interlocking pair
+// fused from the Diagnostics panel, the Table 1 figures after an import, search and the
+// selection shared with the parts tree. Each test saves a screenshot of its panel.
+#include "auto_planner.h"
+#include "gui_test_support.h"
+
+#include "unbolt/model/constraint_commands.h"
+#include "unbolt/model/constraint_list_model.h"
+#include "unbolt/model/sequence_step_model.h"
+#include "unbolt/views/constraints_panel.h"
+#include "unbolt/views/diagnostics_panel.h"
+#include "unbolt/views/part_selection.h"
+#include "unbolt/views/parts_panel.h"
+#include "unbolt/views/statistics_panel.h"
+#include "unbolt/views/steps_panel.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QListView>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTest>
+#include <QToolButton>
+#include <QTreeView>
+#include <QTreeWidget>
+
+#include <memory>
+
+using unbolt::app::MainWindow;
+using unbolt::test::saveScreenshot;
+
+namespace {
+
+// A shown window with `kind` imported, preprocessed coarsely and planned.
+std::unique_ptr<MainWindow> plannedWindow(const QTemporaryDir& dir, const char* kind)
+{
+    auto window = std::make_unique<MainWindow>();
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get()))
+        return nullptr;
+    unbolt::test::useCoarsePreprocessing(*window);
+    if (!window->importModel(unbolt::test::writeExample(dir, kind)) || !unbolt::test::waitForPlan(*window))
+        return nullptr;
+    return window;
+}
+
+void showDock(MainWindow& window, const char* name)
+{
+    auto* dock = window.findChild<QDockWidget*>(QLatin1String(name));
+    dock->show();
+    dock->raise();
+    QCoreApplication::processEvents();
+}
+
+class PanelsTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("UnboltTests"));
+        QCoreApplication::setApplicationName(QStringLiteral("UnboltGuiPanelTests"));
+        QSettings().clear();
+    }
+
+    void partsTreeSearchesAndSharesTheSelection()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* panel = window->findChild<unbolt::views::PartsPanel*>();
+        QVERIFY(panel->fuse({2, 3}));
+        QTreeView* tree = panel->treeView();
+        QCOMPARE(tree->model()->rowCount(), int(window->assembly()->parts.size()) - 1);
+        // The viewport's side of the selection: selecting parts selects their rows.
+        window->partSelection()->select({5, 6});
+        QCOMPARE(tree->selectionModel()->selectedRows().size(), 2);
+        window->partSelection()->select({2});  // a part inside the partition
+        QCOMPARE(tree->selectionModel()->selectedRows().size(), 1);
+        QCOMPARE(tree->selectionModel()->selectedRows().front().parent().isValid(), true);
+        // And the tree's side.
+        tree->selectionModel()->select(tree->model()->index(1, 0),
+                                       QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        QCOMPARE(window->partSelection()->selected().size(), std::size_t(1));
+        const QString name = window->assembly()->parts[window->partSelection()->selected().front()].name;
+        panel->searchField()->setText(name);
+        QVERIFY(tree->model()->rowCount() >= 1);
+        QVERIFY(tree->model()->rowCount() < 5);
+        panel->searchField()->clear();
+        window->partSelection()->select({2, 3, 7});
+        window->partSelection()->highlight({2, 3});
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("partsDock")), QStringLiteral("panel-parts"));
+        saveScreenshot(*window, QStringLiteral("main-window-press"));
+    }
+
+    void constraintsSwitchOffAndOnAndDelete()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        unbolt::model::Project* project = window->project();
+        auto* parts = window->findChild<unbolt::views::PartsPanel*>();
+        QVERIFY(parts->fuse({2, 3}));
+        QVERIFY(parts->fuse({8, 9, 10}));
+        QUndoStack* stack = project->undoStack();
+        stack->push(new unbolt::model::ExcludeDirectionCommand(project, {Eigen::Vector3d(0, -1, 0), 0.05}));
+        stack->push(new unbolt::model::SetTargetsCommand(project, {12}));
+        QVERIFY(unbolt::test::waitForPlan(*window));
+        auto* panel = window->findChild<unbolt::views::ConstraintsPanel*>();
+        QListView* list = panel->listView();
+        QAbstractItemModel* constraints = list->model();
+        QCOMPARE(constraints->rowCount(), 4);
+
+        // Switch the first partition off: kept, but the planner no longer gets it.
+        QVERIFY(constraints->setData(constraints->index(0, 0), Qt::Unchecked, Qt::CheckStateRole));
+        QVERIFY(!project->data().partitions[0].enabled);
+        QCOMPARE(project->data().planConstraints().partitions.size(), std::size_t(1));
+        QVERIFY(window->autoPlanner()->isPlanning());
+        QVERIFY(unbolt::test::waitForPlan(*window));
+        stack->undo();
+        QVERIFY(project->data().partitions[0].enabled);
+        stack->redo();
+
+        // Selecting a constraint highlights its parts.
+        list->selectionModel()->select(constraints->index(1, 0), QItemSelectionModel::ClearAndSelect);
+        QCOMPARE(window->partSelection()->highlighted(), (std::vector<std::uint32_t>{8, 9, 10}));
+        showDock(*window, "constraintsDock");
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("constraintsDock")),
+                       QStringLiteral("panel-constraints"));
+
+        // Delete it with the panel's button; undo brings it back.
+        auto* remove = panel->findChild<QToolButton*>(QStringLiteral("deleteConstraintButton"));
+        QVERIFY(remove->isEnabled());
+        remove->click();
+        QCOMPARE(project->data().partitions.size(), std::size_t(1));
+        QCOMPARE(constraints->rowCount(), 3);
+        stack->undo();
+        QCOMPARE(project->data().partitions.size(), std::size_t(2));
+        QCOMPARE(project->data().partitions[1].parts, (std::vector<std::uint32_t>{8, 9, 10}));
+    }
+
+    void stepTitlesAreEditedInPlaceAndUndone()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* panel = window->findChild<unbolt::views::StepsPanel*>();
+        QTableView* table = panel->tableView();
+        QVERIFY(table->model()->rowCount() > 3);
+        const QModelIndex title = table->model()->index(0, unbolt::model::SequenceStepModel::TitleColumn);
+        table->setCurrentIndex(title);
+        table->edit(title);
+        QApplication::processEvents();
+        auto* editor = table->viewport()->findChild<QLineEdit*>();
+        QVERIFY(editor);
+        QTest::keyClicks(editor, QStringLiteral("Lift off the handle"));
+        QTest::keyClick(editor, Qt::Key_Return);  // the delegate commits in a queued call
+        QTRY_COMPARE(title.data().toString(), QStringLiteral("Lift off the handle"));
+        const QModelIndex notes = table->model()->index(1, unbolt::model::SequenceStepModel::NotesColumn);
+        QVERIFY(table->model()->setData(notes, QStringLiteral("Support the ram while pulling the pinion.")));
+        QVERIFY(table->model()->setData(table->model()->index(1, unbolt::model::SequenceStepModel::TitleColumn),
+                                        QStringLiteral("Pull the pinion shaft")));
+        // Selecting a step selects its parts.
+        table->selectRow(2);
+        QCOMPARE(QVariant::fromValue(window->partSelection()->selected().size()),
+                 QVariant::fromValue(
+                     std::size_t(table->model()->index(2, 0).data(unbolt::model::PartsRole).toList().size())));
+        showDock(*window, "stepsDock");
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("stepsDock")), QStringLiteral("panel-steps"));
+
+        QUndoStack* stack = window->project()->undoStack();
+        stack->undo();
+        stack->undo();
+        stack->undo();
+        QCOMPARE(title.data().toString(), QString());
+        QVERIFY(window->project()->data().annotations.empty());
+        stack->redo();
+        QCOMPARE(title.data().toString(), QStringLiteral("Lift off the handle"));
+    }
+
+    void diagnosticsFuseTheInterlockingGroup()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "interlock");
+        QVERIFY(window);
+        const auto& sequence = window->project()->data().sequence;
+        QVERIFY(sequence);
+        QVERIFY(sequence->interlocking);
+        const std::vector<std::uint32_t> group = sequence->interlocking->parts;
+        auto* panel = window->findChild<unbolt::views::DiagnosticsPanel*>();
+        showDock(*window, "diagnosticsDock");
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock")),
+                       QStringLiteral("panel-diagnostics"));
+        auto* fuse = panel->findChild<QToolButton*>(QStringLiteral("fuseInterlockingButton"));
+        QVERIFY(fuse);
+        fuse->click();
+        QCOMPARE(window->project()->data().partitions.size(), std::size_t(1));
+        QCOMPARE(window->project()->data().partitions[0].parts, group);
+        QVERIFY(unbolt::test::waitForPlan(*window));
+        QVERIFY(!window->project()->data().sequence->interlocking ||
+                window->project()->data().sequence->interlocking->parts != group);
+    }
+
+    void statisticsShowTheTableOneColumns()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* panel = window->findChild<unbolt::views::StatisticsPanel*>();
+        QCOMPARE(panel->value(QStringLiteral("Parts")), QString::number(window->assembly()->parts.size()));
+        QVERIFY(panel->value(QStringLiteral("Triangles")).remove(QLatin1Char(',')).toInt() > 100);
+        QVERIFY(panel->value(QStringLiteral("Catalog entries")).contains(QStringLiteral("of")));
+        QVERIFY(panel->value(QStringLiteral("C-space exhaustion")).endsWith(QStringLiteral("%")));
+        QVERIFY(panel->value(QStringLiteral("T_prep")).contains(QStringLiteral("s")));
+        QVERIFY(panel->value(QStringLiteral("T_plan")).endsWith(QStringLiteral("ms")));
+        QTRY_VERIFY(window->autoPlanner()->interference().has_value());
+        QVERIFY(panel->value(QStringLiteral("Global")) != QStringLiteral("—"));
+        QVERIFY(panel->value(QStringLiteral("Dual")) != QStringLiteral("—"));
+        QCOMPARE(panel->value(QStringLiteral("Interaction")), QStringLiteral("0"));
+        showDock(*window, "statisticsDock");
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("statisticsDock")),
+                       QStringLiteral("panel-statistics"));
+        showDock(*window, "undoHistoryDock");
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("undoHistoryDock")),
+                       QStringLiteral("panel-undo-history"));
+    }
+};
+
+}  // namespace
+
+QTEST_MAIN(PanelsTest)
+#include "panels_test.moc"

@@ -1,0 +1,43 @@
+// The Steps panel: the current sequence (SequenceStepModel) with step numbers, the parts each
+// step moves, its motion, and the author's title and notes, edited in place (each edit an
+// undo step). Selecting a step selects its parts.
+#pragma once
+
+#include "unbolt/model/project.h"
+
+#include <QWidget>
+
+class QLabel;
+class QStackedWidget;
+class QTableView;
+
+namespace unbolt::model {
+class SequenceStepModel;
+}
+
+namespace unbolt::views {
+
+class PartSelection;
+
+class StepsPanel : public QWidget {
+    Q_OBJECT
+public:
+    StepsPanel(model::Project* project, PartSelection* selection, QWidget* parent = nullptr);
+
+    QTableView* tableView() const { return m_table; }
+    model::SequenceStepModel* stepsModel() const { return m_model; }
+
+private:
+    void stepsSelected();
+    void sequenceChanged();
+
+    model::Project* m_project;
+    PartSelection* m_selection;
+    model::SequenceStepModel* m_model;
+    QStackedWidget* m_stack;
+    QLabel* m_placeholder;
+    QLabel* m_summary;
+    QTableView* m_table;
+};
+
+}  // namespace unbolt::views

@@ -1,0 +1,101 @@
+// The Steps panel (see steps_panel.h).
+#include "unbolt/views/steps_panel.h"
+
+#include "unbolt/model/sequence_step_model.h"
+#include "unbolt/views/part_selection.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QStackedWidget>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace unbolt::views {
+
+using model::SequenceStepModel;
+
+StepsPanel::StepsPanel(model::Project* project, PartSelection* selection, QWidget* parent)
+    : QWidget(parent), m_project(project), m_selection(selection)
+{
+    m_model = new SequenceStepModel(project, this);
+    m_table = new QTableView(this);
+    m_table->setObjectName(QStringLiteral("stepsTable"));
+    m_table->setModel(m_model);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                             QAbstractItemView::AnyKeyPressed);
+    m_table->setAlternatingRowColors(true);
+    m_table->setWordWrap(false);
+    m_table->verticalHeader()->hide();
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 8);
+    QHeaderView* header = m_table->horizontalHeader();
+    header->setHighlightSections(false);
+    header->setSectionResizeMode(QHeaderView::Interactive);
+    header->setSectionResizeMode(SequenceStepModel::StepColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(SequenceStepModel::NotesColumn, QHeaderView::Stretch);
+    header->resizeSection(SequenceStepModel::PartsColumn, 150);
+    header->resizeSection(SequenceStepModel::MotionColumn, 170);
+    header->resizeSection(SequenceStepModel::TitleColumn, 150);
+    header->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &StepsPanel::stepsSelected);
+
+    m_placeholder = new QLabel(this);
+    m_placeholder->setAlignment(Qt::AlignCenter);
+    m_placeholder->setWordWrap(true);
+    m_placeholder->setEnabled(false);
+    m_summary = new QLabel(this);
+    m_summary->setObjectName(QStringLiteral("stepsSummary"));
+    auto* page = new QWidget(this);
+    auto* pageLayout = new QVBoxLayout(page);
+    pageLayout->setContentsMargins(0, 0, 0, 0);
+    pageLayout->setSpacing(4);
+    pageLayout->addWidget(m_summary);
+    pageLayout->addWidget(m_table);
+    m_stack = new QStackedWidget(this);
+    m_stack->addWidget(m_placeholder);
+    m_stack->addWidget(page);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_stack);
+
+    connect(m_model, &QAbstractItemModel::modelReset, this, &StepsPanel::sequenceChanged);
+    connect(project, &model::Project::changed, this, [this](const model::ProjectChange& change) {
+        if (change.what & (model::ModelChanged | model::BlockingChanged))
+            sequenceChanged();  // the placeholder says what is missing
+    });
+    sequenceChanged();
+}
+
+void StepsPanel::sequenceChanged()
+{
+    const model::ProjectData& d = m_project->data();
+    if (!d.sequence) {
+        m_placeholder->setText(d.assembly.parts.empty() ? tr("No model yet. Import one with File ▸ Import…")
+                               : !d.blocking ? tr("No sequence yet: preprocess the model (Plan ▸ Preprocess…) to plan.")
+                                             : tr("Planning…"));
+        m_stack->setCurrentIndex(0);
+        return;
+    }
+    const model::PlanResult& plan = *d.sequence;
+    QString summary = tr("%n step(s)", nullptr, int(plan.steps.size()));
+    if (!plan.remaining.empty())
+        summary += tr(", %n part(s) stay", nullptr, int(plan.remaining.size()));
+    if (!plan.stuck.empty())
+        summary +=
+            tr(", <span style='color:#b3261e'>%n stuck</span> (see Diagnostics)", nullptr, int(plan.stuck.size()));
+    m_summary->setText(summary);
+    m_stack->setCurrentIndex(1);
+}
+
+void StepsPanel::stepsSelected()
+{
+    std::vector<std::uint32_t> parts;
+    for (const QModelIndex& row : m_table->selectionModel()->selectedRows())
+        for (const QVariant& p : row.data(model::PartsRole).toList())
+            parts.push_back(p.toUInt());
+    if (!parts.empty())
+        m_selection->select(std::move(parts));
+}
+
+}  // namespace unbolt::views
