@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QStyle>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <numeric>
@@ -157,6 +158,10 @@ void MainWindow::createToolBar()
     toolbar->addAction(m_redoAction);
     toolbar->addSeparator();
     toolbar->addAction(m_preprocessAction);
+    // Undo and redo name their command in the menu; on the toolbar the icon says enough.
+    for (QAction* action : {m_undoAction, m_redoAction})
+        if (auto* button = qobject_cast<QToolButton*>(toolbar->widgetForAction(action)))
+            button->setToolButtonStyle(Qt::ToolButtonIconOnly);
     m_panelsMenu->addSeparator();
     m_panelsMenu->addAction(toolbar->toggleViewAction());
 }

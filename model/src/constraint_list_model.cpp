@@ -6,6 +6,8 @@
 #include "unbolt/model/part_commands.h"
 #include "unbolt/model/parts_tree_model.h"
 
+#include <QColor>
+
 #include <cmath>
 
 namespace unbolt::model {
@@ -105,6 +107,8 @@ QVariant ConstraintListModel::data(const QModelIndex& index, int role) const
         return d.partitions[r.item].name;
     if (role == Qt::CheckStateRole)
         return isEnabled(index.row()) ? Qt::Checked : Qt::Unchecked;
+    if (role == Qt::ForegroundRole && !isEnabled(index.row()))
+        return QColor(Qt::gray);  // switched off: kept, but not planned with
     if (role == Qt::ToolTipRole) {
         QStringList names;
         for (std::uint32_t p : partsOf(index.row()))

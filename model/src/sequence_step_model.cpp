@@ -68,10 +68,12 @@ QVariant SequenceStepModel::data(const QModelIndex& index, int role) const
     case MotionColumn: {
         QStringList segments;
         for (const gpu::PathSegment& g : s.motion.segments) {
+            // Components that round to zero print as 0.000, never as -0.000.
+            auto component = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };
             const QString d = QStringLiteral("(%1, %2, %3)")
-                                  .arg(g.direction.x(), 0, 'f', 3)
-                                  .arg(g.direction.y(), 0, 'f', 3)
-                                  .arg(g.direction.z(), 0, 'f', 3);
+                                  .arg(component(g.direction.x()), 0, 'f', 3)
+                                  .arg(component(g.direction.y()), 0, 'f', 3)
+                                  .arg(component(g.direction.z()), 0, 'f', 3);
             segments << (std::isinf(g.length) ? d : tr("%1 × %2").arg(d).arg(g.length, 0, 'g', 4));
         }
         return segments.join(tr(", then "));

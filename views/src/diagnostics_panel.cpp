@@ -83,7 +83,7 @@ QTreeWidgetItem* DiagnosticsPanel::addSection(const QString& title, int count)
     QFont font = item->font(0);
     font.setBold(true);
     item->setFont(0, font);
-    item->setFirstColumnSpanned(false);
+    item->setFirstColumnSpanned(true);  // a heading: no details, no buttons
     item->setExpanded(true);
     return item;
 }
@@ -106,7 +106,6 @@ QTreeWidgetItem* DiagnosticsPanel::addEntry(QTreeWidgetItem* section, const QStr
     row->setSpacing(2);
     auto* select = new QToolButton(buttons);
     select->setText(tr("Select"));
-    select->setAutoRaise(true);
     connect(select, &QToolButton::clicked, this, [this, parts] { m_selection->select(parts); });
     row->addWidget(select);
     if (fuseButton) {
@@ -147,7 +146,7 @@ void DiagnosticsPanel::rebuild()
         for (const model::StuckUnit& u : d.sequence->stuck) {
             const QString why =
                 u.reason == model::StuckReason::WouldLeaveFloating
-                    ? tr("free, but its removal would leave parts floating")
+                    ? tr("free, but would leave parts floating")
                     : tr("blocked by %1").arg(u.blockedBy.empty() ? tr("nothing stored") : names(u.blockedBy));
             std::vector<std::uint32_t> both = u.parts;
             both.insert(both.end(), u.blockedBy.begin(), u.blockedBy.end());
@@ -158,9 +157,8 @@ void DiagnosticsPanel::rebuild()
         const model::InterlockingGroup& g = *d.sequence->interlocking;
         QTreeWidgetItem* s = addSection(tr("Smallest interlocking group"), 1);
         addEntry(s, names(g.parts),
-                 g.verified ? tr("no sampled motion separates them, even on their own")
-                            : tr("they block each other in a cycle"),
-                 g.parts, true);
+                 g.verified ? tr("no sampled motion separates them") : tr("they block each other in a cycle"), g.parts,
+                 true);
     }
     if (d.blocking && !d.blocking->overlaps.empty()) {
         QTreeWidgetItem* s = addSection(tr("Overlapping pairs"), int(d.blocking->overlaps.size()));

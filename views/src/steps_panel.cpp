@@ -33,10 +33,11 @@ StepsPanel::StepsPanel(model::Project* project, PartSelection* selection, QWidge
     header->setHighlightSections(false);
     header->setSectionResizeMode(QHeaderView::Interactive);
     header->setSectionResizeMode(SequenceStepModel::StepColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(SequenceStepModel::MotionColumn, QHeaderView::ResizeToContents);
+    // The author's words share what the numbers leave.
+    header->setSectionResizeMode(SequenceStepModel::TitleColumn, QHeaderView::Stretch);
     header->setSectionResizeMode(SequenceStepModel::NotesColumn, QHeaderView::Stretch);
-    header->resizeSection(SequenceStepModel::PartsColumn, 150);
-    header->resizeSection(SequenceStepModel::MotionColumn, 170);
-    header->resizeSection(SequenceStepModel::TitleColumn, 150);
+    header->resizeSection(SequenceStepModel::PartsColumn, 120);
     header->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &StepsPanel::stepsSelected);
 
