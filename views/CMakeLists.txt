@@ -4,9 +4,38 @@ add_library(unbolt_views STATIC
   src/assembly_tree.cpp
   include/unbolt/views/part_selection.h
   src/part_selection.cpp
+  # The 3D viewport, in layers: widget adapter -> view (camera, tools) -> render list -> GL.
+  include/unbolt/views/viewport_widget.h
+  src/viewport_widget.cpp
+  include/unbolt/views/offscreen_view.h
+  src/offscreen_view.cpp
+  include/unbolt/views/assembly_view.h
+  src/assembly_view.cpp
+  src/assembly_view_input.cpp
+  include/unbolt/views/camera.h
+  src/camera.cpp
+  include/unbolt/views/render_list.h
+  src/render_list.cpp
+  include/unbolt/views/render_mesh.h
+  src/render_mesh.cpp
+  src/assembly_renderer.h
+  src/assembly_renderer.cpp
+  src/gl_context.h
+  src/gl_context.cpp
 )
 add_library(unbolt::views ALIAS unbolt_views)
 target_include_directories(unbolt_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(unbolt_views PUBLIC unbolt::model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::PrintSupport Qt6::Svg)
 set_target_properties(unbolt_views PROPERTIES AUTOMOC ON)
 unbolt_qt_defaults(unbolt_views)
+
+# The viewport's shaders, as :/unbolt/shaders/<name>. The target form of qt_add_resources links
+# an initializer object into everything that links unbolt_views, so no Q_INIT_RESOURCE is needed.
+set(_unbolt_shader_dir ${PROJECT_SOURCE_DIR}/resources/shaders)
+set(_unbolt_shaders part.vert part_fill.frag part_edge.frag part_id.frag background.vert background.frag)
+list(TRANSFORM _unbolt_shaders PREPEND ${_unbolt_shader_dir}/)
+qt_add_resources(unbolt_views unbolt_view_shaders
+  PREFIX /unbolt/shaders
+  BASE ${_unbolt_shader_dir}
+  FILES ${_unbolt_shaders}
+)
