@@ -6,7 +6,9 @@
 #include "unbolt/views/assembly_view.h"
 #include "unbolt/views/part_selection.h"
 
+#include <QMouseEvent>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <cmath>
 
@@ -100,6 +102,40 @@ private Q_SLOTS:
         const Eigen::Vector3d after = camera.project(origin);
         QVERIFY(std::abs(after.x() - before.x() - 30) < 1e-6);
         QVERIFY(std::abs(after.y() - before.y() + 20) < 1e-6);
+    }
+
+    void mouseDragsOrbitAndPanAndTheWheelZooms()
+    {
+        auto project = exampleProject("press");
+        PartSelection selection;
+        AssemblyView view(project.get(), &selection);
+        view.resize(QSize(640, 480));
+        const Camera before = view.camera();
+        const auto drag = [&](Qt::MouseButton button, QPoint from, QPoint to) {
+            QMouseEvent press(QEvent::MouseButtonPress, from, from, button, button, Qt::NoModifier);
+            view.mousePress(&press);
+            QMouseEvent move(QEvent::MouseMove, to, to, Qt::NoButton, button, Qt::NoModifier);
+            view.mouseMove(&move);
+            QMouseEvent release(QEvent::MouseButtonRelease, to, to, button, Qt::NoButton, Qt::NoModifier);
+            view.mouseRelease(&release);
+        };
+        drag(Qt::LeftButton, QPoint(100, 100), QPoint(180, 130));  // orbit
+        QVERIFY((view.camera().viewDirection() - before.viewDirection()).norm() > 0.1);
+        QVERIFY(std::abs(view.camera().distance() - before.distance()) < 1e-12);
+        QVERIFY((view.camera().pivot() - before.pivot()).norm() < 1e-12);
+        QVERIFY(selection.selected().empty());  // a drag is no click
+
+        const Eigen::Vector3d pivot = view.camera().pivot();
+        const Eigen::Vector3d pivotPixel = view.camera().project(pivot);
+        drag(Qt::RightButton, QPoint(300, 200), QPoint(340, 180));  // pan
+        const Eigen::Vector3d moved = view.camera().project(pivot);
+        QVERIFY(std::abs(moved.x() - pivotPixel.x() - 40) < 1e-6 && std::abs(moved.y() - pivotPixel.y() + 20) < 1e-6);
+
+        const double distance = view.camera().distance();
+        QWheelEvent wheel(QPointF(500, 100), QPointF(500, 100), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        view.wheel(&wheel);
+        QVERIFY(view.camera().distance() < distance);  // away from the user zooms in
     }
 
     void standardViewsLookAlongTheModelAxes()

@@ -1,13 +1,16 @@
 // The viewport rendered offscreen against reference images: the press and the wall examples,
 // a selection with hover and highlight, faded and hidden parts; and checks that the comparison
 // means something (a turned camera or a recoloured part fails it) and that an unchanged second
-// frame uploads nothing.
+// frame uploads nothing, also at half a million triangles.
 #include "view_fixtures.h"
 
+#include "unbolt/examples/generators.h"
+#include "unbolt/model/example_assembly.h"
 #include "unbolt/model/part_commands.h"
 #include "unbolt/views/offscreen_view.h"
 #include "unbolt/views/part_selection.h"
 
+#include <QElapsedTimer>
 #include <QTest>
 
 #include <algorithm>
@@ -114,6 +117,35 @@ private Q_SLOTS:
         selection.setHovered(0);
         offscreen.renderImage(kImageSize);
         QCOMPARE(offscreen.view().lastFrame().uploadedBytes, 4 * project->assembly().parts.size());
+    }
+
+    void aHalfMillionTrianglesDrawInstancedWithoutUploads()
+    {
+        auto project = std::make_unique<model::Project>();
+        model::ProjectData data;
+        data.assembly = model::assemblyFromExample(examples::generate("engine", {{"cylinders", 12}}));
+        project->reset(std::move(data));
+        const model::Assembly& assembly = project->assembly();
+        QVERIFY(model::placedTriangleCount(assembly) >= 500000);
+        PartSelection selection;
+        OffscreenView offscreen(project.get(), &selection);
+        QVERIFY(offscreen.isValid());
+        QElapsedTimer timer;
+        timer.start();
+        offscreen.renderImage(kImageSize);
+        const qint64 firstFrame = timer.restart();
+        // Turning the camera changes uniforms only: no buffer is sent again.
+        offscreen.view().camera().orbit(0.1, 0.05);
+        const QImage image = offscreen.renderImage(kImageSize);
+        const qint64 secondFrame = timer.elapsed();
+        saveScreenshot(image, QStringLiteral("engine-12"));
+        const FrameStatistics& frame = offscreen.view().lastFrame();
+        QCOMPARE(frame.uploadedBytes, std::size_t(0));
+        QCOMPARE(frame.triangles, model::placedTriangleCount(assembly));
+        QVERIFY(frame.drawCalls <= 2 * int(assembly.geometries.size()) + 1);
+        qInfo("%zu parts, %zu triangles in %d draw calls; first frame (with uploads) %lld ms, next %lld ms "
+              "(software rendering)",
+              assembly.parts.size(), frame.triangles, frame.drawCalls, firstFrame, secondFrame);
     }
 
 private:
