@@ -13,6 +13,12 @@ layout(location = 8) in uint i_state;
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
+// The selection outline pass: > 0 pushes selected instances out along their normals by this
+// many pixels (their back faces then show as a rim around the part); others are dropped.
+uniform float u_outlinePixels;
+uniform vec2 u_viewportPixels;
+
+const uint kSelected = 1u;
 
 out vec3 v_viewPosition;
 out vec3 v_viewNormal;
@@ -31,4 +37,13 @@ void main()
     v_part = i_part;
     v_state = i_state;
     gl_Position = u_projection * viewPosition;
+    if (u_outlinePixels > 0.0) {
+        if ((i_state & kSelected) == 0u) {
+            gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
+            return;
+        }
+        vec2 direction = (u_projection * vec4(v_viewNormal, 0.0)).xy;
+        if (dot(direction, direction) > 0.0)
+            gl_Position.xy += normalize(direction) * u_outlinePixels * 2.0 / u_viewportPixels * gl_Position.w;
+    }
 }

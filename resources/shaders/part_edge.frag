@@ -1,6 +1,6 @@
 #version 330 core
-// Feature edges: a dark shade of the part's colour, the selection or highlight colour on
-// selected and highlighted parts.
+// Feature edges (and the selection outline): a dark shade of the part's colour, the selection
+// or highlight colour on selected and highlighted parts.
 in vec3 v_viewPosition;
 in vec3 v_viewNormal;
 in vec4 v_colour;
@@ -25,6 +25,6 @@ void main()
     else if ((v_state & kHighlighted) != 0u)
         edge = kHighlightEdge;
     else if ((v_state & kHovered) != 0u)
-        edge = mix(edge, kSelectionEdge, 0.6);
+        edge = v_colour.rgb * 0.35;  // lighter, like the hovered surface
     o_colour = vec4(pow(edge, vec3(1.0 / 2.2)), v_colour.a * u_alpha);
 }

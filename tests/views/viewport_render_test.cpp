@@ -52,6 +52,7 @@ private Q_SLOTS:
         const QImage image = offscreen.renderImage(kImageSize);
         QString message;
         QVERIFY2(matchesReference(image, QStringLiteral("press-selection"), &message), qPrintable(message));
+        saveScreenshot(offscreen.renderImage(2 * kImageSize), QStringLiteral("press-selection-large"));
     }
 
     void wallFadedAndHiddenInOrthographicFrontViewMatchesItsReference()

@@ -4,6 +4,7 @@
 #include "unbolt/views/render_mesh.h"
 
 #include <QMatrix4x4>
+#include <QVector2D>
 
 #include <algorithm>
 #include <cstring>
@@ -27,6 +28,7 @@ enum Attribute : GLuint {
 // Faded parts are context, not content: see-through enough to show what they hide.
 constexpr float kFadedAlpha = 0.22f;
 constexpr float kFadedEdgeAlpha = 0.30f;
+constexpr float kOutlinePixels = 1.5f;  // logical pixels
 // Background gradient, sRGB.
 const QVector3D kBackgroundTop(0.78f, 0.82f, 0.88f);
 const QVector3D kBackgroundBottom(0.97f, 0.97f, 0.98f);
@@ -276,7 +278,7 @@ void AssemblyRenderer::draw(const model::Assembly& assembly, const RenderList& l
     gl.glClearColor(kBackgroundBottom.x(), kBackgroundBottom.y(), kBackgroundBottom.z(), 1.0f);
     gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m_context.setBlend(false);
-    m_context.setCullBackFaces(false);
+    m_context.setCulling(GlContext::Culling::None);
     drawBackground();
 
     gl.glDepthFunc(GL_LEQUAL);
@@ -293,13 +295,26 @@ void AssemblyRenderer::draw(const model::Assembly& assembly, const RenderList& l
     setCameraUniforms(*m_edgeProgram, camera);
     m_edgeProgram->setUniformValue("u_alpha", 1.0f);
     drawBatches(list.opaque, Primitives::Edges);
+    // The selection's outline: the back faces of selected parts, pushed out by a pixel or two,
+    // show around their silhouettes (curved parts have no feature edge there).
+    const bool anySelected = std::any_of(list.states.begin(), list.states.end(),
+                                         [](std::uint32_t state) { return state & InstanceSelected; });
+    if (anySelected) {
+        m_context.setCulling(GlContext::Culling::FrontFaces);
+        m_edgeProgram->setUniformValue("u_outlinePixels",
+                                       kOutlinePixels * float(pixels.height()) / float(camera.viewportSize().height()));
+        m_edgeProgram->setUniformValue("u_viewportPixels", QVector2D(float(pixels.width()), float(pixels.height())));
+        drawBatches(list.opaque, Primitives::Triangles);
+        m_edgeProgram->setUniformValue("u_outlinePixels", 0.0f);
+        m_context.setCulling(GlContext::Culling::None);
+    }
 
     // Faded parts: blended over, without writing depth so they never hide one another; back
     // faces culled so a closed part does not double its own opacity.
     if (!list.translucent.empty()) {
         m_context.setBlend(true);
         m_context.setDepthWrite(false);
-        m_context.setCullBackFaces(true);
+        m_context.setCulling(GlContext::Culling::BackFaces);
         m_context.useProgram(m_fillProgram->programId());
         m_fillProgram->setUniformValue("u_alpha", kFadedAlpha);
         m_context.setPolygonOffset(true);
@@ -311,7 +326,7 @@ void AssemblyRenderer::draw(const model::Assembly& assembly, const RenderList& l
     }
     // Leave the defaults Qt's compositing expects.
     m_context.setBlend(false);
-    m_context.setCullBackFaces(false);
+    m_context.setCulling(GlContext::Culling::None);
     m_context.setDepthWrite(true);
     m_context.bindVertexArray(0);
     m_context.useProgram(0);
@@ -342,7 +357,7 @@ void AssemblyRenderer::renderIdBuffer(const RenderList& list, const Camera& came
     const GLfloat farDepth = 1.0f;
     gl.glClearBufferfv(GL_DEPTH, 0, &farDepth);
     m_context.setBlend(false);
-    m_context.setCullBackFaces(false);
+    m_context.setCulling(GlContext::Culling::None);
     m_context.setPolygonOffset(false);
     m_context.setDepthTest(true);
     gl.glDepthFunc(GL_LEQUAL);

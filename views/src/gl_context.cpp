@@ -19,7 +19,7 @@ void GlContext::invalidate()
     m_depthTest.reset();
     m_depthWrite.reset();
     m_blend.reset();
-    m_cull.reset();
+    m_culling.reset();
     m_polygonOffset.reset();
 }
 
@@ -78,11 +78,17 @@ void GlContext::setBlend(bool on)
     setCapability(m_blend, GL_BLEND, on);
 }
 
-void GlContext::setCullBackFaces(bool on)
+void GlContext::setCulling(Culling culling)
 {
-    if (m_cull != on && on)
-        m_gl->glCullFace(GL_BACK);
-    setCapability(m_cull, GL_CULL_FACE, on);
+    if (m_culling == culling)
+        return;
+    if (culling == Culling::None) {
+        m_gl->glDisable(GL_CULL_FACE);
+    } else {
+        m_gl->glEnable(GL_CULL_FACE);
+        m_gl->glCullFace(culling == Culling::BackFaces ? GL_BACK : GL_FRONT);
+    }
+    m_culling = culling;
 }
 
 void GlContext::setPolygonOffset(bool on)

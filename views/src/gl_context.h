@@ -25,7 +25,8 @@ public:
     void setDepthTest(bool on);
     void setDepthWrite(bool on);
     void setBlend(bool on);  // premultiplied-free "over": src alpha, one minus src alpha
-    void setCullBackFaces(bool on);
+    enum class Culling { None, BackFaces, FrontFaces };
+    void setCulling(Culling culling);
     void setPolygonOffset(bool on);  // pushes filled triangles back so their edges win
 
 private:
@@ -38,7 +39,7 @@ private:
     std::optional<bool> m_depthTest;
     std::optional<bool> m_depthWrite;
     std::optional<bool> m_blend;
-    std::optional<bool> m_cull;
+    std::optional<Culling> m_culling;
     std::optional<bool> m_polygonOffset;
 };
 

@@ -8,6 +8,7 @@
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QRubberBand>
+#include <QSignalBlocker>
 
 namespace unbolt::views {
 
@@ -169,12 +170,12 @@ QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
         QList<QKeySequence> shortcuts;
         StandardView view;
     } views[] = {
-        {tr("&Front View"), digit(Qt::Key_1), StandardView::Front},
+        {tr("Fro&nt View"), digit(Qt::Key_1), StandardView::Front},
         {tr("&Back View"), digit(Qt::Key_1, Qt::ControlModifier), StandardView::Back},
         {tr("&Right View"), digit(Qt::Key_3), StandardView::Right},
         {tr("&Left View"), digit(Qt::Key_3, Qt::ControlModifier), StandardView::Left},
         {tr("&Top View"), digit(Qt::Key_7), StandardView::Top},
-        {tr("B&ottom View"), digit(Qt::Key_7, Qt::ControlModifier), StandardView::Bottom},
+        {tr("Botto&m View"), digit(Qt::Key_7, Qt::ControlModifier), StandardView::Bottom},
         {tr("&Isometric View"), digit(Qt::Key_0), StandardView::Isometric},
     };
     for (const auto& entry : views) {
@@ -186,11 +187,16 @@ QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
     orthographic->setChecked(m_view->camera().projection() == Projection::Orthographic);
     connect(orthographic, &QAction::toggled, this,
             [this](bool on) { setProjection(on ? Projection::Orthographic : Projection::Perspective); });
+    // The projection may also change through the slots: keep the check mark in step.
+    connect(m_view, &AssemblyView::repaintNeeded, orthographic, [this, orthographic] {
+        const QSignalBlocker blocker(orthographic);
+        orthographic->setChecked(m_view->camera().projection() == Projection::Orthographic);
+    });
     add(tr("&Hide Selected Parts"), {QKeySequence(Qt::Key_H)}, [this] { hideSelection(); });
-    add(tr("&Isolate Selected Parts"), {QKeySequence(Qt::Key_I)}, [this] { isolateSelection(); });
+    add(tr("Isolat&e Selected Parts"), {QKeySequence(Qt::Key_I)}, [this] { isolateSelection(); });
     add(tr("F&ade Selected Parts"), {}, [this] { fadeSelection(); });
-    add(tr("Show &All Parts"), {QKeySequence(Qt::AltModifier | Qt::Key_H)}, [this] { showAll(); });
-    QAction* box = add(tr("&Box Selection"), {QKeySequence(Qt::Key_B)}, [] {});
+    add(tr("Sho&w All Parts"), {QKeySequence(Qt::AltModifier | Qt::Key_H)}, [this] { showAll(); });
+    QAction* box = add(tr("Bo&x Selection"), {QKeySequence(Qt::Key_B)}, [] {});
     box->setCheckable(true);
     connect(box, &QAction::toggled, this, &ViewportWidget::setBoxSelectMode);
     return actions;
