@@ -44,6 +44,14 @@ private Q_SLOTS:
         QVERIFY2(closeEnough(difference), qPrintable(QStringLiteral("%1% of pixels differ by more than %2")
                                                          .arg(100 * difference.fractionOverTolerance)
                                                          .arg(kChannelTolerance)));
+        // Hover through real mouse events picks what the offscreen view's id buffer holds.
+        const QPoint centre(200, 150);
+        const std::optional<std::uint32_t> expected = offscreen.view().partAt(centre * widget.devicePixelRatio());
+        QVERIFY(expected.has_value());
+        QTest::mouseMove(&widget, centre);
+        QTRY_COMPARE(selection.hovered(), expected);
+        QTest::mouseClick(&widget, Qt::LeftButton, Qt::NoModifier, centre);
+        QCOMPARE(selection.selected(), std::vector<std::uint32_t>{*expected});
     }
 
     void aReplacedModelIsFittedIntoView()
