@@ -24,10 +24,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_project, &model::Project::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_project, &model::Project::filePathChanged, this, &MainWindow::updateTitle);
 
-    m_centralView = createCentralView();
-    setCentralWidget(m_centralView);
+    setCentralWidget(createCentralView());
     createDocks();
     createActions();
+    addViewportActions();
     connect(m_planner, &AutoPlanner::planningStarted, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planned, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planFailed, this, &MainWindow::showPlanStatus);

@@ -24,6 +24,7 @@ class PartSelection;
 class PartsPanel;
 class StatisticsPanel;
 class StepsPanel;
+class ViewportWidget;
 }  // namespace unbolt::views
 
 namespace unbolt::app {
@@ -82,8 +83,8 @@ private:
     QDockWidget* addPanel(const QString& title, const QString& name, QWidget* panel, Qt::DockWidgetArea area);
     // main_window_central.cpp: the one place that makes the central view, so the 3D viewport
     // can take the placeholder's place.
-    QWidget* createCentralView();
-    void updateCentralView();
+    QWidget* createCentralView();  // main_window_central.cpp: the 3D viewport
+    void addViewportActions();
     // main_window_project.cpp
     void chooseProjectToOpen();
     void chooseProjectToSaveAs();
@@ -108,8 +109,7 @@ private:
     views::StepsPanel* m_stepsPanel = nullptr;
     views::DiagnosticsPanel* m_diagnosticsPanel = nullptr;
     views::StatisticsPanel* m_statisticsPanel = nullptr;
-    QWidget* m_centralView = nullptr;
-    QLabel* m_centralPlaceholder = nullptr;
+    views::ViewportWidget* m_viewport = nullptr;
     QLabel* m_planStatus = nullptr;
     QLabel* m_selectionStatus = nullptr;
 

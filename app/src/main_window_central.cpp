@@ -1,38 +1,43 @@
-// The main window's central view (see main_window.h). For now a placeholder that names the
-// model; the 3D viewport (views::ViewportWidget) takes its place here, and only here.
+// The main window's central view (see main_window.h): the 3D viewport, with its view actions in
+// the View menu and the toolbar.
 #include "main_window.h"
 
-#include "unbolt/model/assembly_info.h"
+#include "unbolt/views/viewport_widget.h"
 
-#include <QFileInfo>
-#include <QLabel>
+#include <QMenu>
+#include <QToolBar>
 
 namespace unbolt::app {
 
 QWidget* MainWindow::createCentralView()
 {
-    m_centralPlaceholder = new QLabel(this);
-    m_centralPlaceholder->setAlignment(Qt::AlignCenter);
-    m_centralPlaceholder->setObjectName(QStringLiteral("viewport"));
-    m_centralPlaceholder->setMinimumSize(320, 240);
-    m_centralPlaceholder->setStyleSheet(
-        QStringLiteral("QLabel#viewport { background: qlineargradient(x1:0, y1:0, x2:0, y2:1, stop:0 #3a3f47, "
-                       "stop:1 #22252a); color: #c8ccd4; font-size: 15px; }"));
-    updateCentralView();
-    return m_centralPlaceholder;
+    m_viewport = new views::ViewportWidget(m_project, m_selection, this);
+    m_viewport->setObjectName(QStringLiteral("viewport"));
+    m_viewport->setMinimumSize(320, 240);
+    return m_viewport;
 }
 
-void MainWindow::updateCentralView()
+void MainWindow::addViewportActions()
 {
-    const model::Assembly& assembly = m_project->assembly();
-    if (assembly.parts.empty()) {
-        m_centralPlaceholder->setText(tr("Import a model with File ▸ Import… to begin."));
-        return;
+    connect(m_zoomInAction, &QAction::triggered, this, [this] { m_viewport->view().zoomSteps(1); });
+    connect(m_zoomOutAction, &QAction::triggered, this, [this] { m_viewport->view().zoomSteps(-1); });
+    m_zoomInAction->setEnabled(true);
+    m_zoomOutAction->setEnabled(true);
+    QToolBar* toolbar = addToolBar(tr("View"));
+    toolbar->setObjectName(QStringLiteral("viewToolBar"));
+    QMenu* standardViews = nullptr;
+    for (QAction* action : m_viewport->createViewActions(this)) {
+        // The standard views go to a submenu, the others to the menu, a few to the toolbar.
+        if (action->property("standardView").isValid()) {
+            if (!standardViews)
+                standardViews = m_viewMenu->addMenu(tr("&Standard Views"));
+            standardViews->addAction(action);
+            continue;
+        }
+        m_viewMenu->addAction(action);
+        if (action->property("toolbar").toBool())
+            toolbar->addAction(action);
     }
-    const model::AssemblyInfo info = model::describeAssembly(assembly);
-    m_centralPlaceholder->setText(tr("<b>%1</b><br>%n part(s), %2 triangles", nullptr, info.parts)
-                                      .arg(QFileInfo(assembly.sourcePath).fileName().toHtmlEscaped())
-                                      .arg(QLocale().toString(qulonglong(info.placedTriangles))));
 }
 
 }  // namespace unbolt::app

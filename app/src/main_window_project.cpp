@@ -20,10 +20,8 @@ namespace unbolt::app {
 
 void MainWindow::projectChanged(const model::ProjectChange& change)
 {
-    if (change.what & (model::ModelChanged | model::PartNamesChanged)) {
-        updateCentralView();
+    if (change.what & (model::ModelChanged | model::PartNamesChanged))
         updateTitle();
-    }
     if (change.what & model::ModelChanged) {
         m_selection->clear();
         m_selection->highlight({});
