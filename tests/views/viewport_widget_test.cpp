@@ -9,6 +9,8 @@
 #include "unbolt/views/viewport_widget.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QMouseEvent>
 #include <QTest>
 
 namespace unbolt::views::test {
@@ -48,10 +50,15 @@ private Q_SLOTS:
         const QPoint centre(200, 150);
         const std::optional<std::uint32_t> expected = offscreen.view().partAt(centre * widget.devicePixelRatio());
         QVERIFY(expected.has_value());
-        QTest::mouseMove(&widget, centre);
-        QTRY_COMPARE(selection.hovered(), expected);
+        // Sent to the widget, not through the display's pointer: other tests' windows may cover
+        // this one on a shared virtual display.
+        QMouseEvent move(QEvent::MouseMove, QPointF(centre), QPointF(widget.mapToGlobal(centre)), Qt::NoButton,
+                         Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(&widget, &move);
+        QCOMPARE(selection.hovered(), expected);
         QTest::mouseClick(&widget, Qt::LeftButton, Qt::NoModifier, centre);
-        QCOMPARE(selection.selected(), std::vector<std::uint32_t>{*expected});
+        QCOMPARE(selection.selected().size(), std::size_t(1));
+        QCOMPARE(selection.selected().front(), *expected);
     }
 
     void aReplacedModelIsFittedIntoView()
