@@ -51,10 +51,11 @@ void AutoPlanner::projectChanged(const model::ProjectChange& change)
                                  PlanningSettingsChanged | BlockingChanged;
     if (!(change.what & input))
         return;
-    if (!m_job)
-        emit planningStarted();
+    const bool wasPlanning = isPlanning();
     stopJobs();
     m_debounce.start();
+    if (!wasPlanning)
+        emit planningStarted();  // after the debounce started, so isPlanning() says so
 }
 
 void AutoPlanner::stopJobs()

@@ -1,10 +1,12 @@
 # GUI tests: drive the real main window under a virtual display (xvfb-run) and keep
 # screenshots of the window and each panel in $UNBOLT_SCREENSHOT_DIR.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_library(unbolt_gui_test_support STATIC gui_test_support.cpp gui_test_support.h ../model/test_files.cpp)
+add_library(unbolt_gui_test_support STATIC gui_test_support.cpp gui_test_support.h ../model/test_files.cpp
+  ../views/reference_images.cpp ../views/reference_images.h)
 target_link_libraries(unbolt_gui_test_support PUBLIC unbolt::editor unbolt::examples Qt6::Test)
 target_include_directories(unbolt_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/../model ${CMAKE_CURRENT_SOURCE_DIR}/../blocking)
+  ${CMAKE_CURRENT_SOURCE_DIR}/../model ${CMAKE_CURRENT_SOURCE_DIR}/../blocking ${CMAKE_CURRENT_SOURCE_DIR}/../views)
+target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
 unbolt_qt_defaults(unbolt_gui_test_support)
 
 foreach(name main_window_test panels_test)

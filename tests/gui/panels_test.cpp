@@ -4,6 +4,7 @@
 // selection shared with the parts tree. Each test saves a screenshot of its panel.
 #include "auto_planner.h"
 #include "gui_test_support.h"
+#include "reference_images.h"
 
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_list_model.h"
@@ -19,8 +20,10 @@
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QListView>
+#include <QPainter>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTest>
 #include <QToolButton>
@@ -38,6 +41,7 @@ namespace {
 std::unique_ptr<MainWindow> plannedWindow(const QTemporaryDir& dir, const char* kind)
 {
     auto window = std::make_unique<MainWindow>();
+    window->resize(1440, 900);  // the size of the reference screenshot
     window->show();
     if (!QTest::qWaitForWindowExposed(window.get()))
         return nullptr;
@@ -94,6 +98,15 @@ private Q_SLOTS:
         window->partSelection()->highlight({2, 3});
         saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("partsDock")), QStringLiteral("panel-parts"));
         saveScreenshot(*window, QStringLiteral("main-window-press"));
+
+        // The whole window against its reference, the status bar (timings) left out.
+        QCOMPARE(window->size(), QSize(1440, 900));
+        QImage image = window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+        QPainter(&image).fillRect(window->statusBar()->geometry(), Qt::black);
+        QString message;
+        QVERIFY2(unbolt::views::test::matchesReference(image, QStringLiteral(UNBOLT_GUI_REFERENCE_DIR),
+                                                       QStringLiteral("main-window-press"), &message),
+                 qPrintable(message));
     }
 
     void constraintsSwitchOffAndOnAndDelete()

@@ -4,6 +4,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(unbolt_views_tests
   views_test_main.cpp
+  reference_images.cpp
+  reference_images.h
   view_fixtures.cpp
   view_fixtures.h
   camera_test.cpp

@@ -1,12 +1,12 @@
 // Shared by the views tests: example assemblies in a project, and comparing rendered images
-// with the checked-in references (tests/views/references). UNBOLT_UPDATE_REFERENCES=1 rewrites
-// the references; UNBOLT_SCREENSHOT_DIR receives every rendered image (and a difference image
-// where a comparison fails) for looking at.
+// with the checked-in references of tests/views/references (reference_images.h).
 #pragma once
 
 #include "unbolt/model/project.h"
 #include "unbolt/views/offscreen_view.h"
 #include "unbolt/views/part_selection.h"
+
+#include "reference_images.h"
 
 #include <QImage>
 #include <QString>
@@ -30,25 +30,7 @@ struct OffscreenExample {
     OffscreenView offscreen;
 };
 
-// How two images of one size differ: the largest channel difference and the fraction of
-// pixels whose difference exceeds the tolerance.
-struct ImageDifference {
-    int largestChannelDifference = 0;
-    double fractionOverTolerance = 0;
-};
-ImageDifference compareImages(const QImage& actual, const QImage& expected, int tolerance);
-
-// The comparison the reference tests use: a channel may differ by up to 24 on at most 1% of
-// the pixels (antialiasing differences between drivers), nothing more.
-constexpr int kChannelTolerance = 24;
-constexpr double kAllowedFraction = 0.01;
-bool closeEnough(const ImageDifference& difference);
-
-// Saves `image` as <name>.png to the screenshot directory, if one is set.
-void saveScreenshot(const QImage& image, const QString& name);
-
-// Compares `actual` with references/<name>.png (or rewrites it); false with `message` on a
-// mismatch or a missing reference.
+// Compares `actual` with tests/views/references/<name>.png (see reference_images.h).
 bool matchesReference(const QImage& actual, const QString& name, QString* message);
 
 }  // namespace unbolt::views::test
