@@ -14,6 +14,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QHash>
+#include <QRegularExpression>
 
 #include <map>
 #include <unordered_set>
@@ -161,6 +162,15 @@ QString nodeName(const aiNode& node)
     return QString::fromUtf8(node.mName.C_Str(), int(node.mName.length));
 }
 
+// A part's name: empty for a node the file leaves unnamed (assimp's glTF loader calls those
+// "nodes[<index>]"), so that the mesh name, which CAD exporters fill, is used instead.
+QString partName(const aiNode& node)
+{
+    static const QRegularExpression placeholder(QStringLiteral("^nodes\\[\\d+\\]$"));
+    const QString name = nodeName(node);
+    return placeholder.match(name).hasMatch() ? QString() : name;
+}
+
 // Gives every part a unique name: the plain node name, else its path, else the path and a number.
 void assignUniqueNames(std::vector<Part>& parts)
 {
@@ -276,7 +286,9 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
         Eigen::Matrix3d shape;
         splitRigid(world, part.transform, shape);
         part.nodePath = shownPath;
-        part.name = name.isEmpty() ? QString::fromUtf8(scene->mMeshes[node.mMeshes[0]]->mName.C_Str()) : name;
+        part.name = partName(node);
+        if (part.name.isEmpty())
+            part.name = QString::fromUtf8(scene->mMeshes[node.mMeshes[0]]->mName.C_Str());
         if (part.name.isEmpty())
             part.name = tr("part");
         part.colour = materialColour(*scene, *scene->mMeshes[node.mMeshes[0]]);

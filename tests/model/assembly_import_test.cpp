@@ -145,6 +145,26 @@ TEST(AssemblyImport, RepeatedNamesBecomeNodePaths)
     EXPECT_EQ(assembly.parts[2].name, QStringLiteral("washer"));
 }
 
+// CAD exporters often name the meshes and leave the nodes unnamed (the reciprocating saw of the
+// glTF samples): such parts take their mesh's name, not the loader's "nodes[3]".
+TEST(AssemblyImport, UnnamedNodesTakeTheirMeshName)
+{
+    QTemporaryDir dir;
+    test::GltfBuilder gltf;
+    const int bracket = gltf.addMesh(gpu::test::box({0, 0, 0}, {1, 1, 1}), QStringLiteral("bracket"));
+    const int pin = gltf.addMesh(gpu::test::box({0, 0, 0}, {1, 2, 1}), QStringLiteral("pin"));
+    gltf.addNode(QString(), bracket);
+    gltf.addNode(QString(), pin, -1, translation(3, 0, 0));
+    gltf.addNode(QStringLiteral("named"), pin, -1, translation(6, 0, 0));
+    const QString path = dir.filePath(QStringLiteral("unnamed.gltf"));
+    gltf.write(path);
+    const Assembly assembly = importAssembly(path);
+    ASSERT_EQ(assembly.parts.size(), 3u);
+    EXPECT_EQ(assembly.parts[0].name, QStringLiteral("bracket"));
+    EXPECT_EQ(assembly.parts[1].name, QStringLiteral("pin"));
+    EXPECT_EQ(assembly.parts[2].name, QStringLiteral("named"));
+}
+
 TEST(AssemblyImport, ColoursComeFromMaterials)
 {
     QTemporaryDir dir;

@@ -64,7 +64,8 @@ int GltfBuilder::addMaterial(float r, float g, float b)
 int GltfBuilder::addNode(const QString& name, int mesh, int parent, const QJsonObject& transform)
 {
     QJsonObject node = transform;
-    node.insert(QStringLiteral("name"), name);
+    if (!name.isEmpty())  // glTF nodes may be unnamed
+        node.insert(QStringLiteral("name"), name);
     if (mesh >= 0)
         node.insert(QStringLiteral("mesh"), mesh);
     m_nodes.push_back(node);

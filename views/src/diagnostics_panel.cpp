@@ -98,6 +98,9 @@ QTreeWidgetItem* DiagnosticsPanel::addEntry(QTreeWidgetItem* section, const QStr
     for (std::uint32_t p : parts)
         list.append(p);
     item->setData(0, Qt::UserRole, list);
+    // A message without details or parts (import warnings, planner notes) reads across the row.
+    if (details.isEmpty() && parts.empty())
+        item->setFirstColumnSpanned(true);
     if (parts.empty())
         return item;
     auto* buttons = new QWidget;
