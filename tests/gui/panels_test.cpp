@@ -20,6 +20,7 @@
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QListView>
+#include <QMimeData>
 #include <QPainter>
 #include <QSettings>
 #include <QStandardPaths>
@@ -107,6 +108,36 @@ private Q_SLOTS:
         QVERIFY2(unbolt::views::test::matchesReference(image, QStringLiteral(UNBOLT_GUI_REFERENCE_DIR),
                                                        QStringLiteral("main-window-press"), &message),
                  qPrintable(message));
+    }
+
+    // Dragging rows onto another row fuses them: the drop goes through the tree view's own
+    // drop handling (a QDropEvent on its viewport), which is what a mouse drag ends in.
+    void droppingPartsOntoAPartFusesThem()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* panel = window->findChild<unbolt::views::PartsPanel*>();
+        QTreeView* tree = panel->treeView();
+        QAbstractItemModel* rows = tree->model();
+        const QModelIndexList dragged{rows->index(4, 0), rows->index(5, 0)};
+        std::unique_ptr<QMimeData> mime(rows->mimeData(dragged));
+        QVERIFY(mime);
+        const QModelIndex target = rows->index(6, 0);
+        tree->scrollTo(target);
+        const QPoint at = tree->visualRect(target).center();
+        QDragEnterEvent enter(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(tree->viewport(), &enter);
+        QDragMoveEvent move(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(tree->viewport(), &move);
+        QVERIFY(move.isAccepted());
+        QDropEvent drop(QPointF(at), Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(tree->viewport(), &drop);
+        const auto& partitions = window->project()->data().partitions;
+        QCOMPARE(partitions.size(), std::size_t(1));
+        QCOMPARE(partitions[0].parts, (std::vector<std::uint32_t>{4, 5, 6}));
+        window->project()->undoStack()->undo();
+        QVERIFY(window->project()->data().partitions.empty());
     }
 
     void constraintsSwitchOffAndOnAndDelete()
