@@ -18,6 +18,8 @@ if(UNBOLT_GUI)
   add_library(unbolt_editor STATIC
     src/auto_planner.cpp
     src/auto_planner.h
+    src/language.cpp
+    src/language.h
     src/main_window.cpp
     src/main_window.h
     src/main_window_actions.cpp
@@ -27,12 +29,37 @@ if(UNBOLT_GUI)
     src/main_window_project.cpp
     src/preprocess_dialog.cpp
     src/preprocess_dialog.h
+    src/preferences_dialog.cpp
+    src/preferences_dialog.h
   )
   add_library(unbolt::editor ALIAS unbolt_editor)
   target_include_directories(unbolt_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(unbolt_editor PUBLIC unbolt::views Qt6::Widgets Qt6::Concurrent)
   set_target_properties(unbolt_editor PROPERTIES AUTOMOC ON)
   unbolt_qt_defaults(unbolt_editor)
+
+  # The editor's translations, embedded as :/i18n/unbolt_<language>.qm. German is a full
+  # translation; the English file holds only the plural forms of the "%n part(s)" strings
+  # (lupdate -pluralonly). `cmake --build . --target update_translations` refreshes both
+  # from the sources: the editor's windows and panels and the item models they show.
+  set(_unbolt_ts_dir ${PROJECT_SOURCE_DIR}/translations)
+  file(GLOB _unbolt_translated_sources CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/main_window*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*dialog.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/language.cpp ${PROJECT_SOURCE_DIR}/views/src/*.cpp)
+  list(APPEND _unbolt_translated_sources
+    ${PROJECT_SOURCE_DIR}/model/src/constraint_list_model.cpp
+    ${PROJECT_SOURCE_DIR}/model/src/parts_tree_model.cpp
+    ${PROJECT_SOURCE_DIR}/model/src/sequence_step_model.cpp)
+  set(_unbolt_translation_includes ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/views/include
+    ${PROJECT_SOURCE_DIR}/model/include)
+  qt_add_lupdate(unbolt_editor TS_FILES ${_unbolt_ts_dir}/unbolt_de.ts SOURCES ${_unbolt_translated_sources}
+    INCLUDE_DIRECTORIES ${_unbolt_translation_includes} OPTIONS -no-obsolete -locations none)
+  qt_add_lupdate(unbolt TS_FILES ${_unbolt_ts_dir}/unbolt_en.ts SOURCES ${_unbolt_translated_sources}
+    INCLUDE_DIRECTORIES ${_unbolt_translation_includes} OPTIONS -pluralonly -no-obsolete -locations none)
+  qt_add_lrelease(unbolt_editor TS_FILES ${_unbolt_ts_dir}/unbolt_de.ts ${_unbolt_ts_dir}/unbolt_en.ts
+    QM_FILES_OUTPUT_VARIABLE _unbolt_qm_files)
+  qt_add_resources(unbolt_editor unbolt_translations PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+    FILES ${_unbolt_qm_files})
 
   add_executable(unbolt src/gui_main.cpp)
   target_link_libraries(unbolt PRIVATE unbolt::editor)

@@ -1,4 +1,5 @@
 // unbolt: the desktop editor.
+#include "language.h"
 #include "main_window.h"
 
 #include <QApplication>
@@ -10,6 +11,8 @@ int main(int argc, char** argv)
     QCoreApplication::setOrganizationName(QStringLiteral("Unbolt"));
     QCoreApplication::setApplicationName(QStringLiteral("Unbolt"));
     QCoreApplication::setApplicationVersion(QStringLiteral(UNBOLT_VERSION));
+    // Before any text is made: the command-line help and the window start in the stored language.
+    unbolt::app::applyStoredLanguage();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QCoreApplication::translate("main", "Interactive disassembly planning"));

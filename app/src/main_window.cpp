@@ -5,6 +5,7 @@
 #include "unbolt/views/part_selection.h"
 
 #include <QCloseEvent>
+#include <QEvent>
 #include <QLabel>
 #include <QSettings>
 #include <QStatusBar>
@@ -14,7 +15,6 @@ namespace unbolt::app {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
-    setWindowTitle(tr("Unbolt"));
     setObjectName(QStringLiteral("MainWindow"));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks);
     m_project = new model::Project(this);
@@ -41,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(m_planStatus);
     statusBar()->showMessage(tr("Ready"));
     showPlanStatus();
+    updateTitle();
 
     // Autosave writes only while there are unsaved edits (Project::autosave).
     m_autosaveTimer = new QTimer(this);
@@ -60,6 +61,32 @@ MainWindow::~MainWindow() = default;
 const model::Assembly* MainWindow::assembly() const
 {
     return m_project->assembly().parts.empty() ? nullptr : &m_project->assembly();
+}
+
+void MainWindow::translated(std::function<void()> setTexts)
+{
+    setTexts();
+    m_retranslations.push_back(std::move(setTexts));
+}
+
+void MainWindow::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslateUi()
+{
+    for (const auto& setTexts : m_retranslations)
+        setTexts();
+    // The texts made from the project's state: the title, the status bar, Open Recent.
+    updateTitle();
+    updateUndoTexts();
+    showRecentFiles();
+    showPlanStatus();
+    showSelectionStatus();
+    statusBar()->clearMessage();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -10,9 +10,12 @@
 
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QTimer;
@@ -62,8 +65,13 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    // QEvent::LanguageChange: every text of the window, its menus, docks and toolbars anew.
+    void changeEvent(QEvent* event) override;
 
 private:
+    // main_window.cpp: `setTexts` sets translated texts now and again on each language change.
+    void translated(std::function<void()> setTexts);
+    void retranslateUi();
     // main_window_actions.cpp
     void createActions();
     void createFileMenu();
@@ -78,9 +86,11 @@ private:
     void deleteSelection();
     void findPart();
     void showAbout();
+    void showPreferences();
+    void updateUndoTexts();
     // main_window_docks.cpp
     void createDocks();
-    QDockWidget* addPanel(const QString& title, const QString& name, QWidget* panel, Qt::DockWidgetArea area);
+    QDockWidget* addPanel(const QString& name, QWidget* panel, Qt::DockWidgetArea area);
     // main_window_central.cpp: the one place that makes the central view, so the 3D viewport
     // can take the placeholder's place.
     QWidget* createCentralView();  // main_window_central.cpp: the 3D viewport
@@ -99,6 +109,7 @@ private:
     void showPlanStatus();
     void showSelectionStatus();
 
+    std::vector<std::function<void()>> m_retranslations;
     model::Project* m_project = nullptr;
     views::PartSelection* m_selection = nullptr;
     AutoPlanner* m_planner = nullptr;
@@ -131,6 +142,7 @@ private:
     QAction* m_zoomOutAction = nullptr;
     QAction* m_preprocessAction = nullptr;
     QAction* m_dualAction = nullptr;
+    QAction* m_preferencesAction = nullptr;
 };
 
 }  // namespace unbolt::app

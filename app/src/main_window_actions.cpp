@@ -1,8 +1,9 @@
 // The main window's menus, toolbar and shortcuts (see main_window.h): File (with Open
-// Recent), Edit, View, Plan, Help; the standard key sequences; the recent files in QSettings.
+// Recent), Edit (with Preferences), View, Plan, Help; the standard key sequences; the recent files in QSettings.
 #include "main_window.h"
 
 #include "auto_planner.h"
+#include "preferences_dialog.h"
 #include "unbolt/model/document_commands.h"
 #include "unbolt/views/constraints_panel.h"
 #include "unbolt/views/part_selection.h"
@@ -49,84 +50,129 @@ void MainWindow::createActions()
 
 void MainWindow::createFileMenu()
 {
-    m_fileMenu = menuBar()->addMenu(tr("&File"));
-    m_importAction = m_fileMenu->addAction(icon("document-import", QStyle::SP_FileDialogNewFolder),
-                                           tr("&Import Model…"), this, &MainWindow::chooseModelToImport);
-    m_importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
-    m_importAction->setStatusTip(tr("Import a CAD model (glTF, STEP, OBJ, STL, LDraw, …)"));
-    m_openAction = m_fileMenu->addAction(icon("document-open", QStyle::SP_DialogOpenButton), tr("&Open Project…"), this,
+    m_fileMenu = menuBar()->addMenu(QString());
+    m_importAction = m_fileMenu->addAction(icon("document-import", QStyle::SP_FileDialogNewFolder), QString(), this,
+                                           &MainWindow::chooseModelToImport);
+    m_openAction = m_fileMenu->addAction(icon("document-open", QStyle::SP_DialogOpenButton), QString(), this,
                                          &MainWindow::chooseProjectToOpen);
     m_openAction->setShortcut(QKeySequence::Open);
-    m_recentMenu = m_fileMenu->addMenu(tr("Open &Recent"));
+    m_recentMenu = m_fileMenu->addMenu(QString());
     m_recentMenu->setObjectName(QStringLiteral("recentFilesMenu"));
     connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::showRecentFiles);
     showRecentFiles();
     m_fileMenu->addSeparator();
-    m_saveAction = m_fileMenu->addAction(icon("document-save", QStyle::SP_DialogSaveButton), tr("&Save"), this,
+    m_saveAction = m_fileMenu->addAction(icon("document-save", QStyle::SP_DialogSaveButton), QString(), this,
                                          [this] { saveProject(); });
     m_saveAction->setShortcut(QKeySequence::Save);
-    m_saveAsAction = m_fileMenu->addAction(tr("Save &As…"), this, &MainWindow::chooseProjectToSaveAs);
+    m_saveAsAction = m_fileMenu->addAction(QString(), this, &MainWindow::chooseProjectToSaveAs);
     m_saveAsAction->setShortcut(QKeySequence::SaveAs);
-    m_closeAction = m_fileMenu->addAction(tr("&Close Project"), this, [this] { closeProject(); });
+    m_closeAction = m_fileMenu->addAction(QString(), this, [this] { closeProject(); });
     m_closeAction->setShortcut(QKeySequence::Close);
     m_fileMenu->addSeparator();
-    QAction* quit = m_fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
+    QAction* quit = m_fileMenu->addAction(QString(), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
+    translated([this, quit] {
+        m_fileMenu->setTitle(tr("&File"));
+        m_importAction->setText(tr("&Import Model…"));
+        m_importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
+        m_importAction->setStatusTip(tr("Import a CAD model (glTF, STEP, OBJ, STL, LDraw, …)"));
+        m_openAction->setText(tr("&Open Project…"));
+        m_recentMenu->setTitle(tr("Open &Recent"));
+        m_saveAction->setText(tr("&Save"));
+        m_saveAsAction->setText(tr("Save &As…"));
+        m_closeAction->setText(tr("&Close Project"));
+        quit->setText(tr("&Quit"));
+    });
 }
 
 void MainWindow::createEditMenu()
 {
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    m_undoAction = m_project->undoStack()->createUndoAction(this, tr("&Undo"));
+    QMenu* edit = menuBar()->addMenu(QString());
+    // Own undo and redo actions rather than QUndoStack's: their "Undo" prefix must follow the
+    // language.
+    QUndoStack* stack = m_project->undoStack();
+    m_undoAction = new QAction(icon("edit-undo", QStyle::SP_ArrowBack), QString(), this);
     m_undoAction->setShortcut(QKeySequence::Undo);
-    m_undoAction->setIcon(icon("edit-undo", QStyle::SP_ArrowBack));
-    m_redoAction = m_project->undoStack()->createRedoAction(this, tr("&Redo"));
+    connect(m_undoAction, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(stack, &QUndoStack::canUndoChanged, m_undoAction, &QAction::setEnabled);
+    m_redoAction = new QAction(icon("edit-redo", QStyle::SP_ArrowForward), QString(), this);
     m_redoAction->setShortcut(QKeySequence::Redo);
-    m_redoAction->setIcon(icon("edit-redo", QStyle::SP_ArrowForward));
+    connect(m_redoAction, &QAction::triggered, stack, &QUndoStack::redo);
+    connect(stack, &QUndoStack::canRedoChanged, m_redoAction, &QAction::setEnabled);
+    connect(stack, &QUndoStack::undoTextChanged, this, &MainWindow::updateUndoTexts);
+    connect(stack, &QUndoStack::redoTextChanged, this, &MainWindow::updateUndoTexts);
+    updateUndoTexts();
     edit->addAction(m_undoAction);
     edit->addAction(m_redoAction);
     edit->addSeparator();
-    m_deleteAction = edit->addAction(tr("&Delete"), this, &MainWindow::deleteSelection);
+    m_deleteAction = edit->addAction(QString(), this, &MainWindow::deleteSelection);
     m_deleteAction->setShortcut(QKeySequence::Delete);
-    m_deleteAction->setStatusTip(tr("Delete the selected constraints, or collapse the selected partitions"));
-    m_selectAllAction = edit->addAction(tr("Select &All Parts"), this, [this] {
+    m_selectAllAction = edit->addAction(QString(), this, [this] {
         std::vector<std::uint32_t> all(m_project->assembly().parts.size());
         std::iota(all.begin(), all.end(), 0u);
         m_selection->select(std::move(all));
     });
     m_selectAllAction->setShortcut(QKeySequence::SelectAll);
-    edit->addAction(tr("Select &None"), this, [this] { m_selection->clear(); });
+    QAction* selectNone = edit->addAction(QString(), this, [this] { m_selection->clear(); });
     edit->addSeparator();
-    m_findAction = edit->addAction(tr("&Find Part…"), this, &MainWindow::findPart);
+    m_findAction = edit->addAction(QString(), this, &MainWindow::findPart);
     m_findAction->setShortcut(QKeySequence::Find);
+    edit->addSeparator();
+    m_preferencesAction = edit->addAction(QString(), this, &MainWindow::showPreferences);
+    m_preferencesAction->setObjectName(QStringLiteral("preferencesAction"));
+    m_preferencesAction->setShortcut(QKeySequence::Preferences);
+    m_preferencesAction->setMenuRole(QAction::PreferencesRole);
+    translated([this, edit, selectNone] {
+        edit->setTitle(tr("&Edit"));
+        m_deleteAction->setText(tr("&Delete"));
+        m_deleteAction->setStatusTip(tr("Delete the selected constraints, or collapse the selected partitions"));
+        m_selectAllAction->setText(tr("Select &All Parts"));
+        selectNone->setText(tr("Select &None"));
+        m_findAction->setText(tr("&Find Part…"));
+        m_preferencesAction->setText(tr("Pre&ferences…"));
+        m_preferencesAction->setStatusTip(tr("Choose the editor's language"));
+    });
+}
+
+void MainWindow::updateUndoTexts()
+{
+    const QString undo = m_project->undoStack()->undoText();
+    const QString redo = m_project->undoStack()->redoText();
+    m_undoAction->setText(undo.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(undo));
+    m_redoAction->setText(redo.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(redo));
+    m_undoAction->setEnabled(m_project->undoStack()->canUndo());
+    m_redoAction->setEnabled(m_project->undoStack()->canRedo());
 }
 
 void MainWindow::createViewMenu()
 {
-    m_viewMenu = menuBar()->addMenu(tr("&View"));
-    m_zoomInAction = m_viewMenu->addAction(tr("Zoom &In"));
+    m_viewMenu = menuBar()->addMenu(QString());
+    m_zoomInAction = m_viewMenu->addAction(QString());
     m_zoomInAction->setShortcut(QKeySequence::ZoomIn);
-    m_zoomOutAction = m_viewMenu->addAction(tr("Zoom &Out"));
+    m_zoomOutAction = m_viewMenu->addAction(QString());
     m_zoomOutAction->setShortcut(QKeySequence::ZoomOut);
     // The placeholder central view cannot zoom; the viewport enables and connects these.
     m_zoomInAction->setEnabled(false);
     m_zoomOutAction->setEnabled(false);
     m_viewMenu->addSeparator();
     m_viewMenu->addMenu(m_panelsMenu);
+    translated([this] {
+        m_viewMenu->setTitle(tr("&View"));
+        m_zoomInAction->setText(tr("Zoom &In"));
+        m_zoomOutAction->setText(tr("Zoom &Out"));
+    });
 }
 
 void MainWindow::createPlanMenu()
 {
-    QMenu* plan = menuBar()->addMenu(tr("&Plan"));
-    m_preprocessAction = plan->addAction(icon("system-run", QStyle::SP_BrowserReload), tr("&Preprocess…"), this,
+    QMenu* plan = menuBar()->addMenu(QString());
+    m_preprocessAction = plan->addAction(icon("system-run", QStyle::SP_BrowserReload), QString(), this,
                                          &MainWindow::choosePreprocessingSettings);
-    m_preprocessAction->setStatusTip(tr("Compute the blocking data the planner needs"));
     m_preprocessAction->setEnabled(false);
-    m_dualAction = plan->addAction(tr("Allow &Dual Motions"));
+    m_dualAction = plan->addAction(QString());
     m_dualAction->setCheckable(true);
     m_dualAction->setChecked(m_project->data().planning.dualMotions);
-    m_dualAction->setStatusTip(tr("Let parts leave by two-segment paths when no straight motion is free"));
     connect(m_dualAction, &QAction::triggered, this, [this](bool on) {
         model::PlanningSettings settings = m_project->data().planning;
         if (settings.dualMotions == on)
@@ -134,19 +180,31 @@ void MainWindow::createPlanMenu()
         settings.dualMotions = on;
         m_project->undoStack()->push(new model::SetPlanningSettingsCommand(m_project, settings));
     });
+    translated([this, plan] {
+        plan->setTitle(tr("&Plan"));
+        m_preprocessAction->setText(tr("&Preprocess…"));
+        m_preprocessAction->setStatusTip(tr("Compute the blocking data the planner needs"));
+        m_dualAction->setText(tr("Allow &Dual Motions"));
+        m_dualAction->setStatusTip(tr("Let parts leave by two-segment paths when no straight motion is free"));
+    });
 }
 
 void MainWindow::createHelpMenu()
 {
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    QAction* about = help->addAction(tr("&About Unbolt"), this, &MainWindow::showAbout);
+    QMenu* help = menuBar()->addMenu(QString());
+    QAction* about = help->addAction(QString(), this, &MainWindow::showAbout);
     about->setMenuRole(QAction::AboutRole);
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    QAction* aboutQt = help->addAction(QString(), qApp, &QApplication::aboutQt);
+    translated([help, about, aboutQt] {
+        help->setTitle(tr("&Help"));
+        about->setText(tr("&About Unbolt"));
+        aboutQt->setText(tr("About &Qt"));
+    });
 }
 
 void MainWindow::createToolBar()
 {
-    QToolBar* toolbar = addToolBar(tr("Main"));
+    QToolBar* toolbar = addToolBar(QString());
     toolbar->setObjectName(QStringLiteral("mainToolBar"));
     toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     toolbar->setMovable(true);
@@ -164,6 +222,7 @@ void MainWindow::createToolBar()
             button->setToolButtonStyle(Qt::ToolButtonIconOnly);
     m_panelsMenu->addSeparator();
     m_panelsMenu->addAction(toolbar->toggleViewAction());
+    translated([toolbar] { toolbar->setWindowTitle(tr("Main")); });
 }
 
 QStringList MainWindow::recentFiles() const
@@ -243,6 +302,12 @@ void MainWindow::findPart()
         dock->raise();
     }
     m_partsPanel->focusSearch();
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(this);
+    dialog.exec();
 }
 
 void MainWindow::showAbout()

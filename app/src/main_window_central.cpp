@@ -23,14 +23,14 @@ void MainWindow::addViewportActions()
     connect(m_zoomOutAction, &QAction::triggered, this, [this] { m_viewport->view().zoomSteps(-1); });
     m_zoomInAction->setEnabled(true);
     m_zoomOutAction->setEnabled(true);
-    QToolBar* toolbar = addToolBar(tr("View"));
+    QToolBar* toolbar = addToolBar(QString());
     toolbar->setObjectName(QStringLiteral("viewToolBar"));
     QMenu* standardViews = nullptr;
     for (QAction* action : m_viewport->createViewActions(this)) {
         // The standard views go to a submenu, the others to the menu, a few to the toolbar.
         if (action->property("standardView").isValid()) {
             if (!standardViews)
-                standardViews = m_viewMenu->addMenu(tr("&Standard Views"));
+                standardViews = m_viewMenu->addMenu(QString());
             standardViews->addAction(action);
             continue;
         }
@@ -38,6 +38,11 @@ void MainWindow::addViewportActions()
         if (action->property("toolbar").toBool())
             toolbar->addAction(action);
     }
+    translated([toolbar, standardViews] {
+        toolbar->setWindowTitle(tr("View"));
+        if (standardViews)
+            standardViews->setTitle(tr("&Standard Views"));
+    });
 }
 
 }  // namespace unbolt::app

@@ -14,9 +14,9 @@
 
 namespace unbolt::app {
 
-QDockWidget* MainWindow::addPanel(const QString& title, const QString& name, QWidget* panel, Qt::DockWidgetArea area)
+QDockWidget* MainWindow::addPanel(const QString& name, QWidget* panel, Qt::DockWidgetArea area)
 {
-    auto* dock = new QDockWidget(title, this);
+    auto* dock = new QDockWidget(this);
     dock->setObjectName(name);
     dock->setWidget(panel);
     dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
@@ -28,7 +28,7 @@ QDockWidget* MainWindow::addPanel(const QString& title, const QString& name, QWi
 
 void MainWindow::createDocks()
 {
-    m_panelsMenu = new QMenu(tr("&Panels"), this);
+    m_panelsMenu = new QMenu(this);
     m_partsPanel = new views::PartsPanel(m_project, m_selection, this);
     m_constraintsPanel = new views::ConstraintsPanel(m_project, m_selection, this);
     m_stepsPanel = new views::StepsPanel(m_project, m_selection, this);
@@ -36,18 +36,23 @@ void MainWindow::createDocks()
     m_statisticsPanel = new views::StatisticsPanel(m_project, this);
     auto* history = new QUndoView(m_project->undoStack(), this);
     history->setObjectName(QStringLiteral("undoHistory"));
-    history->setEmptyLabel(tr("<original>"));
 
-    QDockWidget* parts = addPanel(tr("Parts"), QStringLiteral("partsDock"), m_partsPanel, Qt::LeftDockWidgetArea);
-    QDockWidget* constraints =
-        addPanel(tr("Constraints"), QStringLiteral("constraintsDock"), m_constraintsPanel, Qt::LeftDockWidgetArea);
-    QDockWidget* steps = addPanel(tr("Steps"), QStringLiteral("stepsDock"), m_stepsPanel, Qt::RightDockWidgetArea);
-    QDockWidget* diagnostics =
-        addPanel(tr("Diagnostics"), QStringLiteral("diagnosticsDock"), m_diagnosticsPanel, Qt::RightDockWidgetArea);
-    QDockWidget* statistics =
-        addPanel(tr("Statistics"), QStringLiteral("statisticsDock"), m_statisticsPanel, Qt::RightDockWidgetArea);
-    QDockWidget* undo =
-        addPanel(tr("Undo History"), QStringLiteral("undoHistoryDock"), history, Qt::LeftDockWidgetArea);
+    QDockWidget* parts = addPanel(QStringLiteral("partsDock"), m_partsPanel, Qt::LeftDockWidgetArea);
+    QDockWidget* constraints = addPanel(QStringLiteral("constraintsDock"), m_constraintsPanel, Qt::LeftDockWidgetArea);
+    QDockWidget* steps = addPanel(QStringLiteral("stepsDock"), m_stepsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* diagnostics = addPanel(QStringLiteral("diagnosticsDock"), m_diagnosticsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* statistics = addPanel(QStringLiteral("statisticsDock"), m_statisticsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* undo = addPanel(QStringLiteral("undoHistoryDock"), history, Qt::LeftDockWidgetArea);
+    translated([=, this] {
+        m_panelsMenu->setTitle(tr("&Panels"));
+        history->setEmptyLabel(tr("<original>"));
+        parts->setWindowTitle(tr("Parts"));
+        constraints->setWindowTitle(tr("Constraints"));
+        steps->setWindowTitle(tr("Steps"));
+        diagnostics->setWindowTitle(tr("Diagnostics"));
+        statistics->setWindowTitle(tr("Statistics"));
+        undo->setWindowTitle(tr("Undo History"));
+    });
     // The default layout: the tree and its constraints on the left, the sequence on the right
     // with its diagnostics and figures as tabs beneath, the history tabbed with constraints.
     splitDockWidget(parts, constraints, Qt::Vertical);

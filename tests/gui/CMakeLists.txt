@@ -6,10 +6,11 @@ add_library(unbolt_gui_test_support STATIC gui_test_support.cpp gui_test_support
 target_link_libraries(unbolt_gui_test_support PUBLIC unbolt::editor unbolt::examples Qt6::Test)
 target_include_directories(unbolt_gui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/../model ${CMAKE_CURRENT_SOURCE_DIR}/../blocking ${CMAKE_CURRENT_SOURCE_DIR}/../views)
-target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
+target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
+  UNBOLT_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 unbolt_qt_defaults(unbolt_gui_test_support)
 
-foreach(name main_window_test panels_test)
+foreach(name main_window_test panels_test language_test)
   add_executable(unbolt_gui_${name} ${name}.cpp)
   target_link_libraries(unbolt_gui_${name} PRIVATE unbolt_gui_test_support)
   set_target_properties(unbolt_gui_${name} PROPERTIES AUTOMOC ON)

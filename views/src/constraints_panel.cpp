@@ -4,6 +4,7 @@
 #include "unbolt/model/constraint_list_model.h"
 #include "unbolt/views/part_selection.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListView>
@@ -29,26 +30,22 @@ ConstraintsPanel::ConstraintsPanel(model::Project* project, PartSelection* selec
     connect(m_list->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &ConstraintsPanel::selectionChanged);
 
-    auto* placeholder = new QLabel(tr("No constraints yet.\nFuse parts in the Parts panel; designated motions, "
-                                      "excluded directions, targets and the base part appear here too."),
-                                   this);
-    placeholder->setAlignment(Qt::AlignCenter);
-    placeholder->setWordWrap(true);
-    placeholder->setEnabled(false);
+    m_placeholder = new QLabel(this);
+    m_placeholder->setAlignment(Qt::AlignCenter);
+    m_placeholder->setWordWrap(true);
+    m_placeholder->setEnabled(false);
     m_stack = new QStackedWidget(this);
-    m_stack->addWidget(placeholder);
+    m_stack->addWidget(m_placeholder);
     m_stack->addWidget(m_list);
 
     m_delete = new QToolButton(this);
     m_delete->setObjectName(QStringLiteral("deleteConstraintButton"));
-    m_delete->setText(tr("Delete"));
-    m_delete->setToolTip(tr("Remove the selected constraints"));
     m_delete->setEnabled(false);
     connect(m_delete, &QToolButton::clicked, this, &ConstraintsPanel::deleteSelected);
-    auto* hint = new QLabel(tr("Tick to apply, untick to switch off."), this);
-    hint->setEnabled(false);
+    m_hint = new QLabel(this);
+    m_hint->setEnabled(false);
     auto* buttons = new QHBoxLayout;
-    buttons->addWidget(hint, 1);
+    buttons->addWidget(m_hint, 1);
     buttons->addWidget(m_delete);
 
     auto* layout = new QVBoxLayout(this);
@@ -58,6 +55,7 @@ ConstraintsPanel::ConstraintsPanel(model::Project* project, PartSelection* selec
     layout->addLayout(buttons);
     connect(m_model, &QAbstractItemModel::modelReset, this, &ConstraintsPanel::updatePlaceholder);
     updatePlaceholder();
+    retranslateUi();
 }
 
 void ConstraintsPanel::updatePlaceholder()
@@ -94,6 +92,23 @@ bool ConstraintsPanel::deleteSelected()
         i = j + 1;
     }
     return true;
+}
+
+void ConstraintsPanel::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void ConstraintsPanel::retranslateUi()
+{
+    m_placeholder->setText(tr("No constraints yet.\nFuse parts in the Parts panel; designated motions, "
+                              "excluded directions, targets and the base part appear here too."));
+    m_delete->setText(tr("Delete"));
+    m_delete->setToolTip(tr("Remove the selected constraints"));
+    m_hint->setText(tr("Tick to apply, untick to switch off."));
+    m_list->viewport()->update();  // the constraints' descriptions come from the model's tr()
 }
 
 }  // namespace unbolt::views

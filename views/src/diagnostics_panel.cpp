@@ -4,6 +4,7 @@
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/views/part_selection.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -24,7 +25,7 @@ DiagnosticsPanel::DiagnosticsPanel(model::Project* project, PartSelection* selec
     m_tree = new QTreeWidget(this);
     m_tree->setObjectName(QStringLiteral("diagnosticsTree"));
     m_tree->setColumnCount(3);
-    m_tree->setHeaderLabels({tr("Problem"), tr("Details"), QString()});
+    m_tree->setHeaderLabels({tr("Problem"), tr("Details"), QString()});  // see retranslateUi()
     m_tree->setRootIsDecorated(true);
     m_tree->setUniformRowHeights(false);
     m_tree->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -215,6 +216,19 @@ void DiagnosticsPanel::rebuild()
         return;
     }
     m_stack->setCurrentIndex(1);
+}
+
+void DiagnosticsPanel::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void DiagnosticsPanel::retranslateUi()
+{
+    m_tree->setHeaderLabels({tr("Problem"), tr("Details"), QString()});
+    rebuild();  // every entry's text
 }
 
 }  // namespace unbolt::views

@@ -8,6 +8,7 @@
 
 #include <QAction>
 #include <QDataStream>
+#include <QEvent>
 #include <QFont>
 #include <QHeaderView>
 #include <QIODevice>
@@ -120,7 +121,6 @@ PartsPanel::PartsPanel(model::Project* project, PartSelection* selection, QWidge
 
     m_search = new QLineEdit(this);
     m_search->setObjectName(QStringLiteral("partsSearch"));
-    m_search->setPlaceholderText(tr("Search parts by name"));
     m_search->setClearButtonEnabled(true);
     connect(m_search, &QLineEdit::textChanged, this, [this](const QString& text) {
         m_filter->setFilterFixedString(text);
@@ -158,21 +158,22 @@ PartsPanel::PartsPanel(model::Project* project, PartSelection* selection, QWidge
     layout->addWidget(m_search);
     layout->addWidget(m_tree);
 
-    m_fuseAction = new QAction(tr("&Fuse Selected"), this);
+    m_fuseAction = new QAction(this);
     m_fuseAction->setObjectName(QStringLiteral("fuseSelectedAction"));
     connect(m_fuseAction, &QAction::triggered, this, &PartsPanel::fuseSelected);
-    m_collapseAction = new QAction(tr("&Collapse Partition"), this);
+    m_collapseAction = new QAction(this);
     m_collapseAction->setObjectName(QStringLiteral("collapsePartitionAction"));
     connect(m_collapseAction, &QAction::triggered, this, &PartsPanel::collapseSelectedPartitions);
-    m_renameAction = new QAction(tr("&Rename"), this);
+    m_renameAction = new QAction(this);
     m_renameAction->setShortcut(QKeySequence(Qt::Key_F2));
     m_renameAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     connect(m_renameAction, &QAction::triggered, this, &PartsPanel::renameCurrent);
-    m_hideAction = new QAction(tr("&Hide"), this);
+    m_hideAction = new QAction(this);
     connect(m_hideAction, &QAction::triggered, this, [this] { setSelectionVisible(false); });
-    m_showAction = new QAction(tr("&Show"), this);
+    m_showAction = new QAction(this);
     connect(m_showAction, &QAction::triggered, this, [this] { setSelectionVisible(true); });
     addAction(m_renameAction);
+    retranslateUi();
 }
 
 void PartsPanel::focusSearch()
@@ -301,6 +302,26 @@ void PartsPanel::showContextMenu(const QPoint& position)
     menu.addAction(m_hideAction);
     menu.addAction(m_showAction);
     menu.exec(m_tree->viewport()->mapToGlobal(position));
+}
+
+void PartsPanel::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void PartsPanel::retranslateUi()
+{
+    m_search->setPlaceholderText(tr("Search parts by name"));
+    m_fuseAction->setText(tr("&Fuse Selected"));
+    m_collapseAction->setText(tr("&Collapse Partition"));
+    m_renameAction->setText(tr("&Rename"));
+    m_hideAction->setText(tr("&Hide"));
+    m_showAction->setText(tr("&Show"));
+    // The tree's texts come from the model (its tr()): have the view fetch them anew.
+    emit m_model->headerDataChanged(Qt::Horizontal, 0, m_model->columnCount() - 1);
+    m_tree->viewport()->update();
 }
 
 }  // namespace unbolt::views

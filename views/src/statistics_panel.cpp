@@ -4,6 +4,7 @@
 #include "unbolt/model/assembly_info.h"
 
 #include <QCoreApplication>
+#include <QEvent>
 #include <QHeaderView>
 #include <QLocale>
 #include <QTreeWidget>
@@ -144,6 +145,19 @@ void StatisticsPanel::rebuild()
            tr("Parts locally free but globally blocked at some stage"));
     addRow(l, tr("Dual"), m_interference ? count(m_interference->dual) : tr("—"),
            tr("Parts removed by a dual motion with no straight one free"));
+}
+
+void StatisticsPanel::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void StatisticsPanel::retranslateUi()
+{
+    m_tree->setHeaderLabels({tr("Quantity"), tr("Value")});
+    rebuild();  // every row's text
 }
 
 }  // namespace unbolt::views

@@ -4,6 +4,7 @@
 #include "unbolt/model/sequence_step_model.h"
 #include "unbolt/views/part_selection.h"
 
+#include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
 #include <QStackedWidget>
@@ -97,6 +98,21 @@ void StepsPanel::stepsSelected()
             parts.push_back(p.toUInt());
     if (!parts.empty())
         m_selection->select(std::move(parts));
+}
+
+void StepsPanel::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void StepsPanel::retranslateUi()
+{
+    // The headers and cells come from the model's tr(): have the view fetch them anew.
+    emit m_model->headerDataChanged(Qt::Horizontal, 0, m_model->columnCount() - 1);
+    m_table->viewport()->update();
+    sequenceChanged();  // the placeholder and the summary
 }
 
 }  // namespace unbolt::views

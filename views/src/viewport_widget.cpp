@@ -4,6 +4,7 @@
 #include "unbolt/views/part_selection.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
@@ -152,8 +153,11 @@ void ViewportWidget::setBoxSelectMode(bool on)
 QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
 {
     QList<QAction*> actions;
-    const auto add = [&](const QString& text, QList<QKeySequence> shortcuts, auto slot) {
-        auto* action = new QAction(text, parent);
+    // The texts stay untranslated here: retranslateActions() translates them now and on each
+    // language change.
+    const auto add = [&](const char* text, QList<QKeySequence> shortcuts, auto slot) {
+        auto* action = new QAction(parent);
+        m_actionTexts.emplace_back(action, text);
         action->setShortcuts(shortcuts);
         connect(action, &QAction::triggered, this, slot);
         actions.append(action);
@@ -163,22 +167,22 @@ QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
     const auto digit = [](Qt::Key key, Qt::KeyboardModifiers modifiers = {}) {
         return QList<QKeySequence>{QKeySequence(modifiers | key), QKeySequence(modifiers | Qt::KeypadModifier | key)};
     };
-    add(tr("&Fit All"), {QKeySequence(Qt::Key_F)}, [this] { fitAll(); })->setProperty("toolbar", true);
-    add(tr("Fit &Selection"), {QKeySequence(Qt::ShiftModifier | Qt::Key_F)}, [this] {
+    add(QT_TR_NOOP("&Fit All"), {QKeySequence(Qt::Key_F)}, [this] { fitAll(); })->setProperty("toolbar", true);
+    add(QT_TR_NOOP("Fit &Selection"), {QKeySequence(Qt::ShiftModifier | Qt::Key_F)}, [this] {
         fitSelection();
     })->setProperty("toolbar", true);
     const struct {
-        QString text;
+        const char* text;
         QList<QKeySequence> shortcuts;
         StandardView view;
     } views[] = {
-        {tr("Fro&nt View"), digit(Qt::Key_1), StandardView::Front},
-        {tr("&Back View"), digit(Qt::Key_1, Qt::ControlModifier), StandardView::Back},
-        {tr("&Right View"), digit(Qt::Key_3), StandardView::Right},
-        {tr("&Left View"), digit(Qt::Key_3, Qt::ControlModifier), StandardView::Left},
-        {tr("&Top View"), digit(Qt::Key_7), StandardView::Top},
-        {tr("Botto&m View"), digit(Qt::Key_7, Qt::ControlModifier), StandardView::Bottom},
-        {tr("&Isometric View"), digit(Qt::Key_0), StandardView::Isometric},
+        {QT_TR_NOOP("Fro&nt View"), digit(Qt::Key_1), StandardView::Front},
+        {QT_TR_NOOP("&Back View"), digit(Qt::Key_1, Qt::ControlModifier), StandardView::Back},
+        {QT_TR_NOOP("&Right View"), digit(Qt::Key_3), StandardView::Right},
+        {QT_TR_NOOP("&Left View"), digit(Qt::Key_3, Qt::ControlModifier), StandardView::Left},
+        {QT_TR_NOOP("&Top View"), digit(Qt::Key_7), StandardView::Top},
+        {QT_TR_NOOP("Botto&m View"), digit(Qt::Key_7, Qt::ControlModifier), StandardView::Bottom},
+        {QT_TR_NOOP("&Isometric View"), digit(Qt::Key_0), StandardView::Isometric},
     };
     for (const auto& entry : views) {
         const StandardView view = entry.view;
@@ -186,7 +190,7 @@ QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
             setStandardView(view);
         })->setProperty("standardView", int(view));
     }
-    QAction* orthographic = add(tr("&Orthographic Projection"), digit(Qt::Key_5), [] {});
+    QAction* orthographic = add(QT_TR_NOOP("&Orthographic Projection"), digit(Qt::Key_5), [] {});
     orthographic->setCheckable(true);
     orthographic->setProperty("toolbar", true);
     orthographic->setChecked(m_view->camera().projection() == Projection::Orthographic);
@@ -197,15 +201,30 @@ QList<QAction*> ViewportWidget::createViewActions(QObject* parent)
         const QSignalBlocker blocker(orthographic);
         orthographic->setChecked(m_view->camera().projection() == Projection::Orthographic);
     });
-    add(tr("&Hide Selected Parts"), {QKeySequence(Qt::Key_H)}, [this] { hideSelection(); });
-    add(tr("Isolat&e Selected Parts"), {QKeySequence(Qt::Key_I)}, [this] { isolateSelection(); });
-    add(tr("F&ade Selected Parts"), {}, [this] { fadeSelection(); });
-    add(tr("Sho&w All Parts"), {QKeySequence(Qt::AltModifier | Qt::Key_H)}, [this] { showAll(); });
-    QAction* box = add(tr("Bo&x Selection"), {QKeySequence(Qt::Key_B)}, [] {});
+    add(QT_TR_NOOP("&Hide Selected Parts"), {QKeySequence(Qt::Key_H)}, [this] { hideSelection(); });
+    add(QT_TR_NOOP("Isolat&e Selected Parts"), {QKeySequence(Qt::Key_I)}, [this] { isolateSelection(); });
+    add(QT_TR_NOOP("F&ade Selected Parts"), {}, [this] { fadeSelection(); });
+    add(QT_TR_NOOP("Sho&w All Parts"), {QKeySequence(Qt::AltModifier | Qt::Key_H)}, [this] { showAll(); });
+    QAction* box = add(QT_TR_NOOP("Bo&x Selection"), {QKeySequence(Qt::Key_B)}, [] {});
     box->setCheckable(true);
     box->setProperty("toolbar", true);
     connect(box, &QAction::toggled, this, &ViewportWidget::setBoxSelectMode);
+    retranslateActions();
     return actions;
+}
+
+void ViewportWidget::retranslateActions()
+{
+    for (const auto& [action, text] : m_actionTexts)
+        if (action)
+            action->setText(tr(text));
+}
+
+void ViewportWidget::changeEvent(QEvent* event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateActions();
+    QOpenGLWidget::changeEvent(event);
 }
 
 }  // namespace unbolt::views

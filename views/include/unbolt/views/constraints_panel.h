@@ -7,6 +7,7 @@
 
 #include <QWidget>
 
+class QLabel;
 class QListView;
 class QStackedWidget;
 class QToolButton;
@@ -29,7 +30,14 @@ public:
     // Removes the selected constraints (one undo step); false when none was selected.
     bool deleteSelected();
 
+protected:
+    // QEvent::LanguageChange: headers, placeholders and buttons anew.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslateUi();
+    QLabel* m_placeholder = nullptr;
+    QLabel* m_hint = nullptr;
     void selectionChanged();
     void updatePlaceholder();
 

@@ -26,7 +26,12 @@ public:
     // The planner's reason when the constraints do not fit (shown first), or empty.
     void setPlanError(const QString& error);
 
+protected:
+    // QEvent::LanguageChange: headers, placeholders and buttons anew.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslateUi();
     void rebuild();
     QTreeWidgetItem* addSection(const QString& title, int count);
     QTreeWidgetItem* addEntry(QTreeWidgetItem* section, const QString& what, const QString& details,

@@ -38,7 +38,12 @@ public:
     void renameCurrent();
     void setSelectionVisible(bool visible);
 
+protected:
+    // QEvent::LanguageChange: headers, placeholders and buttons anew.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslateUi();
     void treeSelectionChanged();
     void showSelection();
     void showContextMenu(const QPoint& position);

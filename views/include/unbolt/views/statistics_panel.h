@@ -29,7 +29,12 @@ public:
     // The value shown for a quantity, for the tests.
     QString value(const QString& quantity) const;
 
+protected:
+    // QEvent::LanguageChange: headers, placeholders and buttons anew.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslateUi();
     void rebuild();
     QTreeWidgetItem* addGroup(const QString& title);
     void addRow(QTreeWidgetItem* group, const QString& quantity, const QString& value, const QString& tip = {});

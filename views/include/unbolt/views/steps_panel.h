@@ -27,7 +27,12 @@ public:
     QTableView* tableView() const { return m_table; }
     model::SequenceStepModel* stepsModel() const { return m_model; }
 
+protected:
+    // QEvent::LanguageChange: headers, placeholders and buttons anew.
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslateUi();
     void stepsSelected();
     void sequenceChanged();
 

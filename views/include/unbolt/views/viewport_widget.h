@@ -11,6 +11,10 @@
 
 #include <QList>
 #include <QOpenGLWidget>
+#include <QPointer>
+
+#include <utility>
+#include <vector>
 
 class QAction;
 class QRubberBand;
@@ -53,8 +57,12 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
+    void retranslateActions();
+    // The actions createViewActions() made, with their source texts.
+    std::vector<std::pair<QPointer<QAction>, const char*>> m_actionTexts;
     unsigned makeContextCurrent() override;
     void doneContextCurrent() override;
     void releaseGL();

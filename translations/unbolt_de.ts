@@ -1,0 +1,1036 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>unbolt::app::Language</name>
+    <message>
+        <source>System default</source>
+        <translation>Systemstandard</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::MainWindow</name>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Import Model…</source>
+        <translation>Modell &amp;importieren…</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Import a CAD model (glTF, STEP, OBJ, STL, LDraw, …)</source>
+        <translation>Ein CAD-Modell importieren (glTF, STEP, OBJ, STL, LDraw, …)</translation>
+    </message>
+    <message>
+        <source>&amp;Open Project…</source>
+        <translation>Projekt ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Close Project</source>
+        <translation>Projekt schl&amp;ießen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>&amp;Löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected constraints, or collapse the selected partitions</source>
+        <translation>Die gewählten Randbedingungen löschen oder die gewählten Baugruppen auflösen</translation>
+    </message>
+    <message>
+        <source>Select &amp;All Parts</source>
+        <translation>&amp;Alle Bauteile auswählen</translation>
+    </message>
+    <message>
+        <source>Select &amp;None</source>
+        <translation>Auswahl auf&amp;heben</translation>
+    </message>
+    <message>
+        <source>&amp;Find Part…</source>
+        <translation>Bauteil &amp;suchen…</translation>
+    </message>
+    <message>
+        <source>Pre&amp;ferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>Choose the editor&apos;s language</source>
+        <translation>Die Sprache des Editors wählen</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>Ver&amp;größern</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>Ver&amp;kleinern</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planung</translation>
+    </message>
+    <message>
+        <source>&amp;Preprocess…</source>
+        <translation>&amp;Vorverarbeiten…</translation>
+    </message>
+    <message>
+        <source>Compute the blocking data the planner needs</source>
+        <translation>Die Blockierungsdaten berechnen, die der Planer braucht</translation>
+    </message>
+    <message>
+        <source>Allow &amp;Dual Motions</source>
+        <translation>&amp;Zweiteilige Bewegungen zulassen</translation>
+    </message>
+    <message>
+        <source>Let parts leave by two-segment paths when no straight motion is free</source>
+        <translation>Bauteile auf Pfaden aus zwei Abschnitten entnehmen, wenn keine gerade Bewegung frei ist</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Unbolt</source>
+        <translation>Ü&amp;ber Unbolt</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Haupt</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Menu</source>
+        <translation>Menü &amp;leeren</translation>
+    </message>
+    <message>
+        <source>File Not Found</source>
+        <translation>Datei nicht gefunden</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists. It has been removed from the recent files.</source>
+        <translation>%1 existiert nicht mehr und wurde aus den zuletzt geöffneten Dateien entfernt.</translation>
+    </message>
+    <message>
+        <source>About Unbolt</source>
+        <translation>Über Unbolt</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Unbolt %1&lt;/h3&gt;&lt;p&gt;Interactive disassembly planning for CAD assemblies.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Unbolt %1&lt;/h3&gt;&lt;p&gt;Interaktive Demontageplanung für CAD-Baugruppen.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Standard Views</source>
+        <translation>&amp;Standardansichten</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Bereiche</translation>
+    </message>
+    <message>
+        <source>&lt;original&gt;</source>
+        <translation>&lt;Ursprung&gt;</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>Constraints</source>
+        <translation>Randbedingungen</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Schritte</translation>
+    </message>
+    <message>
+        <source>Diagnostics</source>
+        <translation>Diagnose</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistik</translation>
+    </message>
+    <message>
+        <source>Undo History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Import Model</source>
+        <translation>Modell importieren</translation>
+    </message>
+    <message>
+        <source>3D models (%1);;All files (*)</source>
+        <translation>3D-Modelle (%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation>%1 wird importiert…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Import</translation>
+    </message>
+    <message>
+        <source>Import Failed</source>
+        <translation>Import fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Import cancelled</source>
+        <translation>Import abgebrochen</translation>
+    </message>
+    <message>
+        <source>Import failed</source>
+        <translation>Import fehlgeschlagen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil importiert</numerusform>
+            <numerusform>%n Bauteile importiert</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n dropped</source>
+        <translation>
+            <numerusform>, %n verworfen</numerusform>
+            <numerusform>, %n verworfen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Preprocessing Failed</source>
+        <translation>Vorverarbeitung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Preprocessing cancelled</source>
+        <translation>Vorverarbeitung abgebrochen</translation>
+    </message>
+    <message>
+        <source>Preprocessing failed</source>
+        <translation>Vorverarbeitung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Preprocessed in %1 s</source>
+        <translation>Vorverarbeitet in %1 s</translation>
+    </message>
+    <message>
+        <source>Preprocess</source>
+        <translation>Vorverarbeiten</translation>
+    </message>
+    <message>
+        <source>The blocking data is computed once per model; planning then takes milliseconds.</source>
+        <translation>Die Blockierungsdaten werden einmal je Modell berechnet; die Planung dauert danach Millisekunden.</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Broad resolution (6 × r × r):</source>
+        <translation>Grobe Auflösung (6 × r × r):</translation>
+    </message>
+    <message>
+        <source>Dense cone resolution (odd):</source>
+        <translation>Feine Kegelauflösung (ungerade):</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>Cone half-angle α:</source>
+        <translation>Kegel-Halbwinkel α:</translation>
+    </message>
+    <message>
+        <source>Dual midpoints N:</source>
+        <translation>Zwischenpunkte N (zweiteilig):</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Planung läuft…</translation>
+    </message>
+    <message>
+        <source>Plan failed: %1</source>
+        <translation>Planung fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %n step(s) in %1 ms</source>
+        <translation>
+            <numerusform>Plan: %n Schritt in %1 ms</numerusform>
+            <numerusform>Plan: %n Schritte in %1 ms</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n stuck</source>
+        <translation>
+            <numerusform>, %n blockiert</numerusform>
+            <numerusform>, %n blockiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not preprocessed</source>
+        <translation>Nicht vorverarbeitet</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s) selected</source>
+        <translation>
+            <numerusform>%n Bauteil ausgewählt</numerusform>
+            <numerusform>%n Bauteile ausgewählt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unbolt[*]</source>
+        <translation>Unbolt[*]</translation>
+    </message>
+    <message>
+        <source>%1[*] – Unbolt</source>
+        <translation>%1[*] – Unbolt</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Unbolt projects (*.unbolt)</source>
+        <translation>Unbolt-Projekte (*.unbolt)</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>Unsaved Edits</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>Save the edits to %1 before closing it?</source>
+        <translation>Die Änderungen an %1 vor dem Schließen speichern?</translation>
+    </message>
+    <message>
+        <source>Your edits are lost if you don&apos;t save them.</source>
+        <translation>Ihre Änderungen gehen verloren, wenn Sie sie nicht speichern.</translation>
+    </message>
+    <message>
+        <source>Project closed</source>
+        <translation>Projekt geschlossen</translation>
+    </message>
+    <message>
+        <source>Restore Unsaved Edits</source>
+        <translation>Ungespeicherte Änderungen wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Unbolt closed before your last edits to %1 were saved.&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Unbolt wurde beendet, bevor Ihre letzten Änderungen an %1 gespeichert waren.&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Restore them to continue where you left off, or discard them and open the file as last saved.</source>
+        <translation>Stellen Sie sie wieder her, um dort weiterzumachen, wo Sie aufgehört haben, oder verwerfen Sie sie und öffnen Sie die Datei im zuletzt gespeicherten Stand.</translation>
+    </message>
+    <message>
+        <source>&amp;Restore Edits</source>
+        <translation>Änderungen &amp;wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&amp;Discard Edits</source>
+        <translation>Änderungen &amp;verwerfen</translation>
+    </message>
+    <message>
+        <source>Restored the unsaved edits of %1</source>
+        <translation>Die ungespeicherten Änderungen an %1 wurden wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Cannot Open the Project</source>
+        <translation>Das Projekt lässt sich nicht öffnen</translation>
+    </message>
+    <message>
+        <source>Cannot Save the Project</source>
+        <translation>Das Projekt lässt sich nicht speichern</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <source>The editor switches at once; the choice is kept for the next start.</source>
+        <translation>Der Editor wechselt sofort; die Wahl bleibt für den nächsten Start erhalten.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::PreprocessDialog</name>
+    <message>
+        <source>Preprocessing</source>
+        <translation>Vorverarbeitung</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Computing the blocking data of %1&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Blockierungsdaten von %1 werden berechnet&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Start…</translation>
+    </message>
+    <message>
+        <source>Estimating the time left…</source>
+        <translation>Restzeit wird geschätzt…</translation>
+    </message>
+    <message>
+        <source>Stage: %1</source>
+        <translation>Phase: %1</translation>
+    </message>
+    <message>
+        <source>%1 elapsed, about %2 left</source>
+        <translation>%1 vergangen, noch etwa %2</translation>
+    </message>
+    <message>
+        <source>%1 elapsed, estimating the time left…</source>
+        <translation>%1 vergangen, Restzeit wird geschätzt…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::ConstraintListModel</name>
+    <message numerus="yes">
+        <source>… (%n parts)</source>
+        <translation>
+            <numerusform>… (%n Bauteil)</numerusform>
+            <numerusform>… (%n Bauteile)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Applies to every part</source>
+        <translation>Gilt für alle Bauteile</translation>
+    </message>
+    <message>
+        <source>Applies to: %1</source>
+        <translation>Gilt für: %1</translation>
+    </message>
+    <message>
+        <source>Fused &quot;%1&quot;: %2</source>
+        <translation>Verbunden „%1“: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>path of %n segment(s)</source>
+        <translation>
+            <numerusform>Pfad aus %n Abschnitt</numerusform>
+            <numerusform>Pfad aus %n Abschnitten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>translation along %1</source>
+        <translation>Verschiebung entlang %1</translation>
+    </message>
+    <message>
+        <source>Remove %1 by %2</source>
+        <translation>%1 entnehmen durch %2</translation>
+    </message>
+    <message>
+        <source>Never along %1 (± %2°)</source>
+        <translation>Nie entlang %1 (± %2°)</translation>
+    </message>
+    <message>
+        <source>Targets: %1</source>
+        <translation>Ziele: %1</translation>
+    </message>
+    <message>
+        <source>Base part: %1</source>
+        <translation>Basisteil: %1</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::PartsTreeModel</name>
+    <message>
+        <source>Part</source>
+        <translation>Bauteil</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::SequenceStepModel</name>
+    <message>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+    <message>
+        <source>, then </source>
+        <translation>, dann </translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Titel</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::ConstraintsPanel</name>
+    <message>
+        <source>No constraints yet.
+Fuse parts in the Parts panel; designated motions, excluded directions, targets and the base part appear here too.</source>
+        <translation>Noch keine Randbedingungen.
+Verbinden Sie Bauteile im Bereich Bauteile; festgelegte Bewegungen, ausgeschlossene Richtungen, Ziele und das Basisteil erscheinen ebenfalls hier.</translation>
+    </message>
+    <message>
+        <source>Tick to apply, untick to switch off.</source>
+        <translation>Anhaken zum Anwenden, abhaken zum Abschalten.</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Remove the selected constraints</source>
+        <translation>Die gewählten Randbedingungen entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::DiagnosticsPanel</name>
+    <message>
+        <source>Problem</source>
+        <translation>Problem</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Details</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Auswählen</translation>
+    </message>
+    <message>
+        <source>Fuse These</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Fuse the group into one partition: it then moves as one</source>
+        <translation>Die Gruppe zu einer Baugruppe verbinden: sie bewegt sich dann als Ganzes</translation>
+    </message>
+    <message>
+        <source>Cannot Fuse</source>
+        <translation>Verbinden nicht möglich</translation>
+    </message>
+    <message>
+        <source>Interlocking %1</source>
+        <translation>Verhakt %1</translation>
+    </message>
+    <message>
+        <source>No model yet.</source>
+        <translation>Noch kein Modell.</translation>
+    </message>
+    <message>
+        <source>Planning failed</source>
+        <translation>Planung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>The constraints do not fit</source>
+        <translation>Die Randbedingungen passen nicht zusammen</translation>
+    </message>
+    <message>
+        <source>Stuck targets</source>
+        <translation>Blockierte Ziele</translation>
+    </message>
+    <message>
+        <source>free, but would leave parts floating</source>
+        <translation>frei, würde aber Bauteile schwebend zurücklassen</translation>
+    </message>
+    <message>
+        <source>blocked by %1</source>
+        <translation>blockiert durch %1</translation>
+    </message>
+    <message>
+        <source>nothing stored</source>
+        <translation>nichts gespeichert</translation>
+    </message>
+    <message>
+        <source>Smallest interlocking group</source>
+        <translation>Kleinste verhakte Gruppe</translation>
+    </message>
+    <message>
+        <source>no sampled motion separates them</source>
+        <translation>keine abgetastete Bewegung trennt sie</translation>
+    </message>
+    <message>
+        <source>they block each other in a cycle</source>
+        <translation>sie blockieren sich gegenseitig im Kreis</translation>
+    </message>
+    <message>
+        <source>Overlapping pairs</source>
+        <translation>Überlappende Paare</translation>
+    </message>
+    <message>
+        <source>overlap by %1 %2: every direction reads blocked</source>
+        <translation>Überlappung um %1 %2: jede Richtung gilt als blockiert</translation>
+    </message>
+    <message>
+        <source>Thin or un-eroded parts</source>
+        <translation>Dünne oder nicht erodierte Bauteile</translation>
+    </message>
+    <message>
+        <source>thinner than 2ε = %1 %2</source>
+        <translation>dünner als 2ε = %1 %2</translation>
+    </message>
+    <message>
+        <source>Dropped at import</source>
+        <translation>Beim Import verworfen</translation>
+    </message>
+    <message>
+        <source>Import warnings</source>
+        <translation>Importwarnungen</translation>
+    </message>
+    <message>
+        <source>Planner notes</source>
+        <translation>Hinweise des Planers</translation>
+    </message>
+    <message>
+        <source>Nothing found at import.
+Preprocess the model to check for overlaps and stuck parts.</source>
+        <translation>Beim Import nichts gefunden.
+Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu prüfen.</translation>
+    </message>
+    <message>
+        <source>No problems found so far; planning…</source>
+        <translation>Bisher keine Probleme; Planung läuft…</translation>
+    </message>
+    <message>
+        <source>No problems: every target can be reached, no parts overlap.</source>
+        <translation>Keine Probleme: jedes Ziel ist erreichbar, keine Bauteile überlappen.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::OffscreenView</name>
+    <message>
+        <source>Could not create an OpenGL 3.3 context.</source>
+        <translation>Es ließ sich kein OpenGL-3.3-Kontext anlegen.</translation>
+    </message>
+    <message>
+        <source>OpenGL 3.3 is needed, the driver offers %1.%2.</source>
+        <translation>OpenGL 3.3 wird benötigt, der Treiber bietet %1.%2.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::PartsPanel</name>
+    <message>
+        <source>Cannot Fuse</source>
+        <translation>Verbinden nicht möglich</translation>
+    </message>
+    <message>
+        <source>Group %1</source>
+        <translation>Gruppe %1</translation>
+    </message>
+    <message>
+        <source>Search parts by name</source>
+        <translation>Bauteile nach Namen suchen</translation>
+    </message>
+    <message>
+        <source>&amp;Fuse Selected</source>
+        <translation>Auswahl &amp;verbinden</translation>
+    </message>
+    <message>
+        <source>&amp;Collapse Partition</source>
+        <translation>Baugruppe &amp;auflösen</translation>
+    </message>
+    <message>
+        <source>&amp;Rename</source>
+        <translation>&amp;Umbenennen</translation>
+    </message>
+    <message>
+        <source>&amp;Hide</source>
+        <translation>Aus&amp;blenden</translation>
+    </message>
+    <message>
+        <source>&amp;Show</source>
+        <translation>&amp;Einblenden</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::StatisticsPanel</name>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>No model loaded</source>
+        <translation>Kein Modell geladen</translation>
+    </message>
+    <message>
+        <source>import one with File ▸ Import…</source>
+        <translation>eines importieren mit Datei ▸ Modell importieren…</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>Triangles</source>
+        <translation>Dreiecke</translation>
+    </message>
+    <message>
+        <source>Placed triangles; %1 unique</source>
+        <translation>Platzierte Dreiecke; %1 eindeutige</translation>
+    </message>
+    <message>
+        <source>Unique geometries</source>
+        <translation>Eindeutige Geometrien</translation>
+    </message>
+    <message>
+        <source>Closed / open parts</source>
+        <translation>Geschlossene / offene Bauteile</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Einheiten</translation>
+    </message>
+    <message>
+        <source>Preprocessing</source>
+        <translation>Vorverarbeitung</translation>
+    </message>
+    <message>
+        <source>Blocking data</source>
+        <translation>Blockierungsdaten</translation>
+    </message>
+    <message>
+        <source>not computed yet (Plan ▸ Preprocess…)</source>
+        <translation>noch nicht berechnet (Planung ▸ Vorverarbeiten…)</translation>
+    </message>
+    <message>
+        <source>Catalog entries</source>
+        <translation>Katalogeinträge</translation>
+    </message>
+    <message>
+        <source>%1 of %2 pairs</source>
+        <translation>%1 von %2 Paaren</translation>
+    </message>
+    <message>
+        <source>C-space exhaustion</source>
+        <translation>C-Raum-Ausschöpfung</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Catalog entries / obstacles needed without reuse</source>
+        <translation>Katalogeinträge / ohne Wiederverwendung nötige Hindernisse</translation>
+    </message>
+    <message>
+        <source>Primitives</source>
+        <translation>Primitive</translation>
+    </message>
+    <message>
+        <source>%1 kept of %2 (%3× fewer)</source>
+        <translation>%1 von %2 behalten (%3× weniger)</translation>
+    </message>
+    <message>
+        <source>T_prep</source>
+        <translation>T_prep</translation>
+    </message>
+    <message>
+        <source>Preparation %1, catalog %2, contacts %3, sampling %4; %5 backend</source>
+        <translation>Vorbereitung %1, Katalog %2, Kontakte %3, Abtastung %4; Backend %5</translation>
+    </message>
+    <message>
+        <source>Erosion ε / contact δ</source>
+        <translation>Erosion ε / Kontakt δ</translation>
+    </message>
+    <message>
+        <source>%1 / %2 %3</source>
+        <translation>%1 / %2 %3</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Abtastung</translation>
+    </message>
+    <message>
+        <source>broad %1, dense r = %2, dual N = %3</source>
+        <translation>grob %1, fein r = %2, zweiteilig N = %3</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>Contacts / overlaps</source>
+        <translation>Kontakte / Überlappungen</translation>
+    </message>
+    <message>
+        <source>Blocking store</source>
+        <translation>Blockierungsspeicher</translation>
+    </message>
+    <message>
+        <source>%1 bytes</source>
+        <translation>%1 Byte</translation>
+    </message>
+    <message>
+        <source>Planning</source>
+        <translation>Planung</translation>
+    </message>
+    <message>
+        <source>Interaction</source>
+        <translation>Interaktion</translation>
+    </message>
+    <message>
+        <source>Constraints given to the planner</source>
+        <translation>Randbedingungen, die der Planer erhält</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Schritte</translation>
+    </message>
+    <message>
+        <source>Stuck</source>
+        <translation>Blockiert</translation>
+    </message>
+    <message>
+        <source>T_plan</source>
+        <translation>T_plan</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>The last re-plan, in the background, with the plan cache</source>
+        <translation>Die letzte Neuplanung, im Hintergrund, mit dem Plan-Cache</translation>
+    </message>
+    <message>
+        <source>Global</source>
+        <translation>Global</translation>
+    </message>
+    <message>
+        <source>Parts locally free but globally blocked at some stage</source>
+        <translation>Bauteile, die lokal frei, aber in einer Phase global blockiert sind</translation>
+    </message>
+    <message>
+        <source>Dual</source>
+        <translation>Zweiteilig</translation>
+    </message>
+    <message>
+        <source>Parts removed by a dual motion with no straight one free</source>
+        <translation>Bauteile, die mit einer zweiteiligen Bewegung entnommen werden, weil keine gerade frei ist</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::StepsPanel</name>
+    <message>
+        <source>No model yet. Import one with File ▸ Import…</source>
+        <translation>Noch kein Modell. Importieren Sie eines mit Datei ▸ Modell importieren…</translation>
+    </message>
+    <message>
+        <source>No sequence yet: preprocess the model (Plan ▸ Preprocess…) to plan.</source>
+        <translation>Noch keine Reihenfolge: verarbeiten Sie das Modell vor (Planung ▸ Vorverarbeiten…), um zu planen.</translation>
+    </message>
+    <message>
+        <source>Planning…</source>
+        <translation>Planung läuft…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s)</source>
+        <translation>
+            <numerusform>%n Schritt</numerusform>
+            <numerusform>%n Schritte</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n part(s) stay</source>
+        <translation>
+            <numerusform>, %n Bauteil bleibt</numerusform>
+            <numerusform>, %n Bauteile bleiben</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</source>
+        <translation>
+            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
+            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::ViewportWidget</name>
+    <message>
+        <source>The 3D view needs OpenGL 3.3; this system offers %1.%2.</source>
+        <translation>Die 3D-Ansicht braucht OpenGL 3.3; dieses System bietet %1.%2.</translation>
+    </message>
+    <message>
+        <source>The 3D view could not start its shaders: %1</source>
+        <translation>Die 3D-Ansicht konnte ihre Shader nicht starten: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Fit All</source>
+        <translation>&amp;Alles einpassen</translation>
+    </message>
+    <message>
+        <source>Fit &amp;Selection</source>
+        <translation>A&amp;uswahl einpassen</translation>
+    </message>
+    <message>
+        <source>Fro&amp;nt View</source>
+        <translation>&amp;Vorderansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Back View</source>
+        <translation>&amp;Rückansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Right View</source>
+        <translation>Ansicht von r&amp;echts</translation>
+    </message>
+    <message>
+        <source>&amp;Left View</source>
+        <translation>Ansicht von &amp;links</translation>
+    </message>
+    <message>
+        <source>&amp;Top View</source>
+        <translation>&amp;Draufsicht</translation>
+    </message>
+    <message>
+        <source>Botto&amp;m View</source>
+        <translation>&amp;Untersicht</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric View</source>
+        <translation>&amp;Isometrische Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Orthographic Projection</source>
+        <translation>&amp;Orthografische Projektion</translation>
+    </message>
+    <message>
+        <source>&amp;Hide Selected Parts</source>
+        <translation>Gewählte Bauteile aus&amp;blenden</translation>
+    </message>
+    <message>
+        <source>Isolat&amp;e Selected Parts</source>
+        <translation>Gewählte Bauteile i&amp;solieren</translation>
+    </message>
+    <message>
+        <source>F&amp;ade Selected Parts</source>
+        <translation>Gewählte Bauteile a&amp;bblenden</translation>
+    </message>
+    <message>
+        <source>Sho&amp;w All Parts</source>
+        <translation>Alle Bauteile &amp;zeigen</translation>
+    </message>
+    <message>
+        <source>Bo&amp;x Selection</source>
+        <translation>&amp;Rechteckauswahl</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,83 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>unbolt::app::MainWindow</name>
+    <message numerus="yes">
+        <source>Imported %n part(s)</source>
+        <translation>
+            <numerusform>Imported %n part</numerusform>
+            <numerusform>Imported %n parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n dropped</source>
+        <translation>
+            <numerusform>, %n dropped</numerusform>
+            <numerusform>, %n dropped</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %n step(s) in %1 ms</source>
+        <translation>
+            <numerusform>Plan: %n step in %1 ms</numerusform>
+            <numerusform>Plan: %n steps in %1 ms</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n stuck</source>
+        <translation>
+            <numerusform>, %n stuck</numerusform>
+            <numerusform>, %n stuck</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s) selected</source>
+        <translation>
+            <numerusform>%n part selected</numerusform>
+            <numerusform>%n parts selected</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::ConstraintListModel</name>
+    <message numerus="yes">
+        <source>… (%n parts)</source>
+        <translation>
+            <numerusform>… (%n part)</numerusform>
+            <numerusform>… (%n parts)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>path of %n segment(s)</source>
+        <translation>
+            <numerusform>path of %n segment</numerusform>
+            <numerusform>path of %n segments</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::StepsPanel</name>
+    <message numerus="yes">
+        <source>%n step(s)</source>
+        <translation>
+            <numerusform>%n step</numerusform>
+            <numerusform>%n steps</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n part(s) stay</source>
+        <translation>
+            <numerusform>, %n part stays</numerusform>
+            <numerusform>, %n parts stay</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</source>
+        <translation>
+            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</numerusform>
+            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>
