@@ -44,6 +44,7 @@ ConstraintsPanel::ConstraintsPanel(model::Project* project, PartSelection* selec
     connect(m_delete, &QToolButton::clicked, this, &ConstraintsPanel::deleteSelected);
     m_hint = new QLabel(this);
     m_hint->setEnabled(false);
+    m_hint->setWordWrap(true);  // longer languages wrap rather than squeeze the Delete button
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(m_hint, 1);
     buttons->addWidget(m_delete);
