@@ -5,6 +5,7 @@
 // a crash left. Screenshots go to $UNBOLT_SCREENSHOT_DIR.
 #include "auto_planner.h"
 #include "gui_test_support.h"
+#include "language.h"
 #include "test_files.h"
 #include "test_meshes.h"
 
@@ -57,6 +58,7 @@ private Q_SLOTS:
         QCoreApplication::setOrganizationName(QStringLiteral("UnboltTests"));
         QCoreApplication::setApplicationName(QStringLiteral("UnboltGuiTests"));
         QSettings().clear();
+        unbolt::app::applyStoredLanguage();  // as the app starts: English plurals ("1 part", "16 steps")
     }
 
     void opensWithItsPanels()

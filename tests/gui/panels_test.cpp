@@ -4,6 +4,7 @@
 // selection shared with the parts tree. Each test saves a screenshot of its panel.
 #include "auto_planner.h"
 #include "gui_test_support.h"
+#include "language.h"
 #include "reference_images.h"
 
 #include "unbolt/model/constraint_commands.h"
@@ -69,6 +70,7 @@ private Q_SLOTS:
         QCoreApplication::setOrganizationName(QStringLiteral("UnboltTests"));
         QCoreApplication::setApplicationName(QStringLiteral("UnboltGuiPanelTests"));
         QSettings().clear();
+        unbolt::app::applyStoredLanguage();  // as the app starts: English plurals ("1 part", "16 steps")
     }
 
     void partsTreeSearchesAndSharesTheSelection()
