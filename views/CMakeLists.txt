@@ -6,6 +6,7 @@ add_library(unbolt_views STATIC
   src/diagnostics_panel.cpp
   include/unbolt/views/part_selection.h
   src/part_selection.cpp
+  src/panel_placeholder.h
   include/unbolt/views/parts_panel.h
   src/parts_panel.cpp
   include/unbolt/views/statistics_panel.h

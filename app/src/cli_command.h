@@ -58,10 +58,6 @@ QString formatVector(const Eigen::Vector3d& v);
 // A path with the .unbolt suffix.
 bool isProjectFile(const QString& path);
 
-// Local (contact-only) blocking for a preprocessed project, with the parts' principal axes
-// when the store has them (cli_plan.cpp).
-std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents);
-
 // Prints "unbolt-cli: <message>" on stderr and returns ExitBadInput.
 int badInput(const QString& message);
 

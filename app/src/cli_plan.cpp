@@ -69,11 +69,6 @@ QString partNames(const model::Assembly& assembly, const std::vector<std::uint32
     return names.join(QStringLiteral(", "));
 }
 
-std::unique_ptr<model::LocalUnitMotions> localMotions(const model::ProjectData& contents)
-{
-    return model::localUnitMotions(*contents.blocking, contents.assembly.up);
-}
-
 int runPlanCommand(const QStringList& arguments)
 {
     PreprocessOptions options;
@@ -140,7 +135,7 @@ int runPlanCommand(const QStringList& arguments)
     std::unique_ptr<model::LocalUnitMotions> local;
     std::unique_ptr<model::Planner> localPlanner;
     if (localOnly) {
-        local = localMotions(contents);
+        local = model::localUnitMotions(blocking, assembly.up);
         localPlanner = std::make_unique<model::Planner>(*local, blocking.contacts,
                                                         model::partMasses(model::blockingScene(assembly)));
     } else {

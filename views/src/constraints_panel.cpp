@@ -1,6 +1,8 @@
 // The Constraints panel (see constraints_panel.h).
 #include "unbolt/views/constraints_panel.h"
 
+#include "panel_placeholder.h"
+
 #include "unbolt/model/constraint_list_model.h"
 #include "unbolt/views/part_selection.h"
 
@@ -30,10 +32,7 @@ ConstraintsPanel::ConstraintsPanel(model::Project* project, PartSelection* selec
     connect(m_list->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &ConstraintsPanel::selectionChanged);
 
-    m_placeholder = new QLabel(this);
-    m_placeholder->setAlignment(Qt::AlignCenter);
-    m_placeholder->setWordWrap(true);
-    m_placeholder->setEnabled(false);
+    m_placeholder = newPanelPlaceholder(this);
     m_stack = new QStackedWidget(this);
     m_stack->addWidget(m_placeholder);
     m_stack->addWidget(m_list);

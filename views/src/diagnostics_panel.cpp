@@ -1,6 +1,8 @@
 // The Diagnostics panel (see diagnostics_panel.h).
 #include "unbolt/views/diagnostics_panel.h"
 
+#include "panel_placeholder.h"
+
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/views/part_selection.h"
 
@@ -45,10 +47,7 @@ DiagnosticsPanel::DiagnosticsPanel(model::Project* project, PartSelection* selec
             m_selection->select(std::move(parts));
     });
 
-    m_placeholder = new QLabel(this);
-    m_placeholder->setAlignment(Qt::AlignCenter);
-    m_placeholder->setWordWrap(true);
-    m_placeholder->setEnabled(false);
+    m_placeholder = newPanelPlaceholder(this);
     m_stack = new QStackedWidget(this);
     m_stack->addWidget(m_placeholder);
     m_stack->addWidget(m_tree);

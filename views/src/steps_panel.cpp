@@ -1,6 +1,8 @@
 // The Steps panel (see steps_panel.h).
 #include "unbolt/views/steps_panel.h"
 
+#include "panel_placeholder.h"
+
 #include "unbolt/model/sequence_step_model.h"
 #include "unbolt/views/part_selection.h"
 
@@ -42,10 +44,7 @@ StepsPanel::StepsPanel(model::Project* project, PartSelection* selection, QWidge
     header->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &StepsPanel::stepsSelected);
 
-    m_placeholder = new QLabel(this);
-    m_placeholder->setAlignment(Qt::AlignCenter);
-    m_placeholder->setWordWrap(true);
-    m_placeholder->setEnabled(false);
+    m_placeholder = newPanelPlaceholder(this);
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("stepsSummary"));
     auto* page = new QWidget(this);
