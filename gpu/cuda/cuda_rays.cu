@@ -85,11 +85,45 @@ __global__ void answerRays(const PrimitiveBvhNode* nodes, const PackedPrimitive*
         answers[i] = answerRay(nodes, primitives, q, infinity);
 }
 
+// One thread per sample of a cone, blocksPerCone blocks per cone. The 32 lanes of a warp hold 32
+// consecutive samples (blockDim is a multiple of 32), so one atomicOr per warp sets their bits
+// and one atomicAdd per warp and count adds up what they settled.
+__global__ void sampleCones(const PrimitiveBvhNode* nodes, const PackedPrimitive* primitives, bool empty,
+                            ConeShortcuts shortcuts, const ConeJob* jobs, const double* u, const double* v,
+                            std::uint32_t samples, std::uint32_t blocksPerCone, unsigned long long* words,
+                            unsigned long long* counts)
+{
+    const std::size_t cone = blockIdx.x / blocksPerCone;
+    const std::uint32_t s = (blockIdx.x % blocksPerCone) * blockDim.x + threadIdx.x;
+    ConeOutcome outcome = ConeOutcome::Outside;
+    bool blocked = false;
+    if (s < samples)
+        blocked = sampleCone(nodes, primitives, empty, shortcuts, jobs[cone], u[s], v[s], outcome);
+    const unsigned full = 0xffffffffu;
+    const unsigned bits = __ballot_sync(full, blocked);
+    const unsigned cast = __ballot_sync(full, outcome == ConeOutcome::Cast);
+    const unsigned core = __ballot_sync(full, outcome == ConeOutcome::Core);
+    const unsigned bounds = __ballot_sync(full, outcome == ConeOutcome::MissedBounds);
+    if ((threadIdx.x & 31) != 0)
+        return;
+    if (bits)
+        atomicOr(&words[jobs[cone].firstWord + (s >> 6)], (unsigned long long)bits << (s & 32));
+    if (cast)
+        atomicAdd(&counts[0], (unsigned long long)__popc(cast));
+    if (core)
+        atomicAdd(&counts[1], (unsigned long long)__popc(core));
+    if (bounds)
+        atomicAdd(&counts[2], (unsigned long long)__popc(bounds));
+}
+
 }  // namespace
 
 struct RayContext {
     cudaStream_t stream = nullptr;
     DeviceBuffer nodes, primitives, queries, answers;
+    DeviceBuffer cones, coneWords, coneTangents, coneCounts;
+    const double* tangentsOf = nullptr;  // the host arrays coneTangents holds a copy of
+    std::uint32_t tangentSamples = 0;
     bool empty = true;
     RayTimes times;
 };
@@ -123,8 +157,9 @@ void destroyRayContext(RayContext* context)
         return;
     context->nodes.release(context->stream);
     context->primitives.release(context->stream);
-    context->queries.release(context->stream);
-    context->answers.release(context->stream);
+    for (DeviceBuffer* buffer : {&context->queries, &context->answers, &context->cones, &context->coneWords,
+                                 &context->coneTangents, &context->coneCounts})
+        buffer->release(context->stream);
     cudaStreamSynchronize(context->stream);
     cudaStreamDestroy(context->stream);
     delete context;
@@ -187,6 +222,79 @@ bool castRays(RayContext* context, const RayQuery* queries, std::size_t count, d
         return false;
     context->times.transferSeconds += secondsSince(start);
     context->times.rays += count;
+    return true;
+}
+
+bool castCones(RayContext* context, const ConeJob* jobs, std::size_t jobCount, const ConeShortcuts& shortcuts,
+               const double* u, const double* v, std::uint32_t samples, std::uint32_t wordsPerCone,
+               std::uint64_t* words, ConeCounts& counts, std::string& problem)
+{
+    counts = {};
+    if (jobCount == 0 || samples == 0)
+        return true;
+    auto start = std::chrono::steady_clock::now();
+    const std::size_t wordBytes = jobCount * wordsPerCone * sizeof(std::uint64_t);
+    const std::size_t tangentBytes = 2 * std::size_t(samples) * sizeof(double);
+    if (!context->cones.reserve(jobCount * sizeof(ConeJob), context->stream, problem) ||
+        !context->coneWords.reserve(wordBytes, context->stream, problem) ||
+        !context->coneTangents.reserve(tangentBytes, context->stream, problem) ||
+        !context->coneCounts.reserve(3 * sizeof(unsigned long long), context->stream, problem))
+        return false;
+    auto* tangents = static_cast<double*>(context->coneTangents.data);
+    if (context->tangentsOf != u || context->tangentSamples != samples) {
+        // The layout's (u, v) stay the same for a whole run: copied once per context.
+        if (!check(cudaMemcpyAsync(tangents, u, samples * sizeof(double), cudaMemcpyHostToDevice, context->stream),
+                   problem) ||
+            !check(cudaMemcpyAsync(tangents + samples, v, samples * sizeof(double), cudaMemcpyHostToDevice,
+                                   context->stream),
+                   problem))
+            return false;
+        context->tangentsOf = u;
+        context->tangentSamples = samples;
+    }
+    if (!check(cudaMemcpyAsync(context->cones.data, jobs, jobCount * sizeof(ConeJob), cudaMemcpyHostToDevice,
+                               context->stream),
+               problem) ||
+        !check(cudaMemsetAsync(context->coneWords.data, 0, wordBytes, context->stream), problem) ||
+        !check(cudaMemsetAsync(context->coneCounts.data, 0, 3 * sizeof(unsigned long long), context->stream),
+               problem) ||
+        !check(cudaStreamSynchronize(context->stream), problem))
+        return false;
+    context->times.transferSeconds += secondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    const unsigned threads = 128;
+    const std::uint32_t blocksPerCone = (samples + threads - 1) / threads;
+    const std::size_t blocks = jobCount * blocksPerCone;
+    if (blocks > 0x7fffffffu) {
+        problem = "too many cone samples in one batch";
+        return false;
+    }
+    sampleCones<<<unsigned(blocks), threads, 0, context->stream>>>(
+        static_cast<const PrimitiveBvhNode*>(context->nodes.data),
+        static_cast<const PackedPrimitive*>(context->primitives.data), context->empty, shortcuts,
+        static_cast<const ConeJob*>(context->cones.data), tangents, tangents + samples, samples, blocksPerCone,
+        static_cast<unsigned long long*>(context->coneWords.data),
+        static_cast<unsigned long long*>(context->coneCounts.data));
+    if (!check(cudaGetLastError(), problem) || !check(cudaStreamSynchronize(context->stream), problem))
+        return false;
+    context->times.kernelSeconds += secondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    unsigned long long counted[3];
+    if (!check(cudaMemcpyAsync(words, context->coneWords.data, wordBytes, cudaMemcpyDeviceToHost, context->stream),
+               problem) ||
+        !check(cudaMemcpyAsync(counted, context->coneCounts.data, sizeof(counted), cudaMemcpyDeviceToHost,
+                               context->stream),
+               problem) ||
+        !check(cudaStreamSynchronize(context->stream), problem))
+        return false;
+    context->times.transferSeconds += secondsSince(start);
+    counts.cast = counted[0];
+    counts.byCore = counted[1];
+    counts.byBounds = counted[2];
+    context->times.rays += counted[0];
+    context->times.coneSamples += jobCount * samples;
     return true;
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "unbolt/gpu/bvh_traversal.h"
+#include "unbolt/gpu/cone_sampling.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace unbolt::gpu::cuda {
@@ -16,6 +18,7 @@ struct RayTimes {
     double transferSeconds = 0;  // host ↔ device copies (BVHs, queries, answers)
     double kernelSeconds = 0;    // the traversal kernel
     std::size_t rays = 0;
+    std::size_t coneSamples = 0;  // samples of the cones cast (inside and outside silhouettes)
 };
 
 // Device memory this process may hold at most: half of the card's.
@@ -32,6 +35,13 @@ bool bindBvh(RayContext* context, const PrimitiveBvhNode* nodes, std::size_t nod
 
 // answers[i] = answerRay(bound BVH, queries[i]) for i < count.
 bool castRays(RayContext* context, const RayQuery* queries, std::size_t count, double* answers, std::string& problem);
+
+// Every sample of `jobCount` cones of `samples` samples each (tangent coordinates u[s], v[s]) by
+// sampleCone() against the bound BVH: words[job.firstWord + s/64] bit s%64 set when blocked
+// (`words` holds jobCount · wordsPerCone words), and what the samples counted.
+bool castCones(RayContext* context, const ConeJob* jobs, std::size_t jobCount, const ConeShortcuts& shortcuts,
+               const double* u, const double* v, std::uint32_t samples, std::uint32_t wordsPerCone,
+               std::uint64_t* words, ConeCounts& counts, std::string& problem);
 
 const RayTimes& rayTimes(const RayContext* context);
 

@@ -23,6 +23,9 @@ namespace {
 // Rays per batch: whole pairs are planned until a batch holds at least this many (≈ 60 MB of
 // queries and answers per worker).
 constexpr std::size_t kBatchRays = std::size_t(1) << 20;
+// Cone samples per batch: a cone costs a few hundred bytes whatever its sample count, so batches
+// of cones are larger (the words of 16M samples are 2 MB).
+constexpr std::size_t kBatchConeSamples = std::size_t(1) << 24;
 // Pairs per chunk of an entry: enough for several full batches, few enough that a tower of
 // identical parts still spreads over every worker.
 constexpr std::size_t kPairsPerChunk = 2048;
@@ -168,7 +171,7 @@ public:
         double generationSeconds = 0;
         for (std::size_t i = chunk.begin; i < chunk.end; ++i)
             if (samplePair(pairs[i].first, pairs[i].second, generationSeconds) &&
-                m_plan.size() + m_plan.blocked.size() >= kBatchRays)
+                (m_plan.size() + m_plan.blocked.size() >= kBatchRays || m_plan.coneSampleCount() >= kBatchConeSamples))
                 flush();
         if (m_executor) {
             flush();
@@ -270,11 +273,13 @@ private:
 
     void flush()
     {
-        m_raysCast += m_plan.size();
-        m_raysByCore += m_plan.blocked.size();
-        if (m_plan.size() > 0)
+        if (m_plan.size() > 0 || !m_plan.cones.empty())
             m_executor->cast(m_plan, m_answers);
+        m_raysCast += m_plan.size() + m_answers.coneCounts.cast;
+        m_raysByCore += m_plan.blocked.size() + m_answers.coneCounts.byCore;
+        m_raysByBounds += m_answers.coneCounts.byBounds;
         applyRays(m_plan, m_answers, m_broadMasks, m_motionMasks);
+        m_answers.coneCounts = {};
         for (std::size_t i = 0; i < m_broadPairs.size(); ++i)
             if (m_broadMasks[i].any())
                 m_broad.emplace_back(m_broadPairs[i].lower, m_broadPairs[i].higher,
@@ -309,7 +314,7 @@ private:
         stats.pairsSampled += m_sampledPairs;
         stats.raysCast += m_raysCast;
         stats.raysByCore += m_raysByCore;
-        stats.raysByBounds += m_plan.missedBounds;
+        stats.raysByBounds += m_plan.missedBounds + m_raysByBounds;
         if (lastChunk && m_work.counts) {
             const EntryPrimitives& counts = *m_work.counts;
             ++stats.entriesWithPrimitives;
@@ -333,14 +338,14 @@ private:
     std::unique_ptr<RayExecutor> m_executor;
     std::vector<std::uint32_t> m_candidates;
     RayPlan m_plan;
-    std::vector<double> m_answers;
+    RayAnswers m_answers;
     std::vector<SampleMask> m_broadMasks;
     std::vector<MotionMasks> m_motionMasks;
     std::vector<BroadPair> m_broadPairs;
     std::vector<MotionPair> m_motionPairs;
     std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> m_broad;
     std::vector<std::pair<std::uint32_t, DirectedBlocking>> m_directed;
-    std::size_t m_sampledPairs = 0, m_raysCast = 0, m_raysByCore = 0;
+    std::size_t m_sampledPairs = 0, m_raysCast = 0, m_raysByCore = 0, m_raysByBounds = 0;
 };
 
 }  // namespace

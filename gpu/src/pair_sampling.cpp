@@ -126,27 +126,90 @@ void RayPlan::add(const Eigen::Vector3d& origin, const Eigen::Vector3d& directio
     targets.push_back(target);
 }
 
+void RayPlan::addCone(const ConeJob& job, RayTarget target)
+{
+    cones.push_back(job);
+    cones.back().firstWord = std::uint32_t(coneTargets.size()) * coneWords;
+    coneTargets.push_back(target);
+}
+
 void RayPlan::clear()
 {
     queries.clear();
     targets.clear();
     blocked.clear();
+    cones.clear();
+    coneTargets.clear();
+}
+
+ConeShortcuts coneShortcuts(const RayShortcuts* shortcuts)
+{
+    ConeShortcuts s;
+    if (!shortcuts)
+        return s;
+    s.enabled = true;
+    s.hasRoot = shortcuts->root != nullptr;
+    if (s.hasRoot)
+        s.root = *shortcuts->root;
+    if (shortcuts->core) {
+        const CoreBox& core = *shortcuts->core;
+        s.hasCore = true;
+        for (int k = 0; k < 3; ++k) {
+            s.coreCentre[k] = core.centre[k];
+            s.coreHalf[k] = core.half[k];
+            for (int c = 0; c < 3; ++c)
+                s.coreToBox[k][c] = core.axes(c, k);
+        }
+    }
+    return s;
+}
+
+ConeCounts castConesOnCpu(const PrimitiveBvh& bvh, const RayPlan& plan, std::vector<std::uint64_t>& words)
+{
+    words.assign(plan.cones.size() * plan.coneWords, 0);
+    const ConeShortcuts shortcuts = coneShortcuts(plan.shortcuts);
+    ConeCounts counts;
+    for (const ConeJob& job : plan.cones)
+        for (std::uint32_t s = 0; s < plan.coneSamples; ++s) {
+            ConeOutcome outcome;
+            if (sampleCone(bvh.nodes().data(), bvh.primitives().data(), bvh.empty(), shortcuts, job, plan.coneU[s],
+                           plan.coneV[s], outcome))
+                words[job.firstWord + (s >> 6)] |= std::uint64_t(1) << (s & 63);
+            counts.cast += outcome == ConeOutcome::Cast;
+            counts.byCore += outcome == ConeOutcome::Core;
+            counts.byBounds += outcome == ConeOutcome::MissedBounds;
+        }
+    return counts;
 }
 
 void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
                     std::uint32_t record, RayPlan& plan)
 {
     const ConeSampler& cone = layout.cone;
+    plan.coneU = cone.uValues().data();
+    plan.coneV = cone.vValues().data();
+    plan.coneSamples = cone.sampleCount();
+    plan.coneWords = (cone.sampleCount() + 63) / 64;
     for (int k = 0; k < 6; ++k) {
         const Eigen::Vector3d axis = frame.toEntry * axes.direction(k);
         if (sphere && !coneMeetsSphere(*sphere, frame.origin, axis, cone.halfAngle()))
             continue;
         const auto axisIndex = std::uint8_t(k);
-        for (std::uint32_t s = 0; s < cone.sampleCount(); ++s) {
-            const Eigen::Vector3d d = frame.toEntry * cone.direction(axes, k, s);
-            if (!sphere || rayMeetsSphere(*sphere, frame.origin, d))
-                plan.add(frame.origin, d, RayMode::CoverageAny, {RayTarget::Dense, axisIndex, record, s});
+        ConeJob job{};
+        const Eigen::Vector3d u = frame.toEntry * axes.tangentU(k), v = frame.toEntry * axes.tangentV(k);
+        for (int c = 0; c < 3; ++c) {
+            job.origin[c] = frame.origin[c];
+            job.axis[c] = axis[c];
+            job.tangentU[c] = u[c];
+            job.tangentV[c] = v[c];
         }
+        job.hasSphere = sphere != nullptr;
+        if (sphere) {
+            for (int c = 0; c < 3; ++c)
+                job.sphereCentre[c] = sphere->centre[c];
+            job.sphereRadius = sphere->radius;
+        }
+        plan.addCone(job, {RayTarget::Dense, axisIndex, record, 0});
         if (sphere && !rayMeetsSphere(*sphere, frame.origin, axis))
             continue;
         // A ray from outside M enters it first through a primitive facing the origin; with no
@@ -169,9 +232,16 @@ void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLa
     }
 }
 
-void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
+void applyRays(const RayPlan& plan, const RayAnswers& answers, std::vector<SampleMask>& broad,
                std::vector<MotionMasks>& motions)
 {
+    for (std::size_t i = 0; i < plan.coneTargets.size(); ++i) {
+        const RayTarget& t = plan.coneTargets[i];
+        std::vector<std::uint64_t>& words = motions[t.record].dense[t.axis].words();
+        const std::uint64_t* answer = answers.coneWords.data() + plan.cones[i].firstWord;
+        for (std::uint32_t w = 0; w < plan.coneWords; ++w)
+            words[w] |= answer[w];
+    }
     const auto setBlocked = [&](const RayTarget& t) {
         switch (t.kind) {
         case RayTarget::Broad:
@@ -192,10 +262,10 @@ void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vec
         setBlocked(t);
     for (std::size_t i = 0; i < plan.targets.size(); ++i) {
         const RayTarget& t = plan.targets[i];
-        const bool hit = answers[i] != 0;
+        const bool hit = answers.rays[i] != 0;
         if (t.kind == RayTarget::DepthAny) {
             // Read with its DepthFirst partner, which precedes it.
-            double depth = answers[i - 1];
+            double depth = answers.rays[i - 1];
             if (!(depth < DirectedBlocking::infinity()) && hit)
                 depth = 0;
             double& stored = motions[t.record].depth[t.axis];
@@ -211,8 +281,10 @@ void sampleMotions(const PrimitiveBvh& bvh, const Sphere* sphere, const PairFram
 {
     RayPlan plan;
     planMotionRays(sphere, frame, layout, axes, 0, plan);
-    std::vector<double> answers(plan.size());
-    bvh.answer(plan.queries.data(), plan.size(), answers.data());
+    RayAnswers answers;
+    answers.rays.resize(plan.size());
+    bvh.answer(plan.queries.data(), plan.size(), answers.rays.data());
+    answers.coneCounts = castConesOnCpu(bvh, plan, answers.coneWords);
     std::vector<SampleMask> noBroad;
     std::vector<MotionMasks> motions{masks};
     applyRays(plan, answers, noBroad, motions);

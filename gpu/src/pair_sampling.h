@@ -3,6 +3,7 @@
 // preprocessing (grouped by catalog entry) and on-demand sampling of fused groups.
 #pragma once
 
+#include "unbolt/gpu/cone_sampling.h"
 #include "unbolt/gpu/motion_queries.h"
 #include "unbolt/gpu/prepared_geometry.h"
 #include "unbolt/gpu/primitive_bvh.h"
@@ -77,6 +78,11 @@ struct RayShortcuts {
     std::optional<CoreBox> core;
 };
 
+// The shortcuts in the plain form the cone samplers of both backends read.
+ConeShortcuts coneShortcuts(const RayShortcuts* shortcuts);
+
+// Single rays (broad, depth, dual) planned on the host one query each, and dense cones planned
+// as one ConeJob each whose samples the executor generates (cone_sampling.h).
 struct RayPlan {
     std::vector<RayQuery> queries;
     std::vector<RayTarget> targets;
@@ -84,10 +90,32 @@ struct RayPlan {
     std::vector<RayTarget> blocked;           // settled by the core
     std::size_t missedBounds = 0;             // settled free by the root box
 
+    // Cones: coneTargets[i] (kind Dense, its record and axis) receives the mask words
+    // [cones[i].firstWord, + coneWords) of the cone answers.
+    std::vector<ConeJob> cones;
+    std::vector<RayTarget> coneTargets;
+    const double* coneU = nullptr;  // the layout's (u, v) per sample
+    const double* coneV = nullptr;
+    std::uint32_t coneSamples = 0, coneWords = 0;
+
     void add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, RayMode mode, RayTarget target);
+    void addCone(const ConeJob& job, RayTarget target);
     std::size_t size() const { return queries.size(); }
-    void clear();  // keeps `shortcuts` and the count of missed bounds
+    // Samples the cones stand for (an upper bound of the rays they cast).
+    std::size_t coneSampleCount() const { return cones.size() * coneSamples; }
+    void clear();  // keeps `shortcuts`, the cone layout and the count of missed bounds
 };
+
+// What an executor answers for a plan: one value per query (answerRay) and the cones' mask words.
+struct RayAnswers {
+    std::vector<double> rays;
+    std::vector<std::uint64_t> coneWords;
+    ConeCounts coneCounts;
+};
+
+// Every sample of the plan's cones on the CPU: words[cones[i].firstWord + s/64] bit s%64 is
+// set when sample s of cone i is blocked (the CPU executor; the CUDA one runs the same code).
+ConeCounts castConesOnCpu(const PrimitiveBvh& bvh, const RayPlan& plan, std::vector<std::uint64_t>& words);
 
 // Plans the dense, depth and dual rays of one moving unit into masks `record`: dense samples and
 // dual rays with Coverage culling from their own origins; the depth along the exact axis is
@@ -96,9 +124,9 @@ struct RayPlan {
 void planMotionRays(const Sphere* sphere, const PairFrame& frame, const MotionLayout& layout, const MotionAxes& axes,
                     std::uint32_t record, RayPlan& plan);
 
-// ORs the answers (and the samples the core settled) into the masks they were planned for and
-// mins the depths.
-void applyRays(const RayPlan& plan, const std::vector<double>& answers, std::vector<SampleMask>& broad,
+// ORs the answers, the cones' mask words and the samples the core settled into the masks they
+// were planned for and mins the depths.
+void applyRays(const RayPlan& plan, const RayAnswers& answers, std::vector<SampleMask>& broad,
                std::vector<MotionMasks>& motions);
 
 // planMotionRays, cast on the CPU and applied, for one pair (on-demand queries and tests).

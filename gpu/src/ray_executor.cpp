@@ -8,14 +8,17 @@
 namespace unbolt::gpu {
 namespace {
 
+void castOnCpu(const PrimitiveBvh& bvh, const RayPlan& plan, RayAnswers& answers)
+{
+    answers.rays.resize(plan.size());
+    bvh.answer(plan.queries.data(), plan.size(), answers.rays.data());
+    answers.coneCounts = castConesOnCpu(bvh, plan, answers.coneWords);
+}
+
 class CpuRayExecutor : public RayExecutor {
 public:
     void bind(const PrimitiveBvh& bvh) override { m_bvh = &bvh; }
-    void cast(const RayPlan& plan, std::vector<double>& answers) override
-    {
-        answers.resize(plan.size());
-        m_bvh->answer(plan.queries.data(), plan.size(), answers.data());
-    }
+    void cast(const RayPlan& plan, RayAnswers& answers) override { castOnCpu(*m_bvh, plan, answers); }
 
 private:
     const PrimitiveBvh* m_bvh = nullptr;
@@ -37,15 +40,20 @@ public:
                                              bvh.primitives().size(), problem);
         note(problem);
     }
-    void cast(const RayPlan& plan, std::vector<double>& answers) override
+    void cast(const RayPlan& plan, RayAnswers& answers) override
     {
-        answers.resize(plan.size());
+        answers.rays.resize(plan.size());
+        answers.coneWords.assign(plan.cones.size() * plan.coneWords, 0);
+        answers.coneCounts = {};
         std::string problem;
-        if (m_bound && cuda::castRays(m_context, plan.queries.data(), plan.size(), answers.data(), problem))
+        if (m_bound && cuda::castRays(m_context, plan.queries.data(), plan.size(), answers.rays.data(), problem) &&
+            cuda::castCones(m_context, plan.cones.data(), plan.cones.size(), coneShortcuts(plan.shortcuts), plan.coneU,
+                            plan.coneV, plan.coneSamples, plan.coneWords, answers.coneWords.data(), answers.coneCounts,
+                            problem))
             return;
         note(problem);
         ++m_batchesOnCpu;
-        m_bvh->answer(plan.queries.data(), plan.size(), answers.data());
+        castOnCpu(*m_bvh, plan, answers);
     }
     GpuTimes times() const override
     {
@@ -55,6 +63,7 @@ public:
             t.transferSeconds = r.transferSeconds;
             t.kernelSeconds = r.kernelSeconds;
             t.rays = r.rays;
+            t.coneSamples = r.coneSamples;
         }
         t.batchesOnCpu = m_batchesOnCpu;
         return t;
@@ -83,6 +92,7 @@ GpuTimes& GpuTimes::operator+=(const GpuTimes& o)
     transferSeconds += o.transferSeconds;
     kernelSeconds += o.kernelSeconds;
     rays += o.rays;
+    coneSamples += o.coneSamples;
     batchesOnCpu += o.batchesOnCpu;
     return *this;
 }

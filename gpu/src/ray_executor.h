@@ -16,7 +16,7 @@ namespace unbolt::gpu {
 
 struct GpuTimes {
     double transferSeconds = 0, kernelSeconds = 0;
-    std::size_t rays = 0, batchesOnCpu = 0;
+    std::size_t rays = 0, coneSamples = 0, batchesOnCpu = 0;
     GpuTimes& operator+=(const GpuTimes& o);
 };
 
@@ -26,7 +26,8 @@ public:
     // The BVH the following casts use; it must outlive them. Binding the same object again
     // (the next chunk of the same catalog entry) may reuse what is already bound.
     virtual void bind(const PrimitiveBvh& bvh) = 0;
-    virtual void cast(const RayPlan& plan, std::vector<double>& answers) = 0;
+    // The plan's single rays and cones.
+    virtual void cast(const RayPlan& plan, RayAnswers& answers) = 0;
     virtual GpuTimes times() const { return {}; }
     // The first problem that sent a batch back to the CPU, if any.
     virtual std::string problem() const { return {}; }

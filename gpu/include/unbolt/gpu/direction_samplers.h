@@ -75,6 +75,8 @@ public:
     // Tangent-plane coordinates (u, v) of a sample.
     double u(std::uint32_t sample) const { return m_u[sample]; }
     double v(std::uint32_t sample) const { return m_v[sample]; }
+    const std::vector<double>& uValues() const { return m_u; }
+    const std::vector<double>& vValues() const { return m_v; }
     // The sample at the axis (r odd), else the one nearest to it.
     std::uint32_t centre() const { return m_byDistance.empty() ? 0 : m_byDistance.front(); }
     // Samples ordered by distance from the axis (u² + v²), ties by id: the motion preference.
