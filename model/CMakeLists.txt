@@ -34,6 +34,8 @@ add_library(unbolt_model STATIC
   src/sequence_json.cpp
   src/sequence_step_model.cpp
   src/split_stack.cpp
+  src/step_presentation.cpp
+  include/unbolt/model/step_presentation.h
   include/unbolt/model/constraint_list_model.h
   include/unbolt/model/parts_tree_model.h
   include/unbolt/model/project.h

@@ -421,6 +421,26 @@
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
+    <message>
+        <source>Exploded View</source>
+        <translation>Explosionsansicht</translation>
+    </message>
+    <message>
+        <source>Fast-Forward</source>
+        <translation>Schnelldurchlauf</translation>
+    </message>
+    <message>
+        <source>Action Diagram</source>
+        <translation>Aktionsdiagramm</translation>
+    </message>
+    <message>
+        <source>Step Animation</source>
+        <translation>Schrittanimation</translation>
+    </message>
+    <message>
+        <source>Timeline</source>
+        <translation>Zeitleiste</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreferencesDialog</name>
@@ -560,6 +580,25 @@
     </message>
 </context>
 <context>
+    <name>unbolt::views::ActionDiagramPanel</name>
+    <message>
+        <source>Steps %1–%2 of %3</source>
+        <translation>Schritte %1–%2 von %3</translation>
+    </message>
+    <message>
+        <source>&amp;Steps per diagram:</source>
+        <translation>&amp;Schritte je Diagramm:</translation>
+    </message>
+    <message>
+        <source>&amp;Animate Steps</source>
+        <translation>Schritte &amp;animieren</translation>
+    </message>
+    <message>
+        <source>Shows each step of the diagram moving, one after another</source>
+        <translation>Zeigt jeden Schritt des Diagramms in Bewegung, einen nach dem anderen</translation>
+    </message>
+</context>
+<context>
     <name>unbolt::views::ConstraintsPanel</name>
     <message>
         <source>No constraints yet.
@@ -694,6 +733,56 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     </message>
 </context>
 <context>
+    <name>unbolt::views::ExplodedViewPanel</name>
+    <message>
+        <source>Explode</source>
+        <translation>Auseinanderziehen</translation>
+    </message>
+    <message>
+        <source>Collapse</source>
+        <translation>Zusammensetzen</translation>
+    </message>
+    <message>
+        <source>How far the parts are apart</source>
+        <translation>Wie weit die Teile auseinanderliegen</translation>
+    </message>
+    <message>
+        <source>This sequence has %1 steps in %2 directions: an exploded view shows up to %3 steps and %4 directions clearly. Fast-forward shows it over time.</source>
+        <translation>Diese Reihenfolge hat %1 Schritte in %2 Richtungen: Eine Explosionsansicht zeigt bis zu %3 Schritte und %4 Richtungen übersichtlich. Der Schnelldurchlauf zeigt sie im zeitlichen Ablauf.</translation>
+    </message>
+    <message>
+        <source>Show Fast-Forward</source>
+        <translation>Schnelldurchlauf zeigen</translation>
+    </message>
+    <message>
+        <source>Show Exploded View Anyway</source>
+        <translation>Explosionsansicht trotzdem zeigen</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::FastForwardPanel</name>
+    <message>
+        <source>Pause (shows the step&apos;s action diagram)</source>
+        <translation>Anhalten (zeigt das Aktionsdiagramm des Schritts)</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Steps per second</source>
+        <translation>Schritte pro Sekunde</translation>
+    </message>
+    <message>
+        <source>Scrub through the sequence</source>
+        <translation>Durch die Reihenfolge spulen</translation>
+    </message>
+</context>
+<context>
     <name>unbolt::views::OffscreenView</name>
     <message>
         <source>Could not create an OpenGL 3.3 context.</source>
@@ -737,6 +826,44 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>&amp;Show</source>
         <translation>&amp;Einblenden</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::ProgressiveAnimationPanel</name>
+    <message>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>Play the step on a loop</source>
+        <translation>Den Schritt in einer Schleife abspielen</translation>
+    </message>
+    <message>
+        <source>Previous step</source>
+        <translation>Vorheriger Schritt</translation>
+    </message>
+    <message>
+        <source>Next step</source>
+        <translation>Nächster Schritt</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::SequenceViewPanel</name>
+    <message>
+        <source>No model yet. Import one with File ▸ Import…</source>
+        <translation>Noch kein Modell. Importieren Sie eines mit Datei ▸ Modell importieren…</translation>
+    </message>
+    <message>
+        <source>No sequence yet: preprocess and plan the model.</source>
+        <translation>Noch keine Reihenfolge: verarbeiten Sie das Modell vor und planen Sie es.</translation>
+    </message>
+    <message>
+        <source>The sequence has no steps.</source>
+        <translation>Die Reihenfolge hat keine Schritte.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <translation>Schritt %1 von %2</translation>
     </message>
 </context>
 <context>
@@ -960,6 +1087,37 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
             <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
             <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::TimelinePanel</name>
+    <message>
+        <source>The sequence has no steps.</source>
+        <translation>Die Reihenfolge hat keine Schritte.</translation>
+    </message>
+    <message>
+        <source>No sequence yet.</source>
+        <translation>Noch keine Reihenfolge.</translation>
+    </message>
+    <message>
+        <source>&amp;Show as:</source>
+        <translation>&amp;Zeigen als:</translation>
+    </message>
+    <message>
+        <source>Disassembly</source>
+        <translation>Demontage</translation>
+    </message>
+    <message>
+        <source>Assembly</source>
+        <translation>Montage</translation>
+    </message>
+    <message>
+        <source>Assembly reverses the order of the steps and the direction of every motion</source>
+        <translation>Montage kehrt die Reihenfolge der Schritte und die Richtung jeder Bewegung um</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
     </message>
 </context>
 <context>

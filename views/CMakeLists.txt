@@ -13,6 +13,25 @@ add_library(unbolt_views STATIC
   src/statistics_panel.cpp
   include/unbolt/views/steps_panel.h
   src/steps_panel.cpp
+  # The sequence views (paper §4.2): one current step, pictures drawn through the offscreen view.
+  include/unbolt/views/current_step.h
+  src/current_step.cpp
+  include/unbolt/views/sequence_picture.h
+  src/sequence_picture.cpp
+  include/unbolt/views/sequence_canvas.h
+  src/sequence_canvas.cpp
+  include/unbolt/views/sequence_view_panel.h
+  src/sequence_view_panel.cpp
+  include/unbolt/views/exploded_view_panel.h
+  src/exploded_view_panel.cpp
+  include/unbolt/views/fast_forward_panel.h
+  src/fast_forward_panel.cpp
+  include/unbolt/views/action_diagram_panel.h
+  src/action_diagram_panel.cpp
+  include/unbolt/views/progressive_animation_panel.h
+  src/progressive_animation_panel.cpp
+  include/unbolt/views/timeline_panel.h
+  src/timeline_panel.cpp
   # The 3D viewport, in layers: widget adapter -> view (camera, tools) -> render list -> GL.
   include/unbolt/views/viewport_widget.h
   src/viewport_widget.cpp

@@ -22,6 +22,7 @@ class QTimer;
 
 namespace unbolt::views {
 class ConstraintsPanel;
+class CurrentStep;
 class DiagnosticsPanel;
 class PartSelection;
 class PartsPanel;
@@ -49,6 +50,8 @@ public:
     const model::Assembly* assembly() const;
     model::Project* project() const { return m_project; }
     views::PartSelection* partSelection() const { return m_selection; }
+    // The step the sequence views, the timeline and the steps panel share.
+    views::CurrentStep* currentStep() const { return m_currentStep; }
     AutoPlanner* autoPlanner() const { return m_planner; }
 
     // Opens a project file; when a crash left unsaved edits of it, offers to restore them.
@@ -90,6 +93,7 @@ private:
     void updateUndoTexts();
     // main_window_docks.cpp
     void createDocks();
+    void createSequenceDocks(QDockWidget* tabbedWith, QDockWidget* inFront);
     QDockWidget* addPanel(const QString& name, QWidget* panel, Qt::DockWidgetArea area);
     // main_window_central.cpp: the one place that makes the central view, so the 3D viewport
     // can take the placeholder's place.
@@ -112,6 +116,7 @@ private:
     std::vector<std::function<void()>> m_retranslations;
     model::Project* m_project = nullptr;
     views::PartSelection* m_selection = nullptr;
+    views::CurrentStep* m_currentStep = nullptr;
     AutoPlanner* m_planner = nullptr;
     QTimer* m_autosaveTimer = nullptr;
 

@@ -2,11 +2,17 @@
 // floated and tabbed; the layout is saved on close and restored on start (main_window.cpp).
 #include "main_window.h"
 
+#include "unbolt/views/action_diagram_panel.h"
 #include "unbolt/views/constraints_panel.h"
+#include "unbolt/views/current_step.h"
 #include "unbolt/views/diagnostics_panel.h"
+#include "unbolt/views/exploded_view_panel.h"
+#include "unbolt/views/fast_forward_panel.h"
 #include "unbolt/views/parts_panel.h"
+#include "unbolt/views/progressive_animation_panel.h"
 #include "unbolt/views/statistics_panel.h"
 #include "unbolt/views/steps_panel.h"
+#include "unbolt/views/timeline_panel.h"
 
 #include <QDockWidget>
 #include <QMenu>
@@ -64,6 +70,50 @@ void MainWindow::createDocks()
     resizeDocks({parts, steps}, {300, 560}, Qt::Horizontal);
     resizeDocks({parts, constraints}, {460, 240}, Qt::Vertical);
     resizeDocks({steps, diagnostics}, {460, 280}, Qt::Vertical);
+    createSequenceDocks(statistics, diagnostics);
+}
+
+void MainWindow::createSequenceDocks(QDockWidget* tabbedWith, QDockWidget* inFront)
+{
+    m_currentStep = new views::CurrentStep(m_project, this);
+    m_stepsPanel->setCurrentStep(m_currentStep);
+    auto* exploded = new views::ExplodedViewPanel(m_currentStep, this);
+    auto* fastForward = new views::FastForwardPanel(m_currentStep, this);
+    auto* diagram = new views::ActionDiagramPanel(m_currentStep, this);
+    auto* progressive = new views::ProgressiveAnimationPanel(m_currentStep, this);
+    auto* timeline = new views::TimelinePanel(m_currentStep, this);
+    exploded->setObjectName(QStringLiteral("explodedView"));
+    fastForward->setObjectName(QStringLiteral("fastForward"));
+    diagram->setObjectName(QStringLiteral("actionDiagram"));
+    progressive->setObjectName(QStringLiteral("progressiveAnimation"));
+    timeline->setObjectName(QStringLiteral("timeline"));
+    QDockWidget* explodedDock = addPanel(QStringLiteral("explodedViewDock"), exploded, Qt::RightDockWidgetArea);
+    QDockWidget* fastForwardDock = addPanel(QStringLiteral("fastForwardDock"), fastForward, Qt::RightDockWidgetArea);
+    QDockWidget* diagramDock = addPanel(QStringLiteral("actionDiagramDock"), diagram, Qt::RightDockWidgetArea);
+    QDockWidget* progressiveDock =
+        addPanel(QStringLiteral("progressiveAnimationDock"), progressive, Qt::RightDockWidgetArea);
+    QDockWidget* timelineDock = addPanel(QStringLiteral("timelineDock"), timeline, Qt::BottomDockWidgetArea);
+    translated([=] {
+        explodedDock->setWindowTitle(tr("Exploded View"));
+        fastForwardDock->setWindowTitle(tr("Fast-Forward"));
+        diagramDock->setWindowTitle(tr("Action Diagram"));
+        progressiveDock->setWindowTitle(tr("Step Animation"));
+        timelineDock->setWindowTitle(tr("Timeline"));
+    });
+    // The views tabbed beneath the steps, the diagnostics still in front; the timeline along
+    // the bottom. A view asked for by another comes to the front.
+    for (QDockWidget* dock : {explodedDock, fastForwardDock, diagramDock, progressiveDock})
+        tabifyDockWidget(tabbedWith, dock);
+    inFront->raise();
+    const auto bringUp = [](QDockWidget* dock) {
+        dock->show();
+        dock->raise();
+    };
+    connect(exploded, &views::ExplodedViewPanel::fastForwardRequested, this, [=] { bringUp(fastForwardDock); });
+    connect(exploded, &views::ExplodedViewPanel::actionDiagramRequested, this, [=] { bringUp(diagramDock); });
+    connect(fastForward, &views::FastForwardPanel::actionDiagramRequested, this, [=] { bringUp(diagramDock); });
+    connect(diagram, &views::ActionDiagramPanel::progressiveAnimationRequested, this,
+            [=] { bringUp(progressiveDock); });
 }
 
 }  // namespace unbolt::app

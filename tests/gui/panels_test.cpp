@@ -10,17 +10,23 @@
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_list_model.h"
 #include "unbolt/model/sequence_step_model.h"
+#include "unbolt/views/action_diagram_panel.h"
 #include "unbolt/views/constraints_panel.h"
+#include "unbolt/views/current_step.h"
 #include "unbolt/views/diagnostics_panel.h"
+#include "unbolt/views/exploded_view_panel.h"
+#include "unbolt/views/fast_forward_panel.h"
 #include "unbolt/views/part_selection.h"
 #include "unbolt/views/parts_panel.h"
 #include "unbolt/views/statistics_panel.h"
 #include "unbolt/views/steps_panel.h"
+#include "unbolt/views/timeline_panel.h"
 
 #include <QApplication>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QListView>
+#include <QListWidget>
 #include <QMimeData>
 #include <QPainter>
 #include <QSettings>
@@ -100,6 +106,9 @@ private Q_SLOTS:
         window->partSelection()->select({2, 3, 7});
         window->partSelection()->highlight({2, 3});
         saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("partsDock")), QStringLiteral("panel-parts"));
+        // The timeline's thumbnails are drawn in the background: all of them, for the reference.
+        window->findChild<unbolt::views::TimelinePanel*>()->renderAll();
+        QCoreApplication::processEvents();
         saveScreenshot(*window, QStringLiteral("main-window-press"));
 
         // The whole window against its reference, the status bar (timings) left out.
@@ -272,6 +281,48 @@ private Q_SLOTS:
         showDock(*window, "undoHistoryDock");
         saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("undoHistoryDock")),
                        QStringLiteral("panel-undo-history"));
+    }
+
+    // The sequence views are docks that follow one current step with the timeline and the
+    // steps panel; pausing fast-forward brings the action diagram to the front.
+    void sequenceViewsFollowTheTimelineAndTheStepsPanel()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* timeline = window->findChild<unbolt::views::TimelinePanel*>();
+        auto* steps = window->findChild<unbolt::views::StepsPanel*>();
+        QVERIFY(timeline);
+        const unbolt::model::StepPresentation& presentation = window->currentStep()->presentation();
+        QVERIFY(presentation.size() >= 3);
+        timeline->listWidget()->setCurrentRow(2);
+        QCOMPARE(window->currentStep()->index(), std::optional<std::size_t>(2));
+        QCOMPARE(steps->tableView()->selectionModel()->selectedRows().front().row(), 2);
+        QCOMPARE(window->partSelection()->selected(), presentation.step(2).parts);
+
+        auto* fastForwardDock = window->findChild<QDockWidget*>(QStringLiteral("fastForwardDock"));
+        auto* diagramDock = window->findChild<QDockWidget*>(QStringLiteral("actionDiagramDock"));
+        QVERIFY(fastForwardDock && diagramDock);
+        showDock(*window, "fastForwardDock");
+        auto* fastForward = window->findChild<unbolt::views::FastForwardPanel*>();
+        fastForward->setTime(1.5);
+        fastForward->play();
+        fastForward->pause();
+        QCoreApplication::processEvents();
+        QCOMPARE(window->currentStep()->index(), std::optional<std::size_t>(1));
+        QVERIFY(!diagramDock->visibleRegion().isEmpty());
+        QVERIFY(fastForwardDock->visibleRegion().isEmpty());  // tabbed behind the diagram now
+
+        timeline->renderAll();
+        for (const char* dock :
+             {"explodedViewDock", "fastForwardDock", "actionDiagramDock", "progressiveAnimationDock"}) {
+            showDock(*window, dock);
+            QTest::qWait(50);
+            saveScreenshot(*window->findChild<QDockWidget*>(QLatin1String(dock)), QLatin1String(dock));
+        }
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("timelineDock")),
+                       QStringLiteral("timelineDock"));
+        saveScreenshot(*window, QStringLiteral("main-window-sequence-views"));
     }
 };
 

@@ -17,6 +17,7 @@ add_executable(unbolt_model_tests
   project_undo_test.cpp
   recurrences_test.cpp
   split_stack_test.cpp
+  step_presentation_test.cpp
   sqlite_fault_vfs.cpp
   sqlite_fault_vfs.h
   test_files.cpp

@@ -19,6 +19,10 @@ namespace unbolt::views::test {
 // A project holding the generated example `kind` (press, container, wall, …).
 std::unique_ptr<model::Project> exampleProject(std::string_view kind);
 
+// The example `kind` preprocessed at coarse settings and planned (computed once per kind), as a
+// project with its sequence: for the sequence views.
+std::unique_ptr<model::Project> plannedExampleProject(std::string_view kind);
+
 // An example project with a selection and an offscreen view of it.
 struct OffscreenExample {
     explicit OffscreenExample(std::string_view kind);

@@ -68,7 +68,7 @@ void AssemblyView::resize(QSize logicalPixels, qreal devicePixelRatio)
 
 void AssemblyView::refillRenderList()
 {
-    fillRenderList(assembly(), m_display, m_selection, m_renderList);
+    fillRenderList(assembly(), m_display, m_selection, m_renderList, m_offsets);
 }
 
 void AssemblyView::paintGL(unsigned framebuffer)
@@ -96,6 +96,7 @@ void AssemblyView::onProjectChanged(const model::ProjectChange& change)
 void AssemblyView::modelReplaced()
 {
     m_display.assign(assembly().parts.size(), PartDisplay::Shown);
+    m_offsets.clear();
     m_renderer->invalidateGeometry();
     m_camera.setWorldUp(assembly().up);
     m_camera.setSceneBounds(model::worldBoundingBox(assembly()));
@@ -201,6 +202,12 @@ PartDisplay AssemblyView::display(std::uint32_t part) const
 bool AssemblyView::isDrawn(std::uint32_t part) const
 {
     return isPartDrawn(assembly(), m_display, part);
+}
+
+void AssemblyView::setPartOffsets(std::vector<Eigen::Vector3d> offsets)
+{
+    m_offsets = std::move(offsets);
+    emit repaintNeeded();
 }
 
 // --- Picking.

@@ -13,14 +13,14 @@ PartDisplay displayOf(const std::vector<PartDisplay>& display, std::uint32_t par
     return part < display.size() ? display[part] : PartDisplay::Shown;
 }
 
-InstanceData instanceData(const model::Part& part, std::uint32_t index)
+InstanceData instanceData(const model::Part& part, std::uint32_t index, const Eigen::Vector3d& offset)
 {
     InstanceData data{};
     for (int i = 0; i < 3; ++i) {
         data.axisX[i] = float(part.transform.rotation(i, 0));
         data.axisY[i] = float(part.transform.rotation(i, 1));
         data.axisZ[i] = float(part.transform.rotation(i, 2));
-        data.translation[i] = float(part.transform.translation[i]);
+        data.translation[i] = float(part.transform.translation[i] + offset[i]);
     }
     std::copy(part.colour.begin(), part.colour.end(), data.colour);
     data.part = index;
@@ -34,7 +34,8 @@ bool contains(const std::vector<std::uint32_t>& sorted, std::uint32_t part)
 
 // Appends the batches of the parts in `parts` (already in geometry order).
 void appendBatches(const model::Assembly& assembly, const std::vector<std::uint32_t>& parts,
-                   const PartSelection* selection, RenderList& list, std::vector<RenderBatch>& batches)
+                   const PartSelection* selection, const std::vector<Eigen::Vector3d>& offsets, RenderList& list,
+                   std::vector<RenderBatch>& batches)
 {
     for (std::uint32_t index : parts) {
         const model::Part& part = assembly.parts[index];
@@ -42,7 +43,8 @@ void appendBatches(const model::Assembly& assembly, const std::vector<std::uint3
         if (batches.empty() || batches.back().geometry != part.geometry)
             batches.push_back({part.geometry, first, 0});
         ++batches.back().count;
-        list.instances.push_back(instanceData(part, index));
+        list.instances.push_back(
+            instanceData(part, index, index < offsets.size() ? offsets[index] : Eigen::Vector3d::Zero()));
         std::uint32_t state = 0;
         if (selection) {
             if (selection->isSelected(index))
@@ -68,7 +70,7 @@ bool isPartDrawn(const model::Assembly& assembly, const std::vector<PartDisplay>
 }
 
 void fillRenderList(const model::Assembly& assembly, const std::vector<PartDisplay>& display,
-                    const PartSelection* selection, RenderList& list)
+                    const PartSelection* selection, RenderList& list, const std::vector<Eigen::Vector3d>& offsets)
 {
     list.instances.clear();
     list.states.clear();
@@ -89,8 +91,8 @@ void fillRenderList(const model::Assembly& assembly, const std::vector<PartDispl
     std::stable_sort(translucent.begin(), translucent.end(), byGeometry);
     list.instances.reserve(opaque.size() + translucent.size());
     list.states.reserve(opaque.size() + translucent.size());
-    appendBatches(assembly, opaque, selection, list, list.opaque);
-    appendBatches(assembly, translucent, selection, list, list.translucent);
+    appendBatches(assembly, opaque, selection, offsets, list, list.opaque);
+    appendBatches(assembly, translucent, selection, offsets, list, list.translucent);
 }
 
 }  // namespace unbolt::views

@@ -4,6 +4,7 @@
 #include "panel_placeholder.h"
 
 #include "unbolt/model/sequence_step_model.h"
+#include "unbolt/views/current_step.h"
 #include "unbolt/views/part_selection.h"
 
 #include <QEvent>
@@ -89,10 +90,33 @@ void StepsPanel::sequenceChanged()
     m_stack->setCurrentIndex(1);
 }
 
+void StepsPanel::setCurrentStep(CurrentStep* current)
+{
+    m_current = current;
+    connect(current, &CurrentStep::indexChanged, this, &StepsPanel::currentStepChanged);
+}
+
+void StepsPanel::currentStepChanged()
+{
+    const std::optional<std::size_t> index = m_current->index();
+    const std::optional<std::size_t> row =
+        index ? std::optional(m_current->presentation().step(*index).planStep) : std::nullopt;
+    const QModelIndexList selected = m_table->selectionModel()->selectedRows();
+    if (!row || int(*row) >= m_model->rowCount() || (selected.size() == 1 && selected.front().row() == int(*row)))
+        return;
+    m_followingStep = true;
+    m_table->selectRow(int(*row));
+    m_table->scrollTo(m_model->index(int(*row), 0));
+    m_followingStep = false;
+}
+
 void StepsPanel::stepsSelected()
 {
+    const QModelIndexList rows = m_table->selectionModel()->selectedRows();
+    if (m_current && !m_followingStep && rows.size() == 1)
+        m_current->setIndex(m_current->presentation().stepOfPlanStep(std::size_t(rows.front().row())));
     std::vector<std::uint32_t> parts;
-    for (const QModelIndex& row : m_table->selectionModel()->selectedRows())
+    for (const QModelIndex& row : rows)
         for (const QVariant& p : row.data(model::PartsRole).toList())
             parts.push_back(p.toUInt());
     if (!parts.empty())

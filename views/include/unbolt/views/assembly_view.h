@@ -86,6 +86,10 @@ public:
     void showAll();                                         // clears hidden and faded
     PartDisplay display(std::uint32_t part) const;
     bool isDrawn(std::uint32_t part) const;
+    // Parts translated from their assembled pose (one offset per part; empty: none), as the
+    // sequence views show them; a new model clears them.
+    void setPartOffsets(std::vector<Eigen::Vector3d> offsets);
+    const std::vector<Eigen::Vector3d>& partOffsets() const { return m_offsets; }
 
     // --- Picking, in logical pixels; only parts drawn opaque are picked.
     std::optional<std::uint32_t> partAt(QPoint pixel);
@@ -126,6 +130,7 @@ private:
     Camera m_camera;
     RenderList m_renderList;
     std::vector<PartDisplay> m_display;
+    std::vector<Eigen::Vector3d> m_offsets;
     QSize m_size{640, 480};
     qreal m_devicePixelRatio = 1.0;
 

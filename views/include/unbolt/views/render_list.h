@@ -58,9 +58,10 @@ struct FrameStatistics {
 };
 
 // `display` has one entry per part (missing entries count as Shown). Selection state comes
-// from `selection` (may be null).
+// from `selection` (may be null). `offsets` (one per part, or empty) translate parts from their
+// assembled pose, as the sequence views show them.
 void fillRenderList(const model::Assembly& assembly, const std::vector<PartDisplay>& display,
-                    const PartSelection* selection, RenderList& list);
+                    const PartSelection* selection, RenderList& list, const std::vector<Eigen::Vector3d>& offsets = {});
 
 // Whether the part is drawn at all (its own visibility and the view's hide state).
 bool isPartDrawn(const model::Assembly& assembly, const std::vector<PartDisplay>& display, std::uint32_t part);

@@ -17,6 +17,7 @@ class SequenceStepModel;
 
 namespace unbolt::views {
 
+class CurrentStep;
 class PartSelection;
 
 class StepsPanel : public QWidget {
@@ -26,6 +27,9 @@ public:
 
     QTableView* tableView() const { return m_table; }
     model::SequenceStepModel* stepsModel() const { return m_model; }
+    // Follows the sequence views' current step (its row is selected) and sets it when one row
+    // is selected.
+    void setCurrentStep(CurrentStep* current);
 
 protected:
     // QEvent::LanguageChange: headers, placeholders and buttons anew.
@@ -35,9 +39,12 @@ private:
     void retranslateUi();
     void stepsSelected();
     void sequenceChanged();
+    void currentStepChanged();
 
     model::Project* m_project;
     PartSelection* m_selection;
+    CurrentStep* m_current = nullptr;
+    bool m_followingStep = false;
     model::SequenceStepModel* m_model;
     QStackedWidget* m_stack;
     QLabel* m_placeholder;
