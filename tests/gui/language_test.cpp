@@ -110,6 +110,10 @@ private Q_SLOTS:
         QCOMPARE(dockTitle(*window, "constraintsDock"), QStringLiteral("Randbedingungen"));
         QCOMPARE(dockTitle(*window, "stepsDock"), QStringLiteral("Schritte"));
         QCOMPARE(dockTitle(*window, "diagnosticsDock"), QStringLiteral("Diagnose"));
+        QCOMPARE(dockTitle(*window, "timelineDock"), QStringLiteral("Zeitleiste"));
+        QCOMPARE(dockTitle(*window, "explodedViewDock"), QStringLiteral("Explosionsansicht"));
+        QCOMPARE(window->findChild<QComboBox*>(QStringLiteral("presentationOrder"))->itemText(1),
+                 QStringLiteral("Montage"));
         QCOMPARE(stepsHeader(*window, 0), QStringLiteral("Schritt"));
         QCOMPARE(stepsHeader(*window, 2), QStringLiteral("Bewegung"));
         QCOMPARE(statisticsHeader(*window), QStringLiteral("Größe"));

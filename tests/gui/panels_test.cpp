@@ -1,7 +1,8 @@
 // The editor's panels with real content (the press and interlock examples): constraints
 // switched off and on and deleted, a step's title edited and undone, the interlocking pair
 // fused from the Diagnostics panel, the Table 1 figures after an import, search and the
-// selection shared with the parts tree. Each test saves a screenshot of its panel.
+// selection shared with the parts tree; the sequence views following the timeline and the steps
+// panel. Each test saves a screenshot of its panel.
 #include "auto_planner.h"
 #include "gui_test_support.h"
 #include "language.h"
