@@ -282,10 +282,15 @@ std::vector<Eigen::Vector3d> StepPresentation::explodedOffsets(double amount) co
 {
     std::vector<Eigen::Vector3d> offsets(m_partCount, Eigen::Vector3d::Zero());
     const double a = std::clamp(amount, 0.0, 1.0);
-    for (std::size_t k = 0; k < m_steps.size(); ++k)
-        for (std::uint32_t p : m_steps[disassemblyIndex(k)].parts)
+    for (std::size_t k = 0; k < m_steps.size(); ++k) {
+        // Along the path (a dual or cascaded motion bends), then straight on by the spacing.
+        const PresentedStep& step = m_steps[disassemblyIndex(k)];
+        const Eigen::Vector3d offset = step.offsetAt(m_order == PresentationOrder::Assembly ? 1.0 - a : a) +
+                                       a * (m_explodedStep[k] - step.separated);
+        for (std::uint32_t p : step.parts)
             if (p < m_partCount)
-                offsets[p] += a * m_explodedStep[k];
+                offsets[p] += offset;
+    }
     return offsets;
 }
 

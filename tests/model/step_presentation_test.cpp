@@ -116,6 +116,10 @@ TEST(StepPresentation, CascadedPathsKeepTheirFiniteSegments)
     // Halfway by arc length lies on the second segment.
     const double half = 0.5 * (0.25 + 1 + s.margin);
     expectNear(step.offsetAt(0.5), Eigen::Vector3d(half - 0.25, 0, 0.25));
+    // Exploding follows the bend: a tenth of the way out is still on the first segment.
+    const double tenth = 0.1 * (0.25 + 1 + s.margin);
+    expectNear(presentation.explodedOffsets(0.1)[1], Eigen::Vector3d(0, 0, tenth));
+    expectNear(presentation.explodedOffsets(1.0)[1], step.separated);
 }
 
 TEST(StepPresentation, PosesShowWhatIsPresentAndTheMovingUnitOnItsPath)

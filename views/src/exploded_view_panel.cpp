@@ -38,6 +38,7 @@ ExplodedViewPanel::ExplodedViewPanel(CurrentStep* current, QWidget* parent) : Se
 
     // More than the view can show clearly: say so, offer fast-forward.
     m_notice = new QWidget(this);
+    m_notice->hide();  // until showPage() puts it in place of the canvas
     m_noticeText = new QLabel(m_notice);
     m_noticeText->setWordWrap(true);
     m_noticeText->setAlignment(Qt::AlignCenter);

@@ -121,7 +121,11 @@ void FastForwardPanel::stepChanged()
 
 void FastForwardPanel::presentationChanged()
 {
-    m_timer->stop();
+    m_timer->stop();  // a new sequence starts paused, without asking for a diagram
+    {
+        const QSignalBlocker blocker(m_play);
+        m_play->setChecked(false);
+    }
     m_scrub->setRange(0, int(presentation().size()) * kTicksPerStep);
     canvas()->setPicture(fastForwardPicture(assembly(), presentation(), 0));
     // The assembly fills the view; parts fly out of it as they leave.

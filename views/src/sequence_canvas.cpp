@@ -10,7 +10,6 @@ SequenceCanvas::SequenceCanvas(model::Project* project, QWidget* parent) : QWidg
 {
     setMinimumSize(160, 120);
     setMouseTracking(true);
-    setAttribute(Qt::WA_OpaquePaintEvent);
     connect(&m_renderer.view(), &AssemblyView::repaintNeeded, this, &SequenceCanvas::viewChanged);
     connect(&m_renderer.selection(), &PartSelection::selectionChanged, this, &SequenceCanvas::clicked);
 }
