@@ -11,6 +11,9 @@ add_library(unbolt_model STATIC
   src/document_commands.cpp
   src/example_assembly.cpp
   src/geometry_identity.cpp
+  src/import_support.cpp
+  src/import_support.h
+  src/cad_import.h
   src/gltf_writer.cpp
   src/part_commands.cpp
   src/parts_tree_model.cpp
@@ -45,6 +48,13 @@ target_link_libraries(unbolt_model
   PUBLIC unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
   PRIVATE assimp::assimp)
 set_target_properties(unbolt_model PROPERTIES AUTOMOC ON)
+# STEP, IGES and BREP import: one translation unit, built only with Open CASCADE.
+if(UNBOLT_HAVE_OCCT)
+  target_sources(unbolt_model PRIVATE src/cad_import.cpp)
+  target_compile_definitions(unbolt_model PRIVATE UNBOLT_HAVE_OCCT)
+  target_link_libraries(unbolt_model PRIVATE unbolt::occt)
+  set_source_files_properties(src/cad_import.cpp PROPERTIES SKIP_AUTOMOC ON)
+endif()
 unbolt_qt_defaults(unbolt_model)
 
 # The .unbolt reader and writer on their own, so that the corruption test can build them again

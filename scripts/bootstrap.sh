@@ -18,6 +18,9 @@ packages=(
   libqt6sql6-sqlite libgl-dev libegl-dev libglx-dev libgl1-mesa-dri
   libassimp-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev libsqlite3-dev sqlite3
   libgtest-dev xvfb xauth clang-format poppler-utils
+  # STEP, IGES and BREP import (UNBOLT_OCCT): Open CASCADE and the libraries its CMake targets name
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-visualization-dev libocct-ocaf-dev
+  libtbb-dev libfreetype-dev libfreeimage-dev
 )
 
 install_missing_packages() {

@@ -46,8 +46,39 @@ std::optional<int> countOrOff(const QString& text, int minimum, int maximum)
 
 }  // namespace
 
+bool parseImportOption(const QStringList& arguments, qsizetype& i, model::ImportOptions& options)
+{
+    const QString& a = arguments[i];
+    if (a != QLatin1String("--deflection") && a != QLatin1String("--angular-deflection"))
+        return false;
+    if (++i == arguments.size())
+        throw tr("%1 needs a value").arg(a);
+    QString text = arguments[i];
+    const bool percent = text.endsWith(QLatin1Char('%'));
+    if (percent)
+        text.chop(1);
+    bool ok = false;
+    const double x = text.toDouble(&ok);
+    if (a == QLatin1String("--deflection")) {
+        if (!ok || !std::isfinite(x) || x <= 0 || (percent && x >= 100))
+            throw tr("--deflection takes a length > 0 in model units or a percentage of the part's size (0.2%), "
+                     "not \"%1\"")
+                .arg(arguments[i]);
+        options.linearDeflection = percent ? 0.0 : x;
+        if (percent)
+            options.relativeDeflection = x / 100.0;
+    } else {
+        if (!ok || percent || !(x > 0 && x < 90))
+            throw tr("--angular-deflection takes an angle in degrees between 0 and 90, not \"%1\"").arg(arguments[i]);
+        options.angularDeflection = x * M_PI / 180.0;
+    }
+    return true;
+}
+
 bool parsePreprocessOption(const QStringList& arguments, qsizetype& i, PreprocessOptions& options)
 {
+    if (parseImportOption(arguments, i, options.import))
+        return true;
     const QString& a = arguments[i];
     auto value = [&]() -> QString {
         if (++i == arguments.size())
@@ -109,7 +140,7 @@ model::ProjectData preprocessModel(const QString& path, const PreprocessOptions&
     if (const std::string problem = gpu::settingsProblem(options.settings); !problem.empty())
         throw model::ImportError(problem);
     model::ProjectData contents;
-    contents.assembly = model::importAssembly(path);
+    contents.assembly = model::importAssembly(path, options.import);
     contents.modelRevision = model::newRevision();
     const gpu::BlockingSettings& s = options.settings;
     contents.preprocessing = {s.epsilon,       s.broadResolution, s.denseResolution,   s.coneAngle,

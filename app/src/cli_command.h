@@ -3,6 +3,7 @@
 #pragma once
 
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/model/assembly_import.h"
 #include "unbolt/model/planner_motions.h"
 #include "unbolt/model/project_file.h"
 
@@ -25,9 +26,15 @@ int runPlanCommand(const QStringList& arguments);
 int runRecurrencesCommand(const QStringList& arguments);
 int runSplitStackCommand(const QStringList& arguments);
 
+// Parses one import option at arguments[i] (--deflection D|P%, --angular-deflection DEGREES,
+// the tessellation of STEP, IGES and BREP files); returns false if it is not one, throws a
+// QString for a bad value.
+bool parseImportOption(const QStringList& arguments, qsizetype& i, model::ImportOptions& options);
+
 // Options shared by the commands that may preprocess (cli_blocking.cpp).
 struct PreprocessOptions {
     gpu::BlockingSettings settings;
+    model::ImportOptions import;
 };
 // Parses one preprocessing option at arguments[i]; returns false if it is not one, throws a
 // QString for a bad value.

@@ -1,4 +1,4 @@
-// unbolt-cli info MODEL [--json]
+// unbolt-cli info MODEL [--json] [--deflection D|P%] [--angular-deflection DEGREES]
 #include "cli_command.h"
 
 #include "unbolt/model/assembly_import.h"
@@ -21,7 +21,15 @@ int runInfoCommand(const QStringList& arguments)
     auto tr = [](const char* text) { return QCoreApplication::translate("unbolt::app::Cli", text); };
     QString modelPath;
     bool json = false;
-    for (const QString& argument : arguments) {
+    model::ImportOptions options;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& argument = arguments[i];
+        try {
+            if (parseImportOption(arguments, i, options))
+                continue;
+        } catch (const QString& problem) {
+            return badInput(tr("info: %1").arg(problem));
+        }
         if (argument == QLatin1String("--json"))
             json = true;
         else if (argument.startsWith(QLatin1Char('-')))
@@ -36,7 +44,7 @@ int runInfoCommand(const QStringList& arguments)
 
     model::Assembly assembly;
     try {
-        assembly = model::importAssembly(modelPath);
+        assembly = model::importAssembly(modelPath, options);
     } catch (const model::ImportError& error) {
         return badInput(QString::fromUtf8(error.what()));
     }

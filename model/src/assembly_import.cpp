@@ -1,7 +1,9 @@
-// assimp-based import of mesh files into the assembly of DESIGN.md §2.
+// Import into the assembly of DESIGN.md §2: mesh files through assimp, B-rep files (STEP, IGES,
+// BREP) handed to the Open CASCADE importer (cad_import.cpp) where the build has it.
 #include "unbolt/model/assembly_import.h"
 
-#include "unbolt/model/geometry_identity.h"
+#include "cad_import.h"
+#include "import_support.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
@@ -9,11 +11,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
-#include <QCoreApplication>
 #include <QFileInfo>
-#include <QHash>
 #include <QRegularExpression>
 
 #include <map>
@@ -24,7 +22,7 @@ namespace {
 
 QString tr(const char* text)
 {
-    return QCoreApplication::translate("unbolt::model::AssemblyImport", text);
+    return detail::importTr(text);
 }
 
 class ImportProgress final : public Assimp::ProgressHandler {
@@ -49,23 +47,6 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m)
     Eigen::Matrix4d result;
     result << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
     return result;
-}
-
-// Splits a world matrix into a rigid motion and the scale/shear (and reflection) that is folded
-// into the geometry: A = R S with R proper (polar decomposition).
-void splitRigid(const Eigen::Matrix4d& world, RigidTransform& rigid, Eigen::Matrix3d& shape)
-{
-    const Eigen::Matrix3d a = world.topLeftCorner<3, 3>();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d u = svd.matrixU();
-    const Eigen::Matrix3d v = svd.matrixV();
-    if ((u * v.transpose()).determinant() < 0)
-        u.col(2) *= -1;
-    rigid.rotation = u * v.transpose();
-    rigid.translation = world.topRightCorner<3, 1>();
-    shape = rigid.rotation.transpose() * a;
-    if ((shape - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-9)
-        shape.setIdentity();
 }
 
 std::array<float, 4> materialColour(const aiScene& scene, const aiMesh& mesh)
@@ -107,36 +88,25 @@ FormatFacts formatFacts(const QString& suffix)
 }
 
 // The triangles of one node's meshes, with the shape matrix applied.
-struct NodeGeometry {
-    gpu::TriangleMesh mesh;
-    bool nonFinite = false;
-};
-
-NodeGeometry collectNodeGeometry(const aiScene& scene, const aiNode& node, const Eigen::Matrix3d& shape)
+gpu::TriangleMesh collectNodeGeometry(const aiScene& scene, const aiNode& node, const Eigen::Matrix3d& shape)
 {
-    NodeGeometry result;
-    const bool mirrored = shape.determinant() < 0;
+    gpu::TriangleMesh result;
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
         const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
         if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
             continue;
-        const std::uint32_t base = std::uint32_t(result.mesh.vertices.size());
+        const std::uint32_t base = std::uint32_t(result.vertices.size());
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
             const aiVector3D& p = mesh.mVertices[v];
-            const Eigen::Vector3d x = shape * Eigen::Vector3d(p.x, p.y, p.z);
-            result.nonFinite = result.nonFinite || !x.allFinite();
-            result.mesh.vertices.push_back(x);
+            result.vertices.emplace_back(p.x, p.y, p.z);
         }
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
-            if (face.mNumIndices != 3)
-                continue;
-            gpu::Triangle t{base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]};
-            if (mirrored)
-                std::swap(t[1], t[2]);
-            result.mesh.triangles.push_back(t);
+            if (face.mNumIndices == 3)
+                result.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
         }
     }
+    detail::applyShape(result, shape);
     return result;
 }
 
@@ -171,30 +141,25 @@ QString partName(const aiNode& node)
     return placeholder.match(name).hasMatch() ? QString() : name;
 }
 
-// Gives every part a unique name: the plain node name, else its path, else the path and a number.
-void assignUniqueNames(std::vector<Part>& parts)
-{
-    QHash<QString, int> plainCount, pathCount;
-    for (const Part& part : parts) {
-        ++plainCount[part.name];
-        ++pathCount[part.nodePath];
-    }
-    QHash<QString, int> seen;
-    for (Part& part : parts) {
-        if (plainCount[part.name] > 1)
-            part.name = part.nodePath;
-        if (pathCount[part.nodePath] > 1 && plainCount[part.name] > 1)
-            part.name += QStringLiteral("#%1").arg(++seen[part.nodePath]);
-    }
-}
-
 }  // namespace
 
 QStringList importableSuffixes()
 {
-    return {QStringLiteral("gltf"), QStringLiteral("glb"), QStringLiteral("obj"),
-            QStringLiteral("stl"),  QStringLiteral("ply"), QStringLiteral("dae"),
-            QStringLiteral("3mf"),  QStringLiteral("fbx"), QStringLiteral("3ds")};
+    QStringList suffixes{QStringLiteral("gltf"), QStringLiteral("glb"), QStringLiteral("obj"),
+                         QStringLiteral("stl"),  QStringLiteral("ply"), QStringLiteral("dae"),
+                         QStringLiteral("3mf"),  QStringLiteral("fbx"), QStringLiteral("3ds")};
+    if (cadImportAvailable())
+        suffixes << detail::cadSuffixes();
+    return suffixes;
+}
+
+bool cadImportAvailable()
+{
+#ifdef UNBOLT_HAVE_OCCT
+    return true;
+#else
+    return false;
+#endif
 }
 
 Assembly importAssembly(const QString& path, const ImportOptions& options)
@@ -205,6 +170,16 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
     if (!file.isFile() || !file.isReadable())
         throw ImportError(tr("%1: not a readable file").arg(path).toStdString());
     const QString suffix = file.suffix().toLower();
+    if (detail::cadSuffixes().contains(suffix)) {
+#ifdef UNBOLT_HAVE_OCCT
+        return detail::importCadAssembly(path, suffix, options);
+#else
+        throw ImportError(tr("%1: STEP, IGES and BREP files are read through Open CASCADE, which this build of Unbolt "
+                             "does not have (rebuild with -DUNBOLT_OCCT=ON, or convert the file to glTF)")
+                              .arg(path)
+                              .toStdString());
+#endif
+    }
     if (!importableSuffixes().contains(suffix))
         throw ImportError(tr("%1: unsupported format \"%2\" (supported: %3)")
                               .arg(path, suffix, importableSuffixes().join(QStringLiteral(", ")))
@@ -253,7 +228,6 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
     std::unordered_set<const aiNode*> visited;
     std::map<std::pair<std::vector<unsigned>, std::vector<double>>, int> geometryByKey;  // -1: dropped
     std::map<std::pair<std::vector<unsigned>, std::vector<double>>, QString> dropReason;
-    std::size_t placedTriangles = 0;
     std::size_t nodesDone = 0;
     while (!stack.empty()) {
         const Pending pending = stack.back();
@@ -284,7 +258,7 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
         }
         Part part;
         Eigen::Matrix3d shape;
-        splitRigid(world, part.transform, shape);
+        detail::splitRigid(world, part.transform, shape);
         part.nodePath = shownPath;
         part.name = partName(node);
         if (part.name.isEmpty())
@@ -305,21 +279,8 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
             part.geometry = known->second;
             ++assembly.instancing.fileInstances;
         } else {
-            NodeGeometry collected = collectNodeGeometry(*scene, node, shape);
-            QString reason;
             Geometry geometry;
-            if (collected.nonFinite) {
-                reason = tr("its vertices have NaN or infinite coordinates");
-            } else if (collected.mesh.triangles.empty()) {
-                reason = tr("it has no triangles");
-            } else {
-                geometry.preparation = {};
-                gpu::PreparedMesh prepared = gpu::prepareMesh(collected.mesh);
-                if (prepared.mesh.triangles.empty() || gpu::surfaceArea(prepared.mesh) <= 0)
-                    reason = tr("its surface has zero area");
-                geometry.mesh = std::move(prepared.mesh);
-                geometry.preparation = prepared.report;
-            }
+            const QString reason = detail::prepareGeometry(collectNodeGeometry(*scene, node, shape), geometry);
             if (!reason.isEmpty()) {
                 geometryByKey[key] = -1;
                 dropReason[key] = reason;
@@ -333,36 +294,9 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
             geometryByKey[key] = part.geometry;
             assembly.geometries.push_back(std::move(geometry));
         }
-        placedTriangles += assembly.geometries[std::size_t(part.geometry)].mesh.triangles.size();
         assembly.parts.push_back(std::move(part));
     }
-    if (placedTriangles > 4 * options.maximumTriangles)
-        throw ImportError(tr("%1: %2 placed triangles exceed the import limit of %3")
-                              .arg(path)
-                              .arg(qulonglong(placedTriangles))
-                              .arg(qulonglong(4 * options.maximumTriangles))
-                              .toStdString());
-
-    if (assembly.parts.empty()) {
-        if (assembly.dropped.empty())
-            throw ImportError(tr("%1: the scene contains no triangle meshes").arg(path).toStdString());
-        throw ImportError(tr("%1: no part could be imported (%2 dropped; first: %3 – %4)")
-                              .arg(path)
-                              .arg(assembly.dropped.size())
-                              .arg(assembly.dropped.front().nodePath, assembly.dropped.front().reason)
-                              .toStdString());
-    }
-    assignUniqueNames(assembly.parts);
-    if (options.detectIdenticalGeometries)
-        assembly.instancing.detectedInstances = mergeIdenticalGeometries(assembly);
-    for (const Geometry& geometry : assembly.geometries)
-        if (!geometry.preparation.closed)
-            assembly.warnings << tr("geometry \"%1\" is open (%2 boundary, %3 non-manifold edges)")
-                                     .arg(geometry.name)
-                                     .arg(geometry.preparation.boundaryEdges)
-                                     .arg(geometry.preparation.nonManifoldEdges);
-    if (options.progress)
-        options.progress(1.0);
+    detail::finishImport(assembly, path, options);
     return assembly;
 }
 

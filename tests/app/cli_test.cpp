@@ -1,5 +1,6 @@
 // unbolt-cli info, generate, preprocess, blockers, stats, plan, recurrences and split-stack:
 // output, JSON, exit status and one-line errors.
+#include "cli_process.h"
 #include "test_files.h"
 #include "test_meshes.h"
 
@@ -10,25 +11,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QRegularExpression>
 #include <gtest/gtest.h>
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    QString out, err;
-};
-
-CliRun cli(const QStringList& arguments)
-{
-    QProcess process;
-    process.start(QStringLiteral(UNBOLT_CLI), arguments);
-    process.waitForFinished(120000);
-    return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-            QString::fromUtf8(process.readAllStandardError())};
-}
+using unbolt::test::cli;
+using unbolt::test::CliRun;
 
 TEST(Cli, InfoJsonDescribesAnInstancedFile)
 {

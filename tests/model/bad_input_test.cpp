@@ -13,16 +13,7 @@
 namespace unbolt::model {
 namespace {
 
-// The ImportError message, or "" when the import succeeded.
-std::string importFailure(const QString& path, const ImportOptions& options = {})
-{
-    try {
-        importAssembly(path, options);
-    } catch (const ImportError& error) {
-        return error.what();
-    }
-    return {};
-}
+using test::importFailure;
 
 void writeBytes(const QString& path, const QByteArray& bytes)
 {
@@ -53,6 +44,21 @@ TEST(BadInput, UnsupportedSuffix)
     const QString path = dir.filePath(QStringLiteral("model.xyz"));
     writeBytes(path, "hello");
     EXPECT_NE(importFailure(path).find("unsupported format"), std::string::npos);
+}
+
+TEST(BadInput, StepWithoutOpenCascadeSaysWhy)
+{
+    if (cadImportAvailable())
+        GTEST_SKIP() << "built with Open CASCADE: tests/cad covers STEP, IGES and BREP";
+    QTemporaryDir dir;
+    for (const char* name : {"part.step", "part.STP", "part.igs", "part.brep"}) {
+        const QString path = dir.filePath(QString::fromLatin1(name));
+        writeBytes(path, "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n");
+        const std::string failure = importFailure(path);
+        EXPECT_NE(failure.find("Open CASCADE"), std::string::npos) << failure;
+        EXPECT_EQ(failure.find("unsupported format"), std::string::npos) << failure;
+    }
+    EXPECT_FALSE(importableSuffixes().contains(QStringLiteral("step")));
 }
 
 TEST(BadInput, DirectoryInsteadOfFile)

@@ -11,6 +11,16 @@
 
 namespace unbolt::model::test {
 
+std::string importFailure(const QString& path, const ImportOptions& options)
+{
+    try {
+        importAssembly(path, options);
+    } catch (const ImportError& error) {
+        return error.what();
+    }
+    return {};
+}
+
 int GltfBuilder::addMesh(const gpu::TriangleMesh& mesh, const QString& name, int material)
 {
     auto addView = [this](const QByteArray& bytes) {

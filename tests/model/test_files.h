@@ -3,6 +3,7 @@
 #pragma once
 
 #include "unbolt/gpu/mesh.h"
+#include "unbolt/model/assembly_import.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -36,6 +37,9 @@ void writeObj(const QString& path, const std::vector<std::pair<QString, gpu::Tri
 
 gpu::TriangleMesh transformed(gpu::TriangleMesh mesh, const Eigen::Matrix3d& rotation,
                               const Eigen::Vector3d& translation);
+
+// The ImportError message of importing `path`, or "" when the import succeeded.
+std::string importFailure(const QString& path, const ImportOptions& options = {});
 
 // A chiral L-shaped solid made of two boxes (its mirror image is a different geometry).
 gpu::TriangleMesh lShape();

@@ -1,4 +1,5 @@
-// Importing mesh files (glTF, OBJ, STL, PLY, DAE, 3MF, FBX, 3DS) through assimp into an Assembly.
+// Importing mesh files (glTF, OBJ, STL, PLY, DAE, 3MF, FBX, 3DS) through assimp, and B-rep files
+// (STEP, IGES, BREP) through Open CASCADE where the build has it, into an Assembly.
 #pragma once
 
 #include "unbolt/model/assembly.h"
@@ -21,6 +22,15 @@ struct ImportOptions {
     std::size_t maximumTriangles = 50'000'000;
     // Merge geometries that are equal up to a rigid motion (for files without instancing).
     bool detectIdenticalGeometries = true;
+    // Tessellation of B-rep files (STEP, IGES, BREP), each shape once. The linear deflection is
+    // the largest distance between a triangle and its surface, in model units; 0 takes
+    // relativeDeflection times the diagonal of the part's bounding box. The angular deflection
+    // (radians) bounds the angle between neighbouring triangles of a curved face.
+    double linearDeflection = 0;
+    double relativeDeflection = 0.002;
+    double angularDeflection = 0.35;
+    // Worker threads that tessellate; 0: one per core.
+    int threads = 0;
     // Progress in [0, 1]; returning false cancels the import (ImportError "cancelled").
     std::function<bool(double)> progress;
 };
@@ -30,5 +40,8 @@ Assembly importAssembly(const QString& path, const ImportOptions& options = {});
 
 // The file name suffixes importAssembly() reads, lower case without dots.
 QStringList importableSuffixes();
+
+// Whether this build reads STEP, IGES and BREP files (built with Open CASCADE).
+bool cadImportAvailable();
 
 }  // namespace unbolt::model
