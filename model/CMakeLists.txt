@@ -48,12 +48,18 @@ target_link_libraries(unbolt_model
   PUBLIC unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
   PRIVATE assimp::assimp)
 set_target_properties(unbolt_model PROPERTIES AUTOMOC ON)
-# STEP, IGES and BREP import: one translation unit, built only with Open CASCADE.
+# STEP, IGES and BREP import: one translation unit, built only with Open CASCADE, as an object
+# library so that OCCT's headers and definitions reach that file alone (the model's other files
+# compile the same with and without OCCT, and share ccache entries between the two builds).
 if(UNBOLT_HAVE_OCCT)
-  target_sources(unbolt_model PRIVATE src/cad_import.cpp)
-  target_compile_definitions(unbolt_model PRIVATE UNBOLT_HAVE_OCCT)
-  target_link_libraries(unbolt_model PRIVATE unbolt::occt)
-  set_source_files_properties(src/cad_import.cpp PROPERTIES SKIP_AUTOMOC ON)
+  add_library(unbolt_cad_import OBJECT src/cad_import.cpp)
+  target_include_directories(unbolt_cad_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(unbolt_cad_import PRIVATE unbolt::blocking Qt6::Core Eigen3::Eigen
+    $<BUILD_INTERFACE:unbolt::occt>)
+  target_link_libraries(unbolt_cad_import INTERFACE $<TARGET_PROPERTY:unbolt_occt,INTERFACE_LINK_LIBRARIES>)
+  unbolt_qt_defaults(unbolt_cad_import)
+  target_link_libraries(unbolt_model PRIVATE unbolt_cad_import)
+  set_source_files_properties(src/assembly_import.cpp PROPERTIES COMPILE_DEFINITIONS UNBOLT_HAVE_OCCT)
 endif()
 unbolt_qt_defaults(unbolt_model)
 

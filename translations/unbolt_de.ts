@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>unbolt::app::Cli</name>
+    <message>
+        <source>--deflection takes a length &gt; 0 in model units or a percentage of the part&apos;s size (0.2%), not &quot;%1&quot;</source>
+        <translation>--deflection erwartet eine Länge &gt; 0 in Modelleinheiten oder einen Prozentsatz der Bauteilgröße (0.2%), nicht „%1“</translation>
+    </message>
+    <message>
+        <source>--angular-deflection takes an angle in degrees between 0 and 90, not &quot;%1&quot;</source>
+        <translation>--angular-deflection erwartet einen Winkel in Grad zwischen 0 und 90, nicht „%1“</translation>
+    </message>
+    <message>
+        <source>info: %1</source>
+        <translation>info: %1</translation>
+    </message>
+</context>
+<context>
     <name>unbolt::app::Language</name>
     <message>
         <source>System default</source>
@@ -470,6 +485,109 @@
     <message>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::AssemblyImport</name>
+    <message>
+        <source>the product has no shape (empty product)</source>
+        <translation>das Produkt hat keine Form (leeres Produkt)</translation>
+    </message>
+    <message>
+        <source>%1 solid %2</source>
+        <translation>%1 Körper %2</translation>
+    </message>
+    <message>
+        <source>%1 surfaces</source>
+        <translation>%1 Flächen</translation>
+    </message>
+    <message>
+        <source>unnamed</source>
+        <translation>unbenannt</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is nested more than 64 levels deep; its contents were skipped</source>
+        <translation>„%1“ ist mehr als 64 Ebenen tief verschachtelt; sein Inhalt wurde übersprungen</translation>
+    </message>
+    <message>
+        <source>the assembly has no components (empty product)</source>
+        <translation>die Baugruppe hat keine Komponenten (leeres Produkt)</translation>
+    </message>
+    <message numerus="yes">
+        <source>the %1 file has %n problem(s) the reader could not repair (first: %2); what could be read was imported</source>
+        <translation>
+            <numerusform>die %1-Datei hat %n Problem, das der Leser nicht beheben konnte (erstes: %2); was lesbar war, wurde importiert</numerusform>
+            <numerusform>die %1-Datei hat %n Probleme, die der Leser nicht beheben konnte (erstes: %2); was lesbar war, wurde importiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the file is truncated (it ends without END-ISO-10303-21); the entities before the cut were read</source>
+        <translation>die Datei ist abgeschnitten (sie endet ohne END-ISO-10303-21); die Entitäten vor dem Schnitt wurden gelesen</translation>
+    </message>
+    <message>
+        <source>%1: cannot read the file as %2 (it is malformed, truncated or not %2)</source>
+        <translation>%1: die Datei kann nicht als %2 gelesen werden (sie ist fehlerhaft, abgeschnitten oder kein %2)</translation>
+    </message>
+    <message>
+        <source>%1: Open CASCADE failed to read the file (%2)</source>
+        <translation>%1: Open CASCADE konnte die Datei nicht lesen (%2)</translation>
+    </message>
+    <message>
+        <source>the reader could not transfer every shape of the file; what it could was imported</source>
+        <translation>der Leser konnte nicht jede Form der Datei übertragen; was er konnte, wurde importiert</translation>
+    </message>
+    <message>
+        <source>%1: cannot read the file as BREP (%2)</source>
+        <translation>%1: die Datei kann nicht als BREP gelesen werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot read the file as BREP (it is malformed, truncated or not BREP)</source>
+        <translation>%1: die Datei kann nicht als BREP gelesen werden (sie ist fehlerhaft, abgeschnitten oder kein BREP)</translation>
+    </message>
+    <message>
+        <source>it is unbounded (an infinite surface), so it cannot be tessellated</source>
+        <translation>sie ist unbegrenzt (eine unendliche Fläche) und kann daher nicht trianguliert werden</translation>
+    </message>
+    <message>
+        <source>its bounding box is empty or unbounded, so it cannot be tessellated</source>
+        <translation>ihr Begrenzungsquader ist leer oder unbegrenzt, daher kann sie nicht trianguliert werden</translation>
+    </message>
+    <message numerus="yes">
+        <source>none of its %n face(s) could be tessellated</source>
+        <translation>
+            <numerusform>ihre %n Fläche konnte nicht trianguliert werden</numerusform>
+            <numerusform>keine ihrer %n Flächen konnte trianguliert werden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>&quot;%1&quot;: %2 of %n face(s) could not be tessellated and are missing</source>
+        <translation>
+            <numerusform>„%1“: %2 von %n Fläche konnte nicht trianguliert werden und fehlt</numerusform>
+            <numerusform>„%1“: %2 von %n Flächen konnten nicht trianguliert werden und fehlen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>tessellation failed (%1)</source>
+        <translation>Triangulierung fehlgeschlagen (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n shape(s) of only curves or points (construction geometry) were left out</source>
+        <translation>
+            <numerusform>%n Form nur aus Kurven oder Punkten (Konstruktionsgeometrie) wurde ausgelassen</numerusform>
+            <numerusform>%n Formen nur aus Kurven oder Punkten (Konstruktionsgeometrie) wurden ausgelassen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: the file contains no shapes</source>
+        <translation>%1: die Datei enthält keine Formen</translation>
+    </message>
+    <message>
+        <source>%1: %2 triangles exceed the import limit of %3 (try a larger deflection)</source>
+        <translation>%1: %2 Dreiecke überschreiten die Importgrenze von %3 (versuchen Sie eine größere Abweichung)</translation>
+    </message>
+    <message>
+        <source>%1: STEP, IGES and BREP files are read through Open CASCADE, which this build of Unbolt does not have (rebuild with -DUNBOLT_OCCT=ON, or convert the file to glTF)</source>
+        <translation>%1: STEP-, IGES- und BREP-Dateien werden mit Open CASCADE gelesen, das diese Unbolt-Version nicht enthält (mit -DUNBOLT_OCCT=ON neu bauen oder die Datei nach glTF umwandeln)</translation>
     </message>
 </context>
 <context>

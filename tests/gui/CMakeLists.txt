@@ -10,9 +10,16 @@ target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_D
   UNBOLT_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 unbolt_qt_defaults(unbolt_gui_test_support)
 
-foreach(name main_window_test panels_test language_test)
+set(_unbolt_gui_tests main_window_test panels_test language_test)
+if(UNBOLT_HAVE_OCCT)
+  list(APPEND _unbolt_gui_tests cad_import_gui_test)  # writes its STEP file with Open CASCADE
+endif()
+foreach(name ${_unbolt_gui_tests})
   add_executable(unbolt_gui_${name} ${name}.cpp)
   target_link_libraries(unbolt_gui_${name} PRIVATE unbolt_gui_test_support)
+  if(name STREQUAL "cad_import_gui_test")
+    target_link_libraries(unbolt_gui_${name} PRIVATE unbolt_cad_test_files)
+  endif()
   set_target_properties(unbolt_gui_${name} PROPERTIES AUTOMOC ON)
   unbolt_qt_defaults(unbolt_gui_${name})
   add_test(NAME unbolt_gui_${name} COMMAND unbolt_gui_${name})
