@@ -11,6 +11,9 @@ add_library(unbolt_model STATIC
   src/document_commands.cpp
   src/example_assembly.cpp
   src/geometry_identity.cpp
+  src/import_support.cpp
+  src/import_support.h
+  src/cad_import.h
   src/gltf_writer.cpp
   src/part_commands.cpp
   src/parts_tree_model.cpp
@@ -47,6 +50,19 @@ target_link_libraries(unbolt_model
   PUBLIC unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
   PRIVATE assimp::assimp)
 set_target_properties(unbolt_model PROPERTIES AUTOMOC ON)
+# STEP, IGES and BREP import: one translation unit, built only with Open CASCADE, as an object
+# library so that OCCT's headers and definitions reach that file alone (the model's other files
+# compile the same with and without OCCT, and share ccache entries between the two builds).
+if(UNBOLT_HAVE_OCCT)
+  add_library(unbolt_cad_import OBJECT src/cad_import.cpp)
+  target_include_directories(unbolt_cad_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(unbolt_cad_import PRIVATE unbolt::blocking Qt6::Core Eigen3::Eigen
+    $<BUILD_INTERFACE:unbolt::occt>)
+  target_link_libraries(unbolt_cad_import INTERFACE $<TARGET_PROPERTY:unbolt_occt,INTERFACE_LINK_LIBRARIES>)
+  unbolt_qt_defaults(unbolt_cad_import)
+  target_link_libraries(unbolt_model PRIVATE unbolt_cad_import)
+  set_source_files_properties(src/assembly_import.cpp PROPERTIES COMPILE_DEFINITIONS UNBOLT_HAVE_OCCT)
+endif()
 unbolt_qt_defaults(unbolt_model)
 
 # The .unbolt reader and writer on their own, so that the corruption test can build them again
