@@ -5,7 +5,6 @@
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/gpu/blocking_engine.h"
-#include "unbolt/gpu/contact_serialization.h"
 
 #include <cmath>
 #include <cstdio>
@@ -32,32 +31,14 @@ struct Options {
     std::vector<Case> cases;
     bool withoutCatalog = true;
     double withoutCatalogPartLimit = 1200;  // the uncatalogued run of bigger cases takes too long
-    std::string storePrefix;                // --write-store: where the last case's results go
 };
-
-// The results a plan benchmark on another machine needs (`unbolt-bench plan --import-store`):
-// PREFIX.store and PREFIX.contacts (the project file's serialized forms) and PREFIX.meta.
-bool writeStore(const std::string& prefix, const gpu::BlockingModel& model)
-{
-    const auto write = [](const std::string& path, const std::vector<std::uint8_t>& bytes) {
-        std::FILE* file = std::fopen(path.c_str(), "wb");
-        const bool ok = file && std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-        return (file ? std::fclose(file) == 0 : false) && ok;
-    };
-    char meta[256];
-    const int length = std::snprintf(meta, sizeof meta, "epsilon %.17g\ncontactDelta %.17g\nseconds %.17g\n",
-                                     model.epsilon, model.contactDelta, model.statistics.secondsTotal);
-    return write(prefix + ".store", model.store.serialize()) &&
-           write(prefix + ".contacts", gpu::serializeContacts(model.contacts)) &&
-           write(prefix + ".meta", std::vector<std::uint8_t>(meta, meta + length));
-}
 
 void usage()
 {
     std::fprintf(stderr,
                  "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
                  "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
-                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--write-store PREFIX]\n"
+                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]...\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
 
@@ -125,8 +106,6 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.primitives.groupCoplanar = false;
         } else if (a == "--no-cores") {
             options.settings.solidCores = false;
-        } else if (a == "--write-store") {
-            options.storePrefix = value();
         } else if (a == "--catalog-only") {
             options.withoutCatalog = false;
         } else if (a == "--case") {
@@ -199,8 +178,6 @@ int runBlocking(const std::vector<std::string>& arguments)
                           formatCount(double(s.raysByBounds)),
                       gpuSplit, without, ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
         std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
-        if (!options.storePrefix.empty() && !writeStore(options.storePrefix, model))
-            std::fprintf(stderr, "could not write %s.*\n", options.storePrefix.c_str());
     }
     std::printf("%s", table.toString().c_str());
     return 0;
