@@ -27,10 +27,13 @@ if(UNBOLT_GUI)
     src/main_window_docks.cpp
     src/main_window_planning.cpp
     src/main_window_project.cpp
+    src/main_window_tools.cpp
     src/preprocess_dialog.cpp
     src/preprocess_dialog.h
     src/preferences_dialog.cpp
     src/preferences_dialog.h
+    src/split_stack_dialog.cpp
+    src/split_stack_dialog.h
   )
   add_library(unbolt::editor ALIAS unbolt_editor)
   target_include_directories(unbolt_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -25,6 +25,8 @@ add_library(unbolt_model STATIC
   src/planner_order.h
   src/planner_stuck.cpp
   src/planner_stuck.h
+  src/motion_inspection.cpp
+  include/unbolt/model/motion_inspection.h
   src/planning_context.cpp
   include/unbolt/model/planning_context.h
   src/project.cpp

@@ -421,6 +421,128 @@
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
+    <message>
+        <source>&amp;Constraints</source>
+        <translation>&amp;Randbedingungen</translation>
+    </message>
+    <message>
+        <source>Removal</source>
+        <translation>Ausbau</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Pfad</translation>
+    </message>
+    <message>
+        <source>Set as &amp;Targets</source>
+        <translation>Als &amp;Ziele festlegen</translation>
+    </message>
+    <message>
+        <source>Plan only what it takes to remove the selected parts</source>
+        <translation>Nur planen, was zum Ausbau der gewählten Bauteile nötig ist</translation>
+    </message>
+    <message>
+        <source>&amp;Add to Targets</source>
+        <translation>Zu den Zielen &amp;hinzufügen</translation>
+    </message>
+    <message>
+        <source>C&amp;lear Targets</source>
+        <translation>Ziele &amp;entfernen</translation>
+    </message>
+    <message>
+        <source>Plan a full disassembly</source>
+        <translation>Eine vollständige Demontage planen</translation>
+    </message>
+    <message>
+        <source>Set as &amp;Base Part</source>
+        <translation>Als &amp;Basisteil festlegen</translation>
+    </message>
+    <message>
+        <source>The selected part never moves</source>
+        <translation>Das gewählte Bauteil bewegt sich nie</translation>
+    </message>
+    <message>
+        <source>Clear Base Part</source>
+        <translation>Basisteil entfernen</translation>
+    </message>
+    <message>
+        <source>&amp;Fuse Selected</source>
+        <translation>Auswahl &amp;verbinden</translation>
+    </message>
+    <message>
+        <source>&amp;Collapse Partition</source>
+        <translation>Baugruppe auf&amp;lösen</translation>
+    </message>
+    <message>
+        <source>&amp;Why Can&apos;t It Come Out?</source>
+        <translation>&amp;Warum geht es nicht heraus?</translation>
+    </message>
+    <message>
+        <source>The selected part&apos;s removal motions with their blockers; designate or exclude one</source>
+        <translation>Die Ausbaubewegungen des gewählten Bauteils mit ihren Blockierern; eine vorgeben oder ausschließen</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Path…</source>
+        <translation>&amp;Pfad zeichnen…</translation>
+    </message>
+    <message>
+        <source>Draw a cascaded removal path for the selected part</source>
+        <translation>Einen mehrteiligen Ausbaupfad für das gewählte Bauteil zeichnen</translation>
+    </message>
+    <message>
+        <source>Find &amp;Recurrences</source>
+        <translation>&amp;Wiederholungen finden</translation>
+    </message>
+    <message>
+        <source>Highlight every other group of parts that repeats the selection</source>
+        <translation>Jede andere Gruppe von Bauteilen hervorheben, die die Auswahl wiederholt</translation>
+    </message>
+    <message>
+        <source>Pro&amp;pagate Last Constraint</source>
+        <translation>Letzte Randbedingung über&amp;tragen</translation>
+    </message>
+    <message>
+        <source>Set the last fuse or removal action on every recurrence of the selection</source>
+        <translation>Die letzte Verbindung oder Ausbaubewegung auf jede Wiederholung der Auswahl übertragen</translation>
+    </message>
+    <message>
+        <source>&amp;Split Stack…</source>
+        <translation>Stapel &amp;teilen…</translation>
+    </message>
+    <message>
+        <source>Select the parts of a constellation first.</source>
+        <translation>Wählen Sie zuerst die Bauteile einer Konstellation aus.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n instance(s) of the selection&apos;s constellation, highlighted.</source>
+        <translation>
+            <numerusform>%n Vorkommen der Konstellation der Auswahl, hervorgehoben.</numerusform>
+            <numerusform>%n Vorkommen der Konstellation der Auswahl, hervorgehoben.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No recurrences: %1</source>
+        <translation>Keine Wiederholungen: %1</translation>
+    </message>
+    <message>
+        <source>Fuse parts or designate a removal action first, then propagate it.</source>
+        <translation>Verbinden Sie zuerst Bauteile oder geben Sie eine Ausbaubewegung vor und übertragen Sie sie dann.</translation>
+    </message>
+    <message>
+        <source>Cannot propagate: %1</source>
+        <translation>Übertragen nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>No other recurrence to propagate to.</source>
+        <translation>Keine weitere Wiederholung, auf die übertragen werden kann.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagated to %n recurrence(s).</source>
+        <translation>
+            <numerusform>Auf %n Wiederholung übertragen.</numerusform>
+            <numerusform>Auf %n Wiederholungen übertragen.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreferencesDialog</name>
@@ -470,6 +592,74 @@
     <message>
         <source>Cancelling…</source>
         <translation>Wird abgebrochen…</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::SplitStackDialog</name>
+    <message>
+        <source>Stack</source>
+        <translation>Stapel</translation>
+    </message>
+    <message>
+        <source>Split Stack</source>
+        <translation>Stapel teilen</translation>
+    </message>
+    <message>
+        <source>Select the separating parts (floors, plates) in the view or the parts tree; the parts between consecutive separators become partitions.</source>
+        <translation>Wählen Sie die trennenden Bauteile (Böden, Platten) in der Ansicht oder im Bauteilbaum; die Bauteile zwischen aufeinanderfolgenden Trennern werden zu Baugruppen.</translation>
+    </message>
+    <message>
+        <source>&amp;Use Selection</source>
+        <translation>&amp;Auswahl übernehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Name:</translation>
+    </message>
+    <message>
+        <source>Partition</source>
+        <translation>Baugruppe</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>&amp;Anwenden</translation>
+    </message>
+    <message>
+        <source>Preprocess the model first: the split needs the parts&apos; contacts.</source>
+        <translation>Verarbeiten Sie das Modell zuerst vor: Das Teilen braucht die Kontakte der Bauteile.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Separators: %n part(s)</source>
+        <translation>
+            <numerusform>Trenner: %n Bauteil</numerusform>
+            <numerusform>Trenner: %n Bauteile</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil</numerusform>
+            <numerusform>%n Bauteile</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No separators selected yet.</source>
+        <translation>Noch keine Trenner ausgewählt.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n partition(s) to fuse.</source>
+        <translation>
+            <numerusform>%n Baugruppe zu verbinden.</numerusform>
+            <numerusform>%n Baugruppen zu verbinden.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Parts reaching across a separator stay free: %1.</source>
+        <translation>Bauteile, die über einen Trenner reichen, bleiben frei: %1.</translation>
     </message>
 </context>
 <context>
@@ -737,6 +927,167 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>&amp;Show</source>
         <translation>&amp;Einblenden</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::PathPanel</name>
+    <message>
+        <source>Directions: world axes</source>
+        <translation>Richtungen: Weltachsen</translation>
+    </message>
+    <message>
+        <source>Directions: the part&apos;s principal axes</source>
+        <translation>Richtungen: Hauptachsen des Bauteils</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Last segment continues to &amp;infinity</source>
+        <translation>Letzter Abschnitt führt ins &amp;Unendliche</translation>
+    </message>
+    <message>
+        <source>Follow:</source>
+        <translation>Folgen:</translation>
+    </message>
+    <message>
+        <source>Remove &amp;Last</source>
+        <translation>&amp;Letzten entfernen</translation>
+    </message>
+    <message>
+        <source>C&amp;lear</source>
+        <translation>L&amp;eeren</translation>
+    </message>
+    <message>
+        <source>&amp;Designate Path</source>
+        <translation>Pfad &amp;vorgeben</translation>
+    </message>
+    <message>
+        <source>Preprocess the model to draw removal paths.</source>
+        <translation>Verarbeiten Sie das Modell vor, um Ausbaupfade zu zeichnen.</translation>
+    </message>
+    <message>
+        <source>Select one part or one fused partition, then click directions in the view.</source>
+        <translation>Wählen Sie ein Bauteil oder eine verbundene Baugruppe und klicken Sie dann Richtungen in der Ansicht an.</translation>
+    </message>
+    <message>
+        <source>Path of %1: click a blue direction in the view to add a segment.</source>
+        <translation>Pfad von %1: Klicken Sie eine blaue Richtung in der Ansicht an, um einen Abschnitt anzufügen.</translation>
+    </message>
+    <message>
+        <source>The path is free.</source>
+        <translation>Der Pfad ist frei.</translation>
+    </message>
+    <message>
+        <source>Segment %1 collides with %2.</source>
+        <translation>Abschnitt %1 stößt an %2.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::RemovalPanel</name>
+    <message>
+        <source>Principal axis %1</source>
+        <translation>Hauptachse %1</translation>
+    </message>
+    <message>
+        <source>World %1</source>
+        <translation>Welt %1</translation>
+    </message>
+    <message>
+        <source>Dual: %1 then %2</source>
+        <translation>Zweiteilig: %1, dann %2</translation>
+    </message>
+    <message>
+        <source>Direction %1</source>
+        <translation>Richtung %1</translation>
+    </message>
+    <message>
+        <source>Vector %1</source>
+        <translation>Vektor %1</translation>
+    </message>
+    <message>
+        <source>Path of %1 segments</source>
+        <translation>Pfad aus %1 Abschnitten</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>Blocked by</source>
+        <translation>Blockiert durch</translation>
+    </message>
+    <message>
+        <source>&amp;Designate</source>
+        <translation>&amp;Vorgeben</translation>
+    </message>
+    <message>
+        <source>Make the chosen motion the unit&apos;s removal action</source>
+        <translation>Die gewählte Bewegung zur Ausbaubewegung der Einheit machen</translation>
+    </message>
+    <message>
+        <source>E&amp;xclude Direction</source>
+        <translation>Richtung a&amp;usschließen</translation>
+    </message>
+    <message>
+        <source>Never use the chosen motion&apos;s direction, for any part (e.g. no tool from below)</source>
+        <translation>Die Richtung der gewählten Bewegung für kein Bauteil verwenden (z. B. kein Werkzeug von unten)</translation>
+    </message>
+    <message>
+        <source>within</source>
+        <translation>innerhalb</translation>
+    </message>
+    <message>
+        <source>Vector:</source>
+        <translation>Vektor:</translation>
+    </message>
+    <message>
+        <source>Designate &amp;Vector</source>
+        <translation>V&amp;ektor vorgeben</translation>
+    </message>
+    <message>
+        <source>Exclude V&amp;ector</source>
+        <translation>Vektor aus&amp;schließen</translation>
+    </message>
+    <message>
+        <source>Preprocess the model to see how its parts come out.</source>
+        <translation>Verarbeiten Sie das Modell vor, um zu sehen, wie seine Bauteile herauskommen.</translation>
+    </message>
+    <message>
+        <source>Select one part or one fused partition to see its removal motions.</source>
+        <translation>Wählen Sie ein Bauteil oder eine verbundene Baugruppe, um ihre Ausbaubewegungen zu sehen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: blockers among the parts present when the plan removes it (%n removed before).</source>
+        <translation>
+            <numerusform>%1: Blockierer unter den Bauteilen, die noch da sind, wenn der Plan es ausbaut (%n vorher ausgebaut).</numerusform>
+            <numerusform>%1: Blockierer unter den Bauteilen, die noch da sind, wenn der Plan es ausbaut (%n vorher ausgebaut).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The motions could not be computed: %1</source>
+        <translation>Die Bewegungen ließen sich nicht berechnen: %1</translation>
+    </message>
+    <message>
+        <source>excluded direction</source>
+        <translation>ausgeschlossene Richtung</translation>
+    </message>
+    <message>
+        <source>free</source>
+        <translation>frei</translation>
+    </message>
+    <message>
+        <source>%1 is free.</source>
+        <translation>%1 ist frei.</translation>
+    </message>
+    <message>
+        <source>%1 is blocked by %2.</source>
+        <translation>%1 wird blockiert durch %2.</translation>
     </message>
 </context>
 <context>

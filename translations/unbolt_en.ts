@@ -38,6 +38,44 @@
             <numerusform>%n parts selected</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n instance(s) of the selection&apos;s constellation, highlighted.</source>
+        <translation>
+            <numerusform>%n instance of the selection&apos;s constellation, highlighted.</numerusform>
+            <numerusform>%n instances of the selection&apos;s constellation, highlighted.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagated to %n recurrence(s).</source>
+        <translation>
+            <numerusform>Propagated to %n recurrence.</numerusform>
+            <numerusform>Propagated to %n recurrences.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::SplitStackDialog</name>
+    <message numerus="yes">
+        <source>Separators: %n part(s)</source>
+        <translation>
+            <numerusform>Separators: %n part</numerusform>
+            <numerusform>Separators: %n parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s)</source>
+        <translation>
+            <numerusform>%n part</numerusform>
+            <numerusform>%n parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n partition(s) to fuse.</source>
+        <translation>
+            <numerusform>%n partition to fuse.</numerusform>
+            <numerusform>%n partitions to fuse.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>unbolt::model::ConstraintListModel</name>
@@ -53,6 +91,16 @@
         <translation>
             <numerusform>path of %n segment</numerusform>
             <numerusform>path of %n segments</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::RemovalPanel</name>
+    <message numerus="yes">
+        <source>%1: blockers among the parts present when the plan removes it (%n removed before).</source>
+        <translation>
+            <numerusform>%1: blockers among the parts present when the plan removes it (%n removed before).</numerusform>
+            <numerusform>%1: blockers among the parts present when the plan removes it (%n removed before).</numerusform>
         </translation>
     </message>
 </context>

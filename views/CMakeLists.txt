@@ -7,6 +7,7 @@ add_library(unbolt_views STATIC
   include/unbolt/views/part_selection.h
   src/part_selection.cpp
   src/panel_placeholder.h
+  src/part_names.h
   include/unbolt/views/parts_panel.h
   src/parts_panel.cpp
   include/unbolt/views/statistics_panel.h
@@ -16,6 +17,16 @@ add_library(unbolt_views STATIC
   # The 3D viewport, in layers: widget adapter -> view (camera, tools) -> render list -> GL.
   include/unbolt/views/viewport_widget.h
   src/viewport_widget.cpp
+  # Tools drawn over the viewport: the overlay interface, removal arrows, the path preview.
+  include/unbolt/views/viewport_overlay.h
+  include/unbolt/views/motion_arrows.h
+  src/motion_arrows.cpp
+  include/unbolt/views/path_preview.h
+  src/path_preview.cpp
+  include/unbolt/views/removal_panel.h
+  src/removal_panel.cpp
+  include/unbolt/views/path_panel.h
+  src/path_panel.cpp
   include/unbolt/views/offscreen_view.h
   src/offscreen_view.cpp
   include/unbolt/views/assembly_view.h

@@ -2,9 +2,11 @@
 #include "main_window.h"
 
 #include "auto_planner.h"
+#include "unbolt/model/motion_inspection.h"
 #include "unbolt/views/part_selection.h"
 
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QEvent>
 #include <QLabel>
 #include <QSettings>
@@ -28,6 +30,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createDocks();
     createActions();
     addViewportActions();
+    createConstraintTools();
     connect(m_planner, &AutoPlanner::planningStarted, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planned, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planFailed, this, &MainWindow::showPlanStatus);
@@ -56,7 +59,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         resize(1440, 900);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // Closing hides the docks: their tools must not ask this half-destroyed window for motions.
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        disconnect(dock, &QDockWidget::visibilityChanged, nullptr, nullptr);
+}
 
 const model::Assembly* MainWindow::assembly() const
 {

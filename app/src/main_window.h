@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QAction;
@@ -20,11 +21,17 @@ class QLabel;
 class QMenu;
 class QTimer;
 
+namespace unbolt::model {
+class MotionInspector;
+}
+
 namespace unbolt::views {
 class ConstraintsPanel;
 class DiagnosticsPanel;
 class PartSelection;
 class PartsPanel;
+class PathPanel;
+class RemovalPanel;
 class StatisticsPanel;
 class StepsPanel;
 class ViewportWidget;
@@ -63,6 +70,16 @@ public:
     QStringList recentFiles() const;
     static constexpr int kMaxRecentFiles = 10;
 
+    // main_window_tools.cpp: the constraint tools. Find Recurrences highlights every instance
+    // of the selection's constellation; Propagate Last Constraint sets the last fuse or
+    // removal action on each (false, with a status message, when there is nothing to do).
+    void findRecurrences();
+    bool propagateLastConstraint();
+    int lastRecurrenceCount() const { return m_lastRecurrenceCount; }
+    // The on-demand motion queries of the tools, for the project's blocking data (built on
+    // first use; null without blocking data).
+    const model::MotionInspector* motionInspector();
+
 protected:
     void closeEvent(QCloseEvent* event) override;
     // QEvent::LanguageChange: every text of the window, its menus, docks and toolbars anew.
@@ -95,6 +112,11 @@ private:
     // can take the placeholder's place.
     QWidget* createCentralView();  // main_window_central.cpp: the 3D viewport
     void addViewportActions();
+    // main_window_tools.cpp
+    void createConstraintTools();
+    void updateConstraintActions();
+    void editTargets(std::vector<std::uint32_t> targets);
+    void editBasePart(std::optional<std::uint32_t> part);
     // main_window_project.cpp
     void chooseProjectToOpen();
     void chooseProjectToSaveAs();
@@ -121,6 +143,11 @@ private:
     views::DiagnosticsPanel* m_diagnosticsPanel = nullptr;
     views::StatisticsPanel* m_statisticsPanel = nullptr;
     views::ViewportWidget* m_viewport = nullptr;
+    views::RemovalPanel* m_removalPanel = nullptr;
+    views::PathPanel* m_pathPanel = nullptr;
+    std::unique_ptr<model::MotionInspector> m_inspector;
+    std::vector<QAction*> m_constraintActions;
+    int m_lastRecurrenceCount = 0;
     QLabel* m_planStatus = nullptr;
     QLabel* m_selectionStatus = nullptr;
 

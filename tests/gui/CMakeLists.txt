@@ -10,7 +10,7 @@ target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_D
   UNBOLT_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 unbolt_qt_defaults(unbolt_gui_test_support)
 
-foreach(name main_window_test panels_test language_test)
+foreach(name main_window_test panels_test language_test editing_tools_test)
   add_executable(unbolt_gui_${name} ${name}.cpp)
   target_link_libraries(unbolt_gui_${name} PRIVATE unbolt_gui_test_support)
   set_target_properties(unbolt_gui_${name} PROPERTIES AUTOMOC ON)

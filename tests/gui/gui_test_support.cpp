@@ -18,8 +18,13 @@ namespace unbolt::test {
 
 QString writeExample(const QTemporaryDir& dir, const char* kind)
 {
+    return writeExample(dir, kind, {});
+}
+
+QString writeExample(const QTemporaryDir& dir, const char* kind, const examples::Parameters& parameters)
+{
     const QString path = dir.filePath(QString::fromLatin1(kind) + QStringLiteral(".glb"));
-    model::writeGltf(model::assemblyFromExample(examples::generate(kind)), path);
+    model::writeGltf(model::assemblyFromExample(examples::generate(kind, parameters)), path);
     return path;
 }
 
@@ -30,6 +35,20 @@ void useCoarsePreprocessing(app::MainWindow& window)
     settings.denseResolution = 5;
     settings.dualMidpoints = 8;
     window.project()->undoStack()->push(new model::SetPreprocessingSettingsCommand(window.project(), settings));
+}
+
+std::unique_ptr<app::MainWindow> plannedWindow(const QTemporaryDir& dir, const char* kind,
+                                               const examples::Parameters& parameters)
+{
+    auto window = std::make_unique<app::MainWindow>();
+    window->resize(1440, 900);
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get()))
+        return nullptr;
+    useCoarsePreprocessing(*window);
+    if (!window->importModel(writeExample(dir, kind, parameters)) || !waitForPlan(*window))
+        return nullptr;
+    return window;
 }
 
 bool waitForPlan(app::MainWindow& window)

@@ -103,9 +103,9 @@ private Q_SLOTS:
 
         pickLanguage(*window, QStringLiteral("Deutsch"));
         QCOMPARE(unbolt::app::storedLanguage(), QStringLiteral("de"));
-        QCOMPARE(menuTitles(*window),
-                 (QStringList{QStringLiteral("&Datei"), QStringLiteral("&Bearbeiten"), QStringLiteral("&Ansicht"),
-                              QStringLiteral("&Planung"), QStringLiteral("&Hilfe")}));
+        QCOMPARE(menuTitles(*window), (QStringList{QStringLiteral("&Datei"), QStringLiteral("&Bearbeiten"),
+                                                   QStringLiteral("&Ansicht"), QStringLiteral("&Planung"),
+                                                   QStringLiteral("&Randbedingungen"), QStringLiteral("&Hilfe")}));
         QCOMPARE(dockTitle(*window, "partsDock"), QStringLiteral("Bauteile"));
         QCOMPARE(dockTitle(*window, "constraintsDock"), QStringLiteral("Randbedingungen"));
         QCOMPARE(dockTitle(*window, "stepsDock"), QStringLiteral("Schritte"));
@@ -123,7 +123,7 @@ private Q_SLOTS:
         pickLanguage(*window, QStringLiteral("English"));
         QCOMPARE(menuTitles(*window),
                  (QStringList{QStringLiteral("&File"), QStringLiteral("&Edit"), QStringLiteral("&View"),
-                              QStringLiteral("&Plan"), QStringLiteral("&Help")}));
+                              QStringLiteral("&Plan"), QStringLiteral("&Constraints"), QStringLiteral("&Help")}));
         QCOMPARE(dockTitle(*window, "partsDock"), QStringLiteral("Parts"));
         QCOMPARE(dockTitle(*window, "stepsDock"), QStringLiteral("Steps"));
         QCOMPARE(stepsHeader(*window, 0), QStringLiteral("Step"));

@@ -11,6 +11,7 @@ add_executable(unbolt_model_tests
   geometry_identity_test.cpp
   gltf_writer_test.cpp
   item_models_test.cpp
+  motion_inspection_test.cpp
   project_file_test.cpp
   project_fixtures.cpp
   project_fixtures.h

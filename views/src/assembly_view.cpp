@@ -5,7 +5,9 @@
 #include "assembly_renderer.h"
 #include "unbolt/model/project.h"
 #include "unbolt/views/part_selection.h"
+#include "unbolt/views/viewport_overlay.h"
 
+#include <QPainter>
 #include <QSurfaceFormat>
 
 #include <algorithm>
@@ -69,6 +71,56 @@ void AssemblyView::resize(QSize logicalPixels, qreal devicePixelRatio)
 void AssemblyView::refillRenderList()
 {
     fillRenderList(assembly(), m_display, m_selection, m_renderList);
+    if (m_previewParts.empty())
+        return;
+    for (InstanceData& instance : m_renderList.instances)
+        if (std::binary_search(m_previewParts.begin(), m_previewParts.end(), instance.part))
+            for (int k = 0; k < 3; ++k)
+                instance.translation[k] += float(m_previewOffset[k]);
+}
+
+// --- Overlays.
+
+void AssemblyView::addOverlay(ViewportOverlay* overlay)
+{
+    if (!overlay || std::find(m_overlays.begin(), m_overlays.end(), overlay) != m_overlays.end())
+        return;
+    m_overlays.push_back(overlay);
+    connect(overlay, &ViewportOverlay::changed, this, &AssemblyView::repaintNeeded);
+    connect(overlay, &QObject::destroyed, this, [this, overlay] {
+        std::erase(m_overlays, overlay);
+        if (m_hoveredOverlay == overlay)
+            m_hoveredOverlay = nullptr;
+        emit repaintNeeded();
+    });
+    emit repaintNeeded();
+}
+
+void AssemblyView::removeOverlay(ViewportOverlay* overlay)
+{
+    if (std::find(m_overlays.begin(), m_overlays.end(), overlay) == m_overlays.end())
+        return;
+    disconnect(overlay, nullptr, this, nullptr);
+    if (m_hoveredOverlay == overlay) {
+        overlay->leave();
+        m_hoveredOverlay = nullptr;
+    }
+    std::erase(m_overlays, overlay);
+    emit repaintNeeded();
+}
+
+void AssemblyView::paintOverlays(QPainter& painter) const
+{
+    for (const ViewportOverlay* overlay : m_overlays)
+        overlay->paint(painter, m_camera);
+}
+
+void AssemblyView::setPreviewOffset(std::vector<std::uint32_t> parts, const Eigen::Vector3d& offset)
+{
+    std::sort(parts.begin(), parts.end());
+    m_previewParts = std::move(parts);
+    m_previewOffset = offset;
+    emit repaintNeeded();
 }
 
 void AssemblyView::paintGL(unsigned framebuffer)

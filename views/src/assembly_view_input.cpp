@@ -3,6 +3,7 @@
 #include "unbolt/views/assembly_view.h"
 
 #include "unbolt/views/part_selection.h"
+#include "unbolt/views/viewport_overlay.h"
 
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -66,10 +67,19 @@ void AssemblyView::mouseMove(QMouseEvent* event)
     case Drag::Box:
         emit repaintNeeded();
         break;
-    case Drag::None:
+    case Drag::None: {
+        // The overlay under the pointer takes it from the parts, the last added first.
+        ViewportOverlay* taken = nullptr;
+        for (auto it = m_overlays.rbegin(); it != m_overlays.rend() && !taken; ++it)
+            if ((*it)->hover(QPointF(position), m_camera))
+                taken = *it;
+        if (m_hoveredOverlay && m_hoveredOverlay != taken)
+            m_hoveredOverlay->leave();
+        m_hoveredOverlay = taken;
         if (m_selection)
-            m_selection->setHovered(partAt(position));
+            m_selection->setHovered(taken ? std::nullopt : partAt(position));
         break;
+    }
     case Drag::Pending:
         break;
     }
@@ -82,7 +92,11 @@ void AssemblyView::mouseRelease(QMouseEvent* event)
         return;
     if (m_drag == Drag::Pending && m_dragButton == Qt::LeftButton)
         finishClick(event);
-    else if (m_drag == Drag::Box)
+    else if (m_drag == Drag::Pending && m_dragButton == Qt::RightButton) {
+        const QPoint pixel = event->position().toPoint();
+        const std::optional<std::uint32_t> part = partAt(pixel);
+        emit contextMenuRequested(pixel, part ? int(*part) : -1);
+    } else if (m_drag == Drag::Box)
         finishBox(event);
     m_drag = Drag::None;
     m_dragButton = Qt::NoButton;
@@ -92,6 +106,9 @@ void AssemblyView::mouseRelease(QMouseEvent* event)
 
 void AssemblyView::finishClick(QMouseEvent* event)
 {
+    for (auto it = m_overlays.rbegin(); it != m_overlays.rend(); ++it)
+        if ((*it)->click(event->position(), m_camera))
+            return;
     if (!m_selection)
         return;
     const std::optional<std::uint32_t> part = partAt(event->position().toPoint());
@@ -134,6 +151,10 @@ void AssemblyView::zoomSteps(double notches)
 
 void AssemblyView::pointerLeft()
 {
+    if (m_hoveredOverlay) {
+        m_hoveredOverlay->leave();
+        m_hoveredOverlay = nullptr;
+    }
     if (m_selection && m_drag == Drag::None)
         m_selection->setHovered(std::nullopt);
 }

@@ -2,6 +2,7 @@
 #include "unbolt/views/diagnostics_panel.h"
 
 #include "panel_placeholder.h"
+#include "part_names.h"
 
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/views/part_selection.h"
@@ -71,10 +72,7 @@ void DiagnosticsPanel::setPlanError(const QString& error)
 
 QString DiagnosticsPanel::names(const std::vector<std::uint32_t>& parts) const
 {
-    QStringList list;
-    for (std::uint32_t p : parts)
-        list << m_project->assembly().parts[p].name;
-    return list.join(QStringLiteral(", "));
+    return partNames(m_project->assembly(), parts);
 }
 
 QTreeWidgetItem* DiagnosticsPanel::addSection(const QString& title, int count)

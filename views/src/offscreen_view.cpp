@@ -1,6 +1,8 @@
 // The offscreen 3D view (see offscreen_view.h).
 #include "unbolt/views/offscreen_view.h"
 
+#include <QPainter>
+
 #include <QCoreApplication>
 #include <QOpenGLFramebufferObject>
 
@@ -66,7 +68,10 @@ QImage OffscreenView::renderImage(QSize size)
     // toImage resolves the multisampled buffer and flips GL's bottom-up rows to QImage's.
     QImage image = m_framebuffer->toImage();
     m_context.doneCurrent();
-    return image.convertToFormat(QImage::Format_RGB32);
+    image = image.convertToFormat(QImage::Format_RGB32);
+    QPainter painter(&image);  // the tools' overlays, as the viewport paints them
+    m_view.paintOverlays(painter);
+    return image;
 }
 
 }  // namespace unbolt::views

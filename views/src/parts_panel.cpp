@@ -301,6 +301,10 @@ void PartsPanel::showContextMenu(const QPoint& position)
     menu.addAction(m_renameAction);
     menu.addAction(m_hideAction);
     menu.addAction(m_showAction);
+    if (!m_contextActions.isEmpty()) {
+        menu.addSeparator();
+        menu.addActions(m_contextActions);
+    }
     menu.exec(m_tree->viewport()->mapToGlobal(position));
 }
 

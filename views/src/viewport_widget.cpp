@@ -4,6 +4,7 @@
 #include "unbolt/views/part_selection.h"
 
 #include <QAction>
+#include <QContextMenuEvent>
 #include <QEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -12,6 +13,31 @@
 #include <QSignalBlocker>
 
 namespace unbolt::views {
+namespace {
+
+// The tools' overlays, painted by a transparent raster widget over the GL one (the widget
+// stack composes them), so they need no GL state of their own and show in grabs too.
+class OverlayLayer : public QWidget {
+public:
+    OverlayLayer(AssemblyView* view, QWidget* parent) : QWidget(parent), m_view(view)
+    {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+        setFocusPolicy(Qt::NoFocus);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        QPainter painter(this);
+        m_view->paintOverlays(painter);
+    }
+
+private:
+    AssemblyView* m_view;
+};
+
+}  // namespace
 
 ViewportWidget::ViewportWidget(model::Project* project, PartSelection* selection, QWidget* parent)
     : QOpenGLWidget(parent), m_selection(selection), m_view(new AssemblyView(project, selection, this))
@@ -22,6 +48,18 @@ ViewportWidget::ViewportWidget(model::Project* project, PartSelection* selection
     setMinimumSize(160, 120);
     m_view->setSurface(this);
     connect(m_view, &AssemblyView::repaintNeeded, this, qOverload<>(&QWidget::update));
+    connect(m_view, &AssemblyView::contextMenuRequested, this, &ViewportWidget::contextMenuRequested);
+    m_overlayLayer = new OverlayLayer(m_view, this);
+    m_overlayLayer->setGeometry(rect());
+    connect(m_view, &AssemblyView::repaintNeeded, m_overlayLayer, qOverload<>(&QWidget::update));
+}
+
+void ViewportWidget::contextMenuEvent(QContextMenuEvent* event)
+{
+    // A right click is the view's (it opens the menu on release, as a right drag pans); the
+    // menu key opens it over the middle of the view, for the selection as it is.
+    if (event->reason() == QContextMenuEvent::Keyboard)
+        emit contextMenuRequested(rect().center(), -1);
 }
 
 ViewportWidget::~ViewportWidget()
@@ -69,6 +107,7 @@ void ViewportWidget::paintGL()
 void ViewportWidget::resizeGL(int, int)
 {
     m_view->resize(size(), devicePixelRatioF());
+    m_overlayLayer->setGeometry(rect());
 }
 
 unsigned ViewportWidget::makeContextCurrent()

@@ -18,6 +18,7 @@ public:
     FusePartsCommand(Project* project, Partition partition, QUndoCommand* parent = nullptr);
     void redo() override;
     void undo() override;
+    const Partition& partition() const { return m_partition; }  // for "propagate the last constraint"
 
 private:
     Partition m_partition;
@@ -42,6 +43,7 @@ public:
     DesignateMotionCommand(Project* project, DesignatedMotion designated, QUndoCommand* parent = nullptr);
     void redo() override;
     void undo() override;
+    const DesignatedMotion& designated() const { return m_designated; }
 
 private:
     DesignatedMotion m_designated;

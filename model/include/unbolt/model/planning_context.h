@@ -25,6 +25,7 @@ public:
     PlanningContext& operator=(const PlanningContext&) = delete;
 
     const gpu::Scene& scene() const { return m_scene; }
+    const std::vector<gpu::PreparedGeometry>& geometries() const { return m_geometries; }
     const StoreUnitMotions& motions() const { return *m_motions; }
     const Planner& planner() const { return *m_planner; }
 

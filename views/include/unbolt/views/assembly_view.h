@@ -22,6 +22,7 @@
 #include <vector>
 
 class QMouseEvent;
+class QPainter;
 class QSurfaceFormat;
 class QWheelEvent;
 
@@ -34,6 +35,7 @@ namespace unbolt::views {
 
 class AssemblyRenderer;
 class PartSelection;
+class ViewportOverlay;
 
 // What a view draws into: it makes the GL context current for picks outside a paint.
 class ViewSurface {
@@ -87,6 +89,17 @@ public:
     PartDisplay display(std::uint32_t part) const;
     bool isDrawn(std::uint32_t part) const;
 
+    // --- Tools' overlays (viewport_overlay.h), painted in the order added, offered the pointer
+    // last added first. The view does not own them; a destroyed overlay leaves by itself.
+    void addOverlay(ViewportOverlay* overlay);
+    void removeOverlay(ViewportOverlay* overlay);
+    void paintOverlays(QPainter& painter) const;
+    // Draws `parts` moved by `offset` (a tool's preview: the unit along a drawn path); the
+    // document is not changed. An empty list ends the preview.
+    void setPreviewOffset(std::vector<std::uint32_t> parts, const Eigen::Vector3d& offset);
+    const std::vector<std::uint32_t>& previewParts() const { return m_previewParts; }
+    const Eigen::Vector3d& previewOffset() const { return m_previewOffset; }
+
     // --- Picking, in logical pixels; only parts drawn opaque are picked.
     std::optional<std::uint32_t> partAt(QPoint pixel);
     std::vector<std::uint32_t> partsIn(const QRect& rect);  // sorted, unique
@@ -105,6 +118,9 @@ public:
 signals:
     // Something the frame shows changed: the surface should repaint.
     void repaintNeeded();
+    // A right click (no drag) at `pixel`, over `part` (−1: the background): the surface
+    // shows the editor's context menu there.
+    void contextMenuRequested(QPoint pixel, int part);
 
 private:
     enum class Drag { None, Pending, Orbit, Pan, Box };
@@ -135,6 +151,10 @@ private:
     Qt::KeyboardModifiers m_pressModifiers;
     QPoint m_pressPosition;
     QPoint m_lastPosition;
+    std::vector<ViewportOverlay*> m_overlays;
+    ViewportOverlay* m_hoveredOverlay = nullptr;
+    std::vector<std::uint32_t> m_previewParts;  // sorted
+    Eigen::Vector3d m_previewOffset = Eigen::Vector3d::Zero();
 };
 
 }  // namespace unbolt::views

@@ -37,6 +37,8 @@ public:
     void collapseSelectedPartitions();
     void renameCurrent();
     void setSelectionVisible(bool visible);
+    // Actions of the window's tools, added to the tree's context menu after its own.
+    void addContextActions(const QList<QAction*>& actions) { m_contextActions = actions; }
 
 protected:
     // QEvent::LanguageChange: headers, placeholders and buttons anew.
@@ -61,6 +63,7 @@ private:
     QAction* m_renameAction;
     QAction* m_hideAction;
     QAction* m_showAction;
+    QList<QAction*> m_contextActions;
     bool m_syncing = false;  // a selection change that this panel itself makes
 };
 

@@ -36,6 +36,11 @@ public:
     // StandardView), the few that belong on a toolbar the property "toolbar".
     QList<QAction*> createViewActions(QObject* parent);
 
+signals:
+    // A right click over `pixel` (widget coordinates) and `part` (−1: the background), or the
+    // menu key (the middle of the view, −1).
+    void contextMenuRequested(QPoint pixel, int part);
+
 public slots:
     void fitAll() { m_view->fitAll(); }
     void fitSelection() { m_view->fitSelection(); }
@@ -57,6 +62,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
     void changeEvent(QEvent* event) override;
 
 private:
@@ -71,6 +77,7 @@ private:
     PartSelection* m_selection;
     AssemblyView* m_view;
     QRubberBand* m_rubberBand = nullptr;
+    QWidget* m_overlayLayer = nullptr;  // the tools' overlays, over the GL surface
     QString m_glError;
 };
 
