@@ -25,6 +25,7 @@
 #include <QContextMenuEvent>
 #include <QDockWidget>
 #include <QMenu>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QSettings>
 #include <QSlider>
@@ -216,8 +217,11 @@ private Q_SLOTS:
         for (const views::MotionArrow& arrow : panel->arrows()->arrows()) {
             if (arrow.state != views::MotionArrow::State::Blocked)
                 continue;
-            QTest::mouseMove(viewport, onArrow(arrow, camera));
-            QCoreApplication::processEvents();
+            // A move event of its own, not the pointer of a display other tests may share.
+            const QPoint at = onArrow(arrow, camera);
+            QMouseEvent move(QEvent::MouseMove, QPointF(at), QPointF(viewport->mapToGlobal(at)), Qt::NoButton,
+                             Qt::NoButton, Qt::NoModifier);
+            QCoreApplication::sendEvent(viewport, &move);
             const std::optional<std::size_t> hovered = panel->arrows()->hovered();
             if (hovered && panel->arrows()->arrows()[*hovered].state == views::MotionArrow::State::Blocked) {
                 QCOMPARE(window->partSelection()->highlighted(), panel->arrows()->arrows()[*hovered].blockers);

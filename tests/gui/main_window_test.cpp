@@ -78,7 +78,7 @@ private Q_SLOTS:
         for (QAction* menu : window.menuBar()->actions())
             menus << menu->text().remove(QLatin1Char('&'));
         QCOMPARE(menus, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("View"),
-                                     QStringLiteral("Plan"), QStringLiteral("Help")}));
+                                     QStringLiteral("Plan"), QStringLiteral("Constraints"), QStringLiteral("Help")}));
         saveScreenshot(window, QStringLiteral("main-window-empty"));
     }
 
