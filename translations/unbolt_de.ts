@@ -4,11 +4,11 @@
 <context>
     <name>unbolt::app::Cli</name>
     <message>
-        <source>--deflection takes a length &gt; 0 in model units or a percentage of the part&apos;s size (0.2%), not &quot;%1&quot;</source>
+        <source>--deflection takes a length &gt; 0 in model units or a percentage of the part's size (0.2%), not "%1"</source>
         <translation>--deflection erwartet eine Länge &gt; 0 in Modelleinheiten oder einen Prozentsatz der Bauteilgröße (0.2%), nicht „%1“</translation>
     </message>
     <message>
-        <source>--angular-deflection takes an angle in degrees between 0 and 90, not &quot;%1&quot;</source>
+        <source>--angular-deflection takes an angle in degrees between 0 and 90, not "%1"</source>
         <translation>--angular-deflection erwartet einen Winkel in Grad zwischen 0 und 90, nicht „%1“</translation>
     </message>
     <message>
@@ -98,7 +98,7 @@
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <source>Choose the editor&apos;s language</source>
+        <source>Choose the editor's language</source>
         <translation>Die Sprache des Editors wählen</translation>
     </message>
     <message>
@@ -385,7 +385,7 @@
         <translation>Die Änderungen an %1 vor dem Schließen speichern?</translation>
     </message>
     <message>
-        <source>Your edits are lost if you don&apos;t save them.</source>
+        <source>Your edits are lost if you don't save them.</source>
         <translation>Ihre Änderungen gehen verloren, wenn Sie sie nicht speichern.</translation>
     </message>
     <message>
@@ -455,6 +455,128 @@
     <message>
         <source>Timeline</source>
         <translation>Zeitleiste</translation>
+    </message>
+    <message>
+        <source>&amp;Constraints</source>
+        <translation>&amp;Randbedingungen</translation>
+    </message>
+    <message>
+        <source>Removal</source>
+        <translation>Ausbau</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Pfad</translation>
+    </message>
+    <message>
+        <source>Set as &amp;Targets</source>
+        <translation>Als &amp;Ziele festlegen</translation>
+    </message>
+    <message>
+        <source>Plan only what it takes to remove the selected parts</source>
+        <translation>Nur planen, was zum Ausbau der gewählten Bauteile nötig ist</translation>
+    </message>
+    <message>
+        <source>&amp;Add to Targets</source>
+        <translation>Zu den Zielen &amp;hinzufügen</translation>
+    </message>
+    <message>
+        <source>C&amp;lear Targets</source>
+        <translation>Ziele &amp;entfernen</translation>
+    </message>
+    <message>
+        <source>Plan a full disassembly</source>
+        <translation>Eine vollständige Demontage planen</translation>
+    </message>
+    <message>
+        <source>Set as &amp;Base Part</source>
+        <translation>Als &amp;Basisteil festlegen</translation>
+    </message>
+    <message>
+        <source>The selected part never moves</source>
+        <translation>Das gewählte Bauteil bewegt sich nie</translation>
+    </message>
+    <message>
+        <source>Clear Base Part</source>
+        <translation>Basisteil entfernen</translation>
+    </message>
+    <message>
+        <source>&amp;Fuse Selected</source>
+        <translation>Auswahl &amp;verbinden</translation>
+    </message>
+    <message>
+        <source>&amp;Collapse Partition</source>
+        <translation>Baugruppe auf&amp;lösen</translation>
+    </message>
+    <message>
+        <source>&amp;Why Can't It Come Out?</source>
+        <translation>&amp;Warum geht es nicht heraus?</translation>
+    </message>
+    <message>
+        <source>The selected part's removal motions with their blockers; designate or exclude one</source>
+        <translation>Die Ausbaubewegungen des gewählten Bauteils mit ihren Blockierern; eine vorgeben oder ausschließen</translation>
+    </message>
+    <message>
+        <source>Draw &amp;Path…</source>
+        <translation>&amp;Pfad zeichnen…</translation>
+    </message>
+    <message>
+        <source>Draw a cascaded removal path for the selected part</source>
+        <translation>Einen mehrteiligen Ausbaupfad für das gewählte Bauteil zeichnen</translation>
+    </message>
+    <message>
+        <source>Find &amp;Recurrences</source>
+        <translation>&amp;Wiederholungen finden</translation>
+    </message>
+    <message>
+        <source>Highlight every other group of parts that repeats the selection</source>
+        <translation>Jede andere Gruppe von Bauteilen hervorheben, die die Auswahl wiederholt</translation>
+    </message>
+    <message>
+        <source>Pro&amp;pagate Last Constraint</source>
+        <translation>Letzte Randbedingung über&amp;tragen</translation>
+    </message>
+    <message>
+        <source>Set the last fuse or removal action on every recurrence of the selection</source>
+        <translation>Die letzte Verbindung oder Ausbaubewegung auf jede Wiederholung der Auswahl übertragen</translation>
+    </message>
+    <message>
+        <source>&amp;Split Stack…</source>
+        <translation>Stapel &amp;teilen…</translation>
+    </message>
+    <message>
+        <source>Select the parts of a constellation first.</source>
+        <translation>Wählen Sie zuerst die Bauteile einer Konstellation aus.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n instance(s) of the selection's constellation, highlighted.</source>
+        <translation>
+            <numerusform>%n Vorkommen der Konstellation der Auswahl, hervorgehoben.</numerusform>
+            <numerusform>%n Vorkommen der Konstellation der Auswahl, hervorgehoben.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No recurrences: %1</source>
+        <translation>Keine Wiederholungen: %1</translation>
+    </message>
+    <message>
+        <source>Fuse parts or designate a removal action first, then propagate it.</source>
+        <translation>Verbinden Sie zuerst Bauteile oder geben Sie eine Ausbaubewegung vor und übertragen Sie sie dann.</translation>
+    </message>
+    <message>
+        <source>Cannot propagate: %1</source>
+        <translation>Übertragen nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>No other recurrence to propagate to.</source>
+        <translation>Keine weitere Wiederholung, auf die übertragen werden kann.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagated to %n recurrence(s).</source>
+        <translation>
+            <numerusform>Auf %n Wiederholung übertragen.</numerusform>
+            <numerusform>Auf %n Wiederholungen übertragen.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -526,7 +648,7 @@
         <translation>unbenannt</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is nested more than 64 levels deep; its contents were skipped</source>
+        <source>"%1" is nested more than 64 levels deep; its contents were skipped</source>
         <translation>„%1“ ist mehr als 64 Ebenen tief verschachtelt; sein Inhalt wurde übersprungen</translation>
     </message>
     <message>
@@ -580,7 +702,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>&quot;%1&quot;: %2 of %n face(s) could not be tessellated and are missing</source>
+        <source>"%1": %2 of %n face(s) could not be tessellated and are missing</source>
         <translation>
             <numerusform>„%1“: %2 von %n Fläche konnte nicht trianguliert werden und fehlt</numerusform>
             <numerusform>„%1“: %2 von %n Flächen konnten nicht trianguliert werden und fehlen</numerusform>
@@ -628,7 +750,7 @@
         <translation>Gilt für: %1</translation>
     </message>
     <message>
-        <source>Fused &quot;%1&quot;: %2</source>
+        <source>Fused "%1": %2</source>
         <translation>Verbunden „%1“: %2</translation>
     </message>
     <message numerus="yes">
@@ -880,7 +1002,7 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
 <context>
     <name>unbolt::views::FastForwardPanel</name>
     <message>
-        <source>Pause (shows the step&apos;s action diagram)</source>
+        <source>Pause (shows the step's action diagram)</source>
         <translation>Anhalten (zeigt das Aktionsdiagramm des Schritts)</translation>
     </message>
     <message>
@@ -1200,10 +1322,10 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
         </translation>
     </message>
     <message numerus="yes">
-        <source>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</source>
+        <source>, &lt;span style='color:#b3261e'&gt;%n stuck&lt;/span&gt; (see Diagnostics)</source>
         <translation>
-            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
-            <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
+            <numerusform>, &lt;span style='color:#b3261e'&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
+            <numerusform>, &lt;span style='color:#b3261e'&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
         </translation>
     </message>
 </context>
@@ -1307,6 +1429,235 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>Bo&amp;x Selection</source>
         <translation>&amp;Rechteckauswahl</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::app::SplitStackDialog</name>
+    <message>
+        <source>Stack</source>
+        <translation>Stapel</translation>
+    </message>
+    <message>
+        <source>Split Stack</source>
+        <translation>Stapel teilen</translation>
+    </message>
+    <message>
+        <source>Select the separating parts (floors, plates) in the view or the parts tree; the parts between consecutive separators become partitions.</source>
+        <translation>Wählen Sie die trennenden Bauteile (Böden, Platten) in der Ansicht oder im Bauteilbaum; die Bauteile zwischen aufeinanderfolgenden Trennern werden zu Baugruppen.</translation>
+    </message>
+    <message>
+        <source>&amp;Use Selection</source>
+        <translation>&amp;Auswahl übernehmen</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Name:</translation>
+    </message>
+    <message>
+        <source>Partition</source>
+        <translation>Baugruppe</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>&amp;Anwenden</translation>
+    </message>
+    <message>
+        <source>Preprocess the model first: the split needs the parts' contacts.</source>
+        <translation>Verarbeiten Sie das Modell zuerst vor: Das Teilen braucht die Kontakte der Bauteile.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Separators: %n part(s)</source>
+        <translation>
+            <numerusform>Trenner: %n Bauteil</numerusform>
+            <numerusform>Trenner: %n Bauteile</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil</numerusform>
+            <numerusform>%n Bauteile</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No separators selected yet.</source>
+        <translation>Noch keine Trenner ausgewählt.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n partition(s) to fuse.</source>
+        <translation>
+            <numerusform>%n Baugruppe zu verbinden.</numerusform>
+            <numerusform>%n Baugruppen zu verbinden.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Parts reaching across a separator stay free: %1.</source>
+        <translation>Bauteile, die über einen Trenner reichen, bleiben frei: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::PathPanel</name>
+    <message>
+        <source>Directions: world axes</source>
+        <translation>Richtungen: Weltachsen</translation>
+    </message>
+    <message>
+        <source>Directions: the part's principal axes</source>
+        <translation>Richtungen: Hauptachsen des Bauteils</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Richtung</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>Last segment continues to &amp;infinity</source>
+        <translation>Letzter Abschnitt führt ins &amp;Unendliche</translation>
+    </message>
+    <message>
+        <source>Follow:</source>
+        <translation>Folgen:</translation>
+    </message>
+    <message>
+        <source>Remove &amp;Last</source>
+        <translation>&amp;Letzten entfernen</translation>
+    </message>
+    <message>
+        <source>C&amp;lear</source>
+        <translation>L&amp;eeren</translation>
+    </message>
+    <message>
+        <source>&amp;Designate Path</source>
+        <translation>Pfad &amp;vorgeben</translation>
+    </message>
+    <message>
+        <source>Preprocess the model to draw removal paths.</source>
+        <translation>Verarbeiten Sie das Modell vor, um Ausbaupfade zu zeichnen.</translation>
+    </message>
+    <message>
+        <source>Select one part or one fused partition, then click directions in the view.</source>
+        <translation>Wählen Sie ein Bauteil oder eine verbundene Baugruppe und klicken Sie dann Richtungen in der Ansicht an.</translation>
+    </message>
+    <message>
+        <source>Path of %1: click a blue direction in the view to add a segment.</source>
+        <translation>Pfad von %1: Klicken Sie eine blaue Richtung in der Ansicht an, um einen Abschnitt anzufügen.</translation>
+    </message>
+    <message>
+        <source>The path is free.</source>
+        <translation>Der Pfad ist frei.</translation>
+    </message>
+    <message>
+        <source>Segment %1 collides with %2.</source>
+        <translation>Abschnitt %1 stößt an %2.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::RemovalPanel</name>
+    <message>
+        <source>Principal axis %1</source>
+        <translation>Hauptachse %1</translation>
+    </message>
+    <message>
+        <source>World %1</source>
+        <translation>Welt %1</translation>
+    </message>
+    <message>
+        <source>Dual: %1 then %2</source>
+        <translation>Zweiteilig: %1, dann %2</translation>
+    </message>
+    <message>
+        <source>Direction %1</source>
+        <translation>Richtung %1</translation>
+    </message>
+    <message>
+        <source>Vector %1</source>
+        <translation>Vektor %1</translation>
+    </message>
+    <message>
+        <source>Path of %1 segments</source>
+        <translation>Pfad aus %1 Abschnitten</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>Blocked by</source>
+        <translation>Blockiert durch</translation>
+    </message>
+    <message>
+        <source>&amp;Designate</source>
+        <translation>&amp;Vorgeben</translation>
+    </message>
+    <message>
+        <source>Make the chosen motion the unit's removal action</source>
+        <translation>Die gewählte Bewegung zur Ausbaubewegung der Einheit machen</translation>
+    </message>
+    <message>
+        <source>E&amp;xclude Direction</source>
+        <translation>Richtung a&amp;usschließen</translation>
+    </message>
+    <message>
+        <source>Never use the chosen motion's direction, for any part (e.g. no tool from below)</source>
+        <translation>Die Richtung der gewählten Bewegung für kein Bauteil verwenden (z. B. kein Werkzeug von unten)</translation>
+    </message>
+    <message>
+        <source>within</source>
+        <translation>innerhalb</translation>
+    </message>
+    <message>
+        <source>Vector:</source>
+        <translation>Vektor:</translation>
+    </message>
+    <message>
+        <source>Designate &amp;Vector</source>
+        <translation>V&amp;ektor vorgeben</translation>
+    </message>
+    <message>
+        <source>Exclude V&amp;ector</source>
+        <translation>Vektor aus&amp;schließen</translation>
+    </message>
+    <message>
+        <source>Preprocess the model to see how its parts come out.</source>
+        <translation>Verarbeiten Sie das Modell vor, um zu sehen, wie seine Bauteile herauskommen.</translation>
+    </message>
+    <message>
+        <source>Select one part or one fused partition to see its removal motions.</source>
+        <translation>Wählen Sie ein Bauteil oder eine verbundene Baugruppe, um ihre Ausbaubewegungen zu sehen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: blockers among the parts present when the plan removes it (%n removed before).</source>
+        <translation>
+            <numerusform>%1: Blockierer unter den Bauteilen, die noch da sind, wenn der Plan es ausbaut (%n vorher ausgebaut).</numerusform>
+            <numerusform>%1: Blockierer unter den Bauteilen, die noch da sind, wenn der Plan es ausbaut (%n vorher ausgebaut).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The motions could not be computed: %1</source>
+        <translation>Die Bewegungen ließen sich nicht berechnen: %1</translation>
+    </message>
+    <message>
+        <source>excluded direction</source>
+        <translation>ausgeschlossene Richtung</translation>
+    </message>
+    <message>
+        <source>free</source>
+        <translation>frei</translation>
+    </message>
+    <message>
+        <source>%1 is free.</source>
+        <translation>%1 ist frei.</translation>
+    </message>
+    <message>
+        <source>%1 is blocked by %2.</source>
+        <translation>%1 wird blockiert durch %2.</translation>
     </message>
 </context>
 </TS>

@@ -10,7 +10,7 @@ target_compile_definitions(unbolt_gui_test_support PUBLIC UNBOLT_GUI_REFERENCE_D
   UNBOLT_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 unbolt_qt_defaults(unbolt_gui_test_support)
 
-set(_unbolt_gui_tests main_window_test panels_test language_test)
+set(_unbolt_gui_tests main_window_test panels_test language_test editing_tools_test)
 if(UNBOLT_HAVE_OCCT)
   list(APPEND _unbolt_gui_tests cad_import_gui_test)  # writes its STEP file with Open CASCADE
 endif()
