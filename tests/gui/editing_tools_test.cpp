@@ -18,6 +18,7 @@
 #include "unbolt/views/path_panel.h"
 #include "unbolt/views/path_preview.h"
 #include "unbolt/views/removal_panel.h"
+#include "unbolt/views/timeline_panel.h"
 #include "unbolt/views/viewport_widget.h"
 
 #include <QAction>
@@ -515,6 +516,9 @@ private Q_SLOTS:
         QCOMPARE(window->findChild<QAction*>(QStringLiteral("setTargetsAction"))->text(),
                  QStringLiteral("Als &Ziele festlegen"));
         QCOMPARE(panel->motionList()->headerItem()->text(1), QStringLiteral("Blockiert durch"));
+        // The timeline's thumbnails are drawn in the background: all of them, for the reference.
+        window->findChild<views::TimelinePanel*>()->renderAll();
+        QCoreApplication::processEvents();
         QImage image = window->grab().toImage().convertToFormat(QImage::Format_RGB32);
         QPainter(&image).fillRect(window->statusBar()->geometry(), Qt::black);
         unbolt::test::saveScreenshot(*window, QStringLiteral("editing-tools-german"));
