@@ -13,6 +13,9 @@ endif()
 option(UNBOLT_GUI "Build the Qt GUI (views/ and the unbolt editor)" ON)
 option(UNBOLT_TESTS "Build the tests" ON)
 option(UNBOLT_BENCH "Build unbolt-bench" ON)
+# Only what needs no Qt or assimp: the example generators, the blocking engine and the planning
+# core, with unbolt-bench (its blocking and planning benchmarks). What the GPU machine builds.
+option(UNBOLT_CORE_ONLY "Build only the Qt-free core and its benchmarks" OFF)
 set(UNBOLT_CUDA AUTO CACHE STRING "CUDA backend of the blocking engine: AUTO, ON or OFF")
 set_property(CACHE UNBOLT_CUDA PROPERTY STRINGS AUTO ON OFF)
 set(UNBOLT_OCCT AUTO CACHE STRING "STEP, IGES and BREP import through Open CASCADE: AUTO, ON or OFF")
@@ -26,6 +29,13 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(examples)
 add_subdirectory(gpu)
+if(UNBOLT_CORE_ONLY)
+  add_subdirectory(model)
+  if(UNBOLT_BENCH)
+    add_subdirectory(bench)
+  endif()
+  return()
+endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Sql)
 find_package(assimp REQUIRED)

@@ -1,5 +1,6 @@
 # unbolt-bench: benchmarks that print tables; never part of the test run. The blocking
-# benchmarks build from gpu/ alone; the model ones only in the full project.
+# benchmarks build from gpu/ alone, the planning one with the Qt-free planning core
+# (UNBOLT_CORE_ONLY, the GPU machine), the model ones only in the full project.
 add_executable(unbolt-bench
   bench_main.cpp
   bench_table.h
@@ -10,8 +11,12 @@ add_executable(unbolt-bench
 )
 target_link_libraries(unbolt-bench PRIVATE unbolt::blocking unbolt::examples)
 unbolt_target_defaults(unbolt-bench)
+if(TARGET unbolt::planner)
+  target_sources(unbolt-bench PRIVATE blocking_snapshot.h blocking_snapshot.cpp plan_bench.cpp)
+  target_link_libraries(unbolt-bench PRIVATE unbolt::planner)
+endif()
 if(TARGET unbolt::model)
-  target_sources(unbolt-bench PRIVATE import_bench.cpp plan_bench.cpp project_bench.cpp recurrences_bench.cpp)
+  target_sources(unbolt-bench PRIVATE import_bench.cpp project_bench.cpp recurrences_bench.cpp)
   target_link_libraries(unbolt-bench PRIVATE unbolt::model)
   target_compile_definitions(unbolt-bench PRIVATE UNBOLT_BENCH_MODEL=1)
 endif()

@@ -1,25 +1,22 @@
 // unbolt-bench plan: T_plan of the examples and of towers up to 4,193 parts (issue 9): the full
 // sequence, and a re-plan after one constraint edit that reuses the PlanCache of the plan
 // before it (checked to equal a full plan of the edited constraints). Planning runs on one
-// thread. Preprocessed stores are cached as .unbolt projects (default /tmp/unbolt-plan-bench),
-// so reruns skip preprocessing, which is not what this measures.
+// thread. Preprocessing (on the backend --backend picks) is cached as blocking snapshots
+// (default /tmp/unbolt-plan-bench), so reruns skip it, which is not what this measures; the
+// GPU machine writes snapshots that a small CPU plans from. No Qt: it runs there too.
 #include "bench_table.h"
+#include "blocking_snapshot.h"
+#include "example_scene.h"
 
 #include "unbolt/examples/generators.h"
-#include "unbolt/model/blocking_scene.h"
-#include "unbolt/model/example_assembly.h"
 #include "unbolt/model/planner.h"
-#include "unbolt/model/planning_context.h"
-#include "unbolt/model/project_file.h"
-
-#include <QDir>
-#include <QFileInfo>
-#include <QString>
+#include "unbolt/model/planning_core.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -65,23 +62,13 @@ std::string settingsText(const gpu::BlockingSettings& s)
     return text;
 }
 
-std::string settingsText(const model::BlockingData& b)
-{
-    gpu::BlockingSettings s;
-    s.broadResolution = b.broadResolution;
-    s.denseResolution = b.denseResolution;
-    s.coneAngle = b.coneAngle;
-    s.dualMidpoints = b.dualMidpoints;
-    return settingsText(s);
-}
-
 std::string cacheName(const PlanCase& c)
 {
     std::string name = c.kind;
     for (const auto& [key, value] : c.parameters)
         name += "_" + key + std::to_string(int(std::lround(value * 100)));
     char suffix[96];
-    std::snprintf(suffix, sizeof suffix, "_b%d_d%d_a%d_n%d.unbolt", c.settings.broadResolution,
+    std::snprintf(suffix, sizeof suffix, "_b%d_d%d_a%d_n%d.snapshot", c.settings.broadResolution,
                   c.settings.denseResolution, int(std::lround(c.settings.coneAngle * 180 / M_PI * 100)),
                   c.settings.dualMidpoints);
     return name + suffix;
@@ -107,19 +94,16 @@ std::vector<PlanCase> defaultCases()
 }
 
 // The cached preprocessing of `c`, made (and written) when missing unless `onlyCached`.
-std::optional<model::ProjectData> preprocessed(const PlanCase& c, const QString& directory, bool onlyCached,
-                                               const examples::Assembly& example)
+std::optional<gpu::BlockingModel> preprocessed(const PlanCase& c, const std::filesystem::path& directory,
+                                               bool onlyCached, const gpu::Scene& scene)
 {
-    const QString path = QDir(directory).filePath(QString::fromStdString(cacheName(c)));
-    if (QFileInfo::exists(path))
-        return model::readProjectFile(path);
+    const std::filesystem::path path = directory / cacheName(c);
+    if (std::filesystem::exists(path))
+        return readBlockingSnapshot(path.string());
     if (onlyCached)
         return std::nullopt;
     std::fprintf(stderr, "preprocessing %s (%s) into %s ...\n", c.label.c_str(), settingsText(c.settings).c_str(),
-                 path.toUtf8().constData());
-    model::ProjectData contents;
-    contents.assembly = model::assemblyFromExample(example);
-    contents.modelRevision = model::newRevision();
+                 path.c_str());
     gpu::TaskControl control;
     int reported = -1;
     control.setProgressCallback([&](double fraction, std::string_view stage) {
@@ -128,13 +112,13 @@ std::optional<model::ProjectData> preprocessed(const PlanCase& c, const QString&
             std::fprintf(stderr, "  %3.0f%% %.*s\n", 100 * fraction, int(stage.size()), stage.data());
         }
     });
-    const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly), c.settings, &control);
+    gpu::BlockingModel blocking = gpu::preprocess(scene, c.settings, &control);
+    if (!blocking.backendNotice.empty())
+        std::fprintf(stderr, "  %s\n", blocking.backendNotice.c_str());
     std::fprintf(stderr, "  %.1f s\n", blocking.statistics.secondsTotal);
-    contents.blocking = model::blockingData(blocking);
-    contents.blockingRevision = model::newRevision();
-    QDir().mkpath(directory);
-    model::writeProjectFile(path, contents);
-    return contents;
+    std::filesystem::create_directories(directory);
+    writeBlockingSnapshot(path.string(), blocking);
+    return blocking;
 }
 
 bool sameSequence(const model::PlanResult& a, const model::PlanResult& b)
@@ -207,16 +191,21 @@ Scenario scenario(const examples::Assembly& example, const model::Planner& plann
 
 int runPlan(const std::vector<std::string>& arguments)
 {
-    QString directory = QStringLiteral("/tmp/unbolt-plan-bench");
+    std::filesystem::path directory = "/tmp/unbolt-plan-bench";
     bool onlyCached = false, preprocessOnly = false, fuseTowerLamps = true, shareBvhs = true;
     int repeats = 5;
     std::vector<PlanCase> cases;
     std::optional<gpu::BlockingSettings> settings;
+    std::optional<gpu::BackendRequest> backend;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
         const bool hasValue = i + 1 < arguments.size();
         if (a == "--cache" && hasValue) {
-            directory = QString::fromStdString(arguments[++i]);
+            directory = arguments[++i];
+        } else if (a == "--backend" && hasValue) {
+            backend = gpu::parseBackendRequest(arguments[++i]);
+            if (!backend)
+                return std::fprintf(stderr, "unbolt-bench plan: --backend auto|cpu|cuda\n"), 2;
         } else if (a == "--only-cached") {
             onlyCached = true;
         } else if (a == "--no-sharing") {
@@ -250,37 +239,42 @@ int runPlan(const std::vector<std::string>& arguments)
             std::fprintf(
                 stderr,
                 "unbolt-bench plan [--cache DIR] [--only-cached] [--preprocess-only] [--repeat N] [--unfused] "
-                "[--no-sharing]\n"
+                "[--no-sharing] [--backend auto|cpu|cuda]\n"
                 "                  [--settings default|paper|reduced|coarse] [--case KIND[:NAME=VALUE,...]]...\n");
             return 2;
         }
     }
     if (cases.empty())
         cases = defaultCases();
+    if (backend)
+        for (PlanCase& c : cases)
+            c.settings.backend = *backend;
 
     // Before the edit: T_plan of the starting constraints (and the first plan, which also
     // samples fused groups on demand). After it: T_plan from scratch, and T_replan with the
     // cache of the plan before the edit; `same` checks that the two agree exactly.
-    Table table({"case", "parts", "preprocessed with", "constraints", "steps/stuck", "T_plan", "first plan", "edit",
-                 "after: steps/stuck", "T_plan after", "T_replan after", "reused", "same"});
+    Table table({"case", "parts", "preprocessed with", "T_prep", "constraints", "steps/stuck", "T_plan", "first plan",
+                 "edit", "after: steps/stuck", "T_plan after", "T_replan after", "reused", "same"});
     for (const PlanCase& c : cases) {
         examples::Assembly example;
-        std::optional<model::ProjectData> contents;
+        std::optional<gpu::Scene> scene;
+        std::optional<gpu::BlockingModel> blocking;
         try {
             example = examples::generate(c.kind, c.parameters);
-            contents = preprocessed(c, directory, onlyCached, example);
+            scene = sceneFromExample(example);
+            blocking = preprocessed(c, directory, onlyCached, *scene);
         } catch (const std::exception& error) {
             std::fprintf(stderr, "%s: %s\n", c.label.c_str(), error.what());
             continue;
         }
-        if (!contents || preprocessOnly)
+        if (!blocking || preprocessOnly)
             continue;
-        const model::BlockingData& blocking = *contents->blocking;
-        const model::PlanningContext context(contents->assembly, blocking, shareBvhs);
-        const gpu::Scene& scene = context.scene();
+        const std::size_t parts = scene->parts.size();
+        const model::PlanningCore context(std::move(*scene), example.up, model::PreprocessedBlocking::of(*blocking),
+                                          shareBvhs);
         const model::StoreUnitMotions& motions = context.motions();
         const model::Planner& planner = context.planner();
-        const Scenario s = scenario(example, planner, blocking.contacts, fuseTowerLamps);
+        const Scenario s = scenario(example, planner, blocking->contacts, fuseTowerLamps);
 
         // The first plan samples the fused groups on demand (cached by `motions` from then on).
         Stopwatch first;
@@ -330,14 +324,15 @@ int runPlan(const std::vector<std::string>& arguments)
         }
         char reuse[32];
         std::snprintf(reuse, sizeof reuse, "%.0f%%", asked ? 100.0 * double(reused) / double(asked) : 0.0);
-        table.addRow({c.label, std::to_string(scene.parts.size()), settingsText(blocking),
+        table.addRow({c.label, std::to_string(parts), settingsText(blocking->settings),
+                      formatSeconds(blocking->statistics.secondsTotal),
                       std::to_string(s.before.partitions.size() + (s.before.base ? 1 : 0)),
                       std::to_string(full.steps.size()) + "/" + std::to_string(full.stuck.size()),
                       formatSeconds(median(fullTimes)), formatSeconds(firstSeconds), s.edit,
                       std::to_string(reference.steps.size()) + "/" + std::to_string(reference.stuck.size()),
                       formatSeconds(median(editedTimes)), formatSeconds(median(replanTimes)), reuse,
                       sameSequence(replanned, reference) ? "yes" : "NO"});
-        std::fprintf(stderr, "done: %s (%s)\n", c.label.c_str(), settingsText(blocking).c_str());
+        std::fprintf(stderr, "done: %s (%s)\n", c.label.c_str(), settingsText(blocking->settings).c_str());
     }
     if (!preprocessOnly)
         std::printf("%s", table.toString().c_str());

@@ -1,4 +1,28 @@
-# The document, import/export, persistence and planning core: Qt Core/Gui/Sql, no widgets.
+# The planning core (DESIGN.md §5) on its own: the blocking engine and Eigen, no Qt, so the GPU
+# machine builds it for `unbolt-bench plan` (UNBOLT_CORE_ONLY); the model builds on it.
+add_library(unbolt_planner STATIC
+  src/planner.cpp
+  src/planner_cache.cpp
+  src/planner_cache.h
+  src/planner_graph.cpp
+  src/planner_graph.h
+  src/planner_motions.cpp
+  src/planner_order.cpp
+  src/planner_order.h
+  src/planner_stuck.cpp
+  src/planner_stuck.h
+  src/planning_core.cpp
+  include/unbolt/model/planning_core.h
+)
+add_library(unbolt::planner ALIAS unbolt_planner)
+target_include_directories(unbolt_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(unbolt_planner PUBLIC unbolt::blocking)
+unbolt_target_defaults(unbolt_planner)
+if(UNBOLT_CORE_ONLY)
+  return()
+endif()
+
+# The document, import/export and persistence: Qt Core/Gui/Sql, no widgets.
 find_package(SQLite3 REQUIRED)
 add_library(unbolt_model STATIC
   src/assembly.cpp
@@ -18,16 +42,6 @@ add_library(unbolt_model STATIC
   src/part_commands.cpp
   src/parts_tree_model.cpp
   src/plan_job.cpp
-  src/planner.cpp
-  src/planner_cache.cpp
-  src/planner_cache.h
-  src/planner_graph.cpp
-  src/planner_graph.h
-  src/planner_motions.cpp
-  src/planner_order.cpp
-  src/planner_order.h
-  src/planner_stuck.cpp
-  src/planner_stuck.h
   src/motion_inspection.cpp
   include/unbolt/model/motion_inspection.h
   src/planning_context.cpp
@@ -49,7 +63,7 @@ add_library(unbolt_model STATIC
 add_library(unbolt::model ALIAS unbolt_model)
 target_include_directories(unbolt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(unbolt_model
-  PUBLIC unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
+  PUBLIC unbolt::planner unbolt::blocking unbolt::examples unbolt::project_file Qt6::Core Qt6::Gui Qt6::Sql
   PRIVATE assimp::assimp)
 set_target_properties(unbolt_model PROPERTIES AUTOMOC ON)
 # STEP, IGES and BREP import: one translation unit, built only with Open CASCADE, as an object

@@ -3,6 +3,10 @@
 # against the CPU backend sample by sample, then times the benchmark cases (budgets in seconds
 # from the environment). What comes back: $OUT/gpu-check.txt and $OUT/bench.txt.
 #   scripts/device_run.sh check|time|all
+# `plan` (issue 9) instead builds the Qt-free core (UNBOLT_CORE_ONLY), preprocesses towers on
+# the card, times the planner on one host core, and returns the paper tower's blocking
+# snapshot compressed ($OUT/snapshots/) when it fits, for planning it on a small CPU.
+#   scripts/device_run.sh plan
 set -uo pipefail
 mode="${1:-all}"
 out="${OUT:-/tmp/out}"
@@ -12,6 +16,34 @@ log="$out/bench.txt"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$log"
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
+if [[ "$mode" == plan ]]; then
+  build=/tmp/build-core
+  cmake "${generator[@]}" -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNBOLT_CORE_ONLY=ON -DUNBOLT_CUDA=ON \
+    >/tmp/cmake.log 2>&1 || { tail -30 /tmp/cmake.log; exit 1; }
+  cmake --build "$build" -j16 --target unbolt-bench >/tmp/build.log 2>&1 || { tail -40 /tmp/build.log; exit 1; }
+  cache=/tmp/plan-cache
+  plan() {  # budget-seconds bench-arguments…
+    local budget=$1
+    shift
+    echo "== plan $* (budget ${budget} s)" | tee -a "$log"
+    timeout "$budget" "$build/bench/unbolt-bench" plan --backend cuda --cache "$cache" "$@" 2>&1 | tee -a "$log"
+  }
+  plan "${TOWER_S:-200}" --settings paper --case tower --repeat 5
+  plan "${DEFAULTS_S:-120}" --settings default --case tower --repeat 5
+  for example in container press valve wall radial interlock studs; do
+    plan "${EXAMPLE_S:-40}" --repeat 5 --case "$example"
+  done
+  # What comes back is at most 8 files of 16 MiB: the compressed snapshot in 15 MiB pieces.
+  mkdir -p "$out/snapshots"
+  for snapshot in "$cache"/tower_b0_d255*.snapshot; do
+    [[ -f "$snapshot" ]] || continue
+    packed="/tmp/$(basename "$snapshot").xz"
+    xz -T16 -6 -c "$snapshot" >"$packed"
+    ls -l "$snapshot" "$packed" | tee -a "$log"
+    (($(stat -c %s "$packed") < 6 * 15 * 1024 * 1024)) && split -b 15M -d -a 1 "$packed" "$out/snapshots/$(basename "$packed")."
+  done
+  exit 0
+fi
 cmake "${generator[@]}" -S gpu -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNBOLT_CUDA=ON >/tmp/cmake.log 2>&1 || {
   tail -30 /tmp/cmake.log; exit 1; }
 cmake --build "$build" -j16 --target unbolt-bench >/tmp/build.log 2>&1 || { tail -40 /tmp/build.log; exit 1; }

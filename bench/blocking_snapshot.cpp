@@ -1,0 +1,146 @@
+// The benchmarks' preprocessing snapshots (see blocking_snapshot.h). Layout, little-endian:
+// the magic, the settings and ε, the geometry reports, then the contacts and the store as
+// length-prefixed byte blocks in their own serialized forms.
+#include "blocking_snapshot.h"
+
+#include "unbolt/gpu/contact_serialization.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+namespace unbolt::bench {
+namespace {
+
+constexpr char kMagic[8] = {'U', 'B', 'S', 'N', 'A', 'P', '0', '1'};
+
+class Writer {
+public:
+    template <typename T>
+    void put(T value)
+    {
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(&value);
+        m_bytes.insert(m_bytes.end(), bytes, bytes + sizeof value);
+    }
+    void putBlock(const std::vector<std::uint8_t>& block)
+    {
+        put(std::uint64_t(block.size()));
+        m_bytes.insert(m_bytes.end(), block.begin(), block.end());
+    }
+    void raw(const void* data, std::size_t size)
+    {
+        const auto* bytes = static_cast<const std::uint8_t*>(data);
+        m_bytes.insert(m_bytes.end(), bytes, bytes + size);
+    }
+    const std::vector<std::uint8_t>& bytes() const { return m_bytes; }
+
+private:
+    std::vector<std::uint8_t> m_bytes;
+};
+
+class Reader {
+public:
+    explicit Reader(std::vector<std::uint8_t> bytes) : m_bytes(std::move(bytes)) {}
+    template <typename T>
+    T get()
+    {
+        T value;
+        std::memcpy(&value, take(sizeof value), sizeof value);
+        return value;
+    }
+    std::span<const std::uint8_t> getBlock()
+    {
+        const auto size = get<std::uint64_t>();
+        if (size > m_bytes.size())
+            throw std::runtime_error("snapshot truncated");
+        return {take(std::size_t(size)), std::size_t(size)};
+    }
+    const std::uint8_t* take(std::size_t size)
+    {
+        if (m_bytes.size() - m_at < size)
+            throw std::runtime_error("snapshot truncated");
+        m_at += size;
+        return m_bytes.data() + m_at - size;
+    }
+
+private:
+    std::vector<std::uint8_t> m_bytes;
+    std::size_t m_at = 0;
+};
+
+}  // namespace
+
+void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& model)
+{
+    Writer w;
+    w.raw(kMagic, sizeof kMagic);
+    const gpu::BlockingSettings& s = model.settings;
+    w.put(std::int32_t(s.broadResolution));
+    w.put(std::int32_t(s.denseResolution));
+    w.put(s.coneAngle);
+    w.put(std::int32_t(s.dualMidpoints));
+    w.put(std::uint8_t(s.catalog));
+    w.put(std::uint8_t(s.primitives.filter));
+    w.put(model.epsilon);
+    w.put(model.contactDelta);
+    w.put(model.statistics.secondsTotal);
+    w.put(std::uint64_t(model.geometryReports.size()));
+    for (const gpu::GeometryReport& r : model.geometryReports) {
+        w.put(r.geometry);
+        w.put(r.epsilon);
+        w.put(std::uint8_t(r.status));
+        w.put(std::uint8_t(r.thin));
+    }
+    w.putBlock(gpu::serializeContacts(model.contacts));
+    w.putBlock(model.store.serialize());
+
+    const std::string partial = path + ".partial";
+    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
+    file.write(reinterpret_cast<const char*>(w.bytes().data()), std::streamsize(w.bytes().size()));
+    file.close();
+    if (!file || std::rename(partial.c_str(), path.c_str()) != 0)
+        throw std::runtime_error("cannot write " + path);
+}
+
+gpu::BlockingModel readBlockingSnapshot(const std::string& path)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        throw std::runtime_error("cannot open " + path);
+    Reader r(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(file), {}));
+    if (std::memcmp(r.take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
+        throw std::runtime_error(path + " is not a blocking snapshot");
+    gpu::BlockingModel model;
+    gpu::BlockingSettings& s = model.settings;
+    s.broadResolution = r.get<std::int32_t>();
+    s.denseResolution = r.get<std::int32_t>();
+    s.coneAngle = r.get<double>();
+    s.dualMidpoints = r.get<std::int32_t>();
+    s.catalog = r.get<std::uint8_t>() != 0;
+    s.primitives.filter = r.get<std::uint8_t>() != 0;
+    model.epsilon = r.get<double>();
+    model.contactDelta = r.get<double>();
+    model.statistics.secondsTotal = r.get<double>();
+    const auto reports = r.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < reports; ++k) {
+        gpu::GeometryReport report;
+        report.geometry = r.get<std::uint32_t>();
+        report.epsilon = r.get<double>();
+        const auto status = r.get<std::uint8_t>();
+        if (status > std::uint8_t(gpu::ErosionStatus::Failed))
+            throw std::runtime_error(path + ": bad erosion status");
+        report.status = gpu::ErosionStatus(status);
+        report.thin = r.get<std::uint8_t>() != 0;
+        model.geometryReports.push_back(report);
+    }
+    model.contacts = gpu::deserializeContacts(r.getBlock());
+    model.store = gpu::BlockingStore::deserialize(r.getBlock());
+    return model;
+}
+
+}  // namespace unbolt::bench
