@@ -21,6 +21,10 @@ if [[ "$mode" == plan ]]; then
   cmake "${generator[@]}" -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNBOLT_CORE_ONLY=ON -DUNBOLT_CUDA=ON \
     >/tmp/cmake.log 2>&1 || { tail -30 /tmp/cmake.log; exit 1; }
   cmake --build "$build" -j16 --target unbolt-bench >/tmp/build.log 2>&1 || { tail -40 /tmp/build.log; exit 1; }
+  if [[ -n "${CHECK_S:-}" ]]; then  # the agreement check first, when a budget is given
+    timeout "$CHECK_S" "$build/bench/unbolt-bench" gpu-check 2>/tmp/gpu-check.err | tee "$out/gpu-check.txt"
+    tail -5 /tmp/gpu-check.err
+  fi
   cache=/tmp/plan-cache
   plan() {  # budget-seconds bench-arguments…
     local budget=$1

@@ -141,20 +141,43 @@ SampleMask MotionQueries::freeConeSamples(int axis, const std::vector<char>& pre
     for (const DirectedRecord r : m_records)
         if (counts(r, present))
             r.dense(axis).orInto(blocked);
-    SampleMask free(n);
-    for (std::uint32_t s = 0; s < n; ++s)
-        if (!blocked.test(s))
-            free.set(s);
-    return free;
+    return blocked.complement();
+}
+
+std::optional<std::uint32_t> MotionQueries::firstFreeConeSample(int axis, const std::vector<char>& present,
+                                                                const std::function<bool(std::uint32_t)>& accept) const
+{
+    std::vector<MaskView> masks;
+    for (const DirectedRecord r : m_records)
+        if (counts(r, present)) {
+            const MaskView mask = r.dense(axis);
+            if (mask.encoding() == MaskEncoding::Full)
+                return std::nullopt;
+            if (mask.any())
+                masks.push_back(mask);
+        }
+    // The blocked bits of a word, ORed over the masks when the search first reaches it: the
+    // nearest samples are usually free, so most words are never looked at.
+    const std::size_t words = (std::size_t(m_layout->cone.sampleCount()) + 63) / 64;
+    std::vector<std::uint64_t> blocked(words, 0);
+    std::vector<char> known(words, 0);
+    for (std::uint32_t s : m_layout->cone.byDistance()) {
+        const std::uint32_t w = s >> 6;
+        if (!known[w]) {
+            known[w] = 1;
+            for (const MaskView& mask : masks)
+                blocked[w] |= mask.word(w);
+        }
+        if (!(blocked[w] >> (s & 63) & 1) && accept(s))
+            return s;
+    }
+    return std::nullopt;
 }
 
 std::optional<ConeMotion> MotionQueries::coneMotion(int axis, const std::vector<char>& present) const
 {
-    const SampleMask free = freeConeSamples(axis, present);
-    for (std::uint32_t s : m_layout->cone.byDistance())
-        if (free.test(s))
-            return coneSample(axis, s);
-    return std::nullopt;
+    const std::optional<std::uint32_t> s = firstFreeConeSample(axis, present, [](std::uint32_t) { return true; });
+    return s ? std::optional<ConeMotion>(coneSample(axis, *s)) : std::nullopt;
 }
 
 double MotionQueries::primaryDepth(int axis, const std::vector<char>& present) const

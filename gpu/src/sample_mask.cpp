@@ -26,6 +26,16 @@ SampleMask& SampleMask::operator|=(const SampleMask& other)
     return *this;
 }
 
+SampleMask SampleMask::complement() const
+{
+    SampleMask flipped(m_size);
+    for (std::size_t w = 0; w < m_words.size(); ++w)
+        flipped.m_words[w] = ~m_words[w];
+    if (m_size % 64 != 0)
+        flipped.m_words.back() &= (std::uint64_t(1) << (m_size % 64)) - 1;
+    return flipped;
+}
+
 CompactMask::CompactMask(const SampleMask& mask) : m_size(mask.size())
 {
     const std::uint32_t set = mask.count();
@@ -35,30 +45,32 @@ CompactMask::CompactMask(const SampleMask& mask) : m_size(mask.size())
         m_encoding = Encoding::Full;
         return;
     }
-    std::vector<std::uint32_t> runs;
-    for (std::uint32_t i = 0; i < m_size;) {
-        if (!mask.test(i)) {
-            ++i;
-            continue;
-        }
-        std::uint32_t end = i;
-        while (end < m_size && mask.test(end))
-            ++end;
-        runs.push_back(i);
-        runs.push_back(end - i);
-        i = end;
-    }
+    // Runs, found a word at a time; given up once they would take more than the bits.
+    const std::vector<std::uint64_t>& words = mask.words();
     const std::size_t bitWords = (m_size + 31) / 32;
+    auto next = [&](std::uint32_t from, bool value) {  // the first bit at or after `from` equal to `value`
+        std::size_t w = from >> 6;
+        std::uint64_t bits = (value ? words[w] : ~words[w]) & (~std::uint64_t(0) << (from & 63));
+        while (bits == 0 && ++w < words.size())
+            bits = value ? words[w] : ~words[w];
+        return bits == 0 ? m_size : std::min(m_size, std::uint32_t(w * 64 + std::uint32_t(std::countr_zero(bits))));
+    };
+    std::vector<std::uint32_t> runs;
+    for (std::uint32_t first = next(0, true); first < m_size && runs.size() <= bitWords;) {
+        const std::uint32_t end = next(first, false);
+        runs.push_back(first);
+        runs.push_back(end - first);
+        first = end < m_size ? next(end, true) : m_size;
+    }
     if (runs.size() <= bitWords) {
         m_encoding = Encoding::Runs;
         m_data = std::move(runs);
         return;
     }
     m_encoding = Encoding::Bits;
-    m_data.assign(bitWords, 0);
-    for (std::uint32_t i = 0; i < m_size; ++i)
-        if (mask.test(i))
-            m_data[i >> 5] |= std::uint32_t(1) << (i & 31);
+    m_data.resize(bitWords);
+    for (std::size_t k = 0; k < bitWords; ++k)
+        m_data[k] = std::uint32_t(words[k >> 1] >> (k & 1 ? 32 : 0));
 }
 
 CompactMask CompactMask::fromParts(Encoding encoding, std::uint32_t size, std::vector<std::uint32_t> data)
@@ -124,14 +136,59 @@ bool MaskView::test(std::uint32_t i) const
     return false;
 }
 
+namespace {
+
+// Bits [first, end) of the 64-bit word that starts at bit `base`.
+std::uint64_t bitRange(std::uint64_t base, std::uint64_t first, std::uint64_t end)
+{
+    first = std::max(first, base);
+    end = std::min(end, base + 64);
+    if (first >= end)
+        return 0;
+    const std::uint64_t width = end - first;
+    const std::uint64_t ones = width == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << width) - 1;
+    return ones << (first - base);
+}
+
+}  // namespace
+
+std::uint64_t MaskView::word(std::uint32_t w) const
+{
+    const std::uint64_t base = std::uint64_t(w) * 64;
+    switch (m_encoding) {
+    case Encoding::Empty:
+        return 0;
+    case Encoding::Full:
+        return bitRange(base, 0, m_size);
+    case Encoding::Bits: {
+        const std::size_t low = std::size_t(w) * 2;
+        const std::uint64_t lowBits = low < m_data.size() ? m_data[low] : 0;
+        const std::uint64_t highBits = low + 1 < m_data.size() ? m_data[low + 1] : 0;
+        return lowBits | highBits << 32;
+    }
+    case Encoding::Runs: {
+        // From the last run starting at or before `base`, every run that starts in the word.
+        std::size_t lo = 0, hi = m_data.size() / 2;
+        while (lo < hi) {
+            const std::size_t mid = (lo + hi) / 2;
+            if (m_data[2 * mid] <= base)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        std::uint64_t bits = 0;
+        for (std::size_t r = lo > 0 ? lo - 1 : 0; r < m_data.size() / 2 && m_data[2 * r] < base + 64; ++r)
+            bits |= bitRange(base, m_data[2 * r], std::uint64_t(m_data[2 * r]) + m_data[2 * r + 1]);
+        return bits;
+    }
+    }
+    return 0;
+}
+
 void MaskView::orInto(SampleMask& mask) const
 {
     switch (m_encoding) {
     case Encoding::Empty:
-        return;
-    case Encoding::Full:
-        for (std::uint32_t i = 0; i < m_size; ++i)
-            mask.set(i);
         return;
     case Encoding::Bits:
         for (std::size_t w = 0; w < m_data.size(); ++w) {
@@ -139,10 +196,16 @@ void MaskView::orInto(SampleMask& mask) const
             mask.words()[w >> 1] |= (w & 1) ? bits << 32 : bits;
         }
         return;
+    case Encoding::Full:
+        for (std::uint32_t w = 0; w < mask.words().size(); ++w)
+            mask.words()[w] |= word(w);
+        return;
     case Encoding::Runs:
-        for (std::size_t r = 0; r < m_data.size(); r += 2)
-            for (std::uint32_t i = m_data[r]; i < m_data[r] + m_data[r + 1]; ++i)
-                mask.set(i);
+        for (std::size_t r = 0; r < m_data.size(); r += 2) {
+            const std::uint64_t first = m_data[r], end = first + m_data[r + 1];
+            for (std::uint64_t w = first / 64; w * 64 < end; ++w)
+                mask.words()[w] |= bitRange(w * 64, first, end);
+        }
         return;
     }
 }

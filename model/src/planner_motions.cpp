@@ -329,15 +329,22 @@ std::optional<Motion> StoreUnitMotions::freeMotion(std::span<const std::uint32_t
         for (int axis : principalOrder(dense->axes())) {
             if (cones.full >> axis & 1)
                 continue;
-            gpu::SampleMask free;
-            if (cones.partial >> axis & 1)
-                free = dense->freeConeSamples(axis, present);
-            for (std::uint32_t s : cone.byDistance())
-                if (free.size() == 0 || free.test(s)) {
-                    Motion m = coneMotion(*dense, axis, s);
-                    if (rules.allows(m))
-                        return m;
-                }
+            std::optional<Motion> found;
+            auto take = [&](std::uint32_t s) {
+                Motion m = coneMotion(*dense, axis, s);
+                if (rules.allows(m))
+                    found = std::move(m);
+                return found.has_value();
+            };
+            if (cones.partial >> axis & 1) {
+                dense->firstFreeConeSample(axis, present, take);
+            } else {
+                for (std::uint32_t s : cone.byDistance())
+                    if (take(s))
+                        break;
+            }
+            if (found)
+                return found;
         }
     }
     const gpu::CubeMapSampler& sampler = m_store->broadSampler();
@@ -431,14 +438,12 @@ std::vector<CandidateMotion> StoreUnitMotions::candidates(std::span<const std::u
             // The motion the planner would take along the axis, else the axis itself (at once
             // when one present record covers the whole cone).
             std::uint32_t chosen = cone.centre();
-            if (!(cones.full >> axis & 1)) {
-                const gpu::SampleMask free = dense->freeConeSamples(axis, present);
-                for (std::uint32_t s : cone.byDistance())
-                    if (free.test(s) && rules.allows(coneMotion(*dense, axis, s))) {
-                        chosen = s;
-                        break;
-                    }
-            }
+            if (!(cones.full >> axis & 1))
+                chosen =
+                    dense
+                        ->firstFreeConeSample(
+                            axis, present, [&](std::uint32_t s) { return rules.allows(coneMotion(*dense, axis, s)); })
+                        .value_or(chosen);
             Motion m = coneMotion(*dense, axis, chosen);
             if (rules.allows(m))
                 out.push_back({m, dense->coneBlockers(axis, chosen, present)});

@@ -153,12 +153,14 @@ TEST(MotionSampling, StoreEqualsDirectRecomputation)
                     } else {
                         EXPECT_EQ(q.primaryDepth(k, present), depth);
                     }
-                    std::optional<std::uint32_t> chosen;
+                    std::optional<std::uint32_t> chosen, second;
                     for (std::uint32_t s : layout.cone.byDistance()) {
                         bool blocked = false;
                         for (std::uint32_t b = 0; b < n; ++b)
                             blocked = blocked || (b != a && present[b] && direct[a][b].dense[std::size_t(k)][s]);
                         EXPECT_EQ(free.test(s), !blocked);
+                        if (!blocked && chosen && !second)
+                            second = s;
                         if (!blocked && !chosen)
                             chosen = s;
                     }
@@ -166,6 +168,9 @@ TEST(MotionSampling, StoreEqualsDirectRecomputation)
                     ASSERT_EQ(motion.has_value(), chosen.has_value());
                     if (motion) {
                         EXPECT_EQ(motion->sample, *chosen);
+                        // The search goes on past a sample the caller refuses.
+                        EXPECT_EQ(q.firstFreeConeSample(k, present, [&](std::uint32_t s) { return s != *chosen; }),
+                                  second);
                     }
                 }
                 for (int j = 0; j < kDualPairs; ++j) {
@@ -366,6 +371,55 @@ TEST(CompactMask, EncodingsRoundTrip)
     EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding::Runs, 10, {5, 6}), StoreFormatError);
     EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding::Bits, 100, {1}), StoreFormatError);
     EXPECT_THROW(CompactMask::fromParts(CompactMask::Encoding(9), 10, {}), StoreFormatError);
+}
+
+// The compact form and its word access against a bit-by-bit reference, on random masks of
+// every length around word boundaries, with runs of random lengths.
+TEST(CompactMask, AgreesWithBitByBitReferenceOnRandomMasks)
+{
+    std::mt19937 random(11);
+    for (int trial = 0; trial < 400; ++trial) {
+        const std::uint32_t size = 1 + std::uint32_t(random() % 300);
+        SampleMask mask(size);
+        const int runLength = 1 + int(random() % 40);
+        for (std::uint32_t i = 0; i < size;) {
+            const std::uint32_t length = 1 + std::uint32_t(random() % std::uint32_t(runLength));
+            if (random() % 2)
+                for (std::uint32_t j = i; j < std::min(size, i + length); ++j)
+                    mask.set(j);
+            i += length;
+        }
+        std::vector<std::uint32_t> runs;  // the reference: runs bit by bit
+        for (std::uint32_t i = 0; i < size;) {
+            if (!mask.test(i)) {
+                ++i;
+                continue;
+            }
+            std::uint32_t end = i;
+            while (end < size && mask.test(end))
+                ++end;
+            runs.insert(runs.end(), {i, end - i});
+            i = end;
+        }
+        const CompactMask compact(mask);
+        const std::uint32_t set = mask.count();
+        const auto expected = set == 0                                       ? CompactMask::Encoding::Empty
+                              : set == size                                  ? CompactMask::Encoding::Full
+                              : runs.size() <= (std::size_t(size) + 31) / 32 ? CompactMask::Encoding::Runs
+                                                                             : CompactMask::Encoding::Bits;
+        ASSERT_EQ(compact.encoding(), expected) << trial;
+        if (expected == CompactMask::Encoding::Runs) {
+            EXPECT_EQ(compact.data(), runs) << trial;
+        }
+        EXPECT_EQ(compact.expand(), mask) << trial;
+        const MaskView view = compact.view();
+        for (std::uint32_t w = 0; w < mask.words().size(); ++w)
+            EXPECT_EQ(view.word(w), mask.words()[w]) << trial << " word " << w;
+        const SampleMask flipped = mask.complement();
+        for (std::uint32_t i = 0; i < size; ++i)
+            EXPECT_NE(flipped.test(i), mask.test(i)) << trial << " " << i;
+        EXPECT_EQ(flipped.count(), size - set) << trial;
+    }
 }
 
 TEST(ConeSampler, LayoutCentreAndCone)

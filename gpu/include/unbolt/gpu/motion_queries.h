@@ -8,6 +8,7 @@
 
 #include <array>
 #include <bit>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -212,6 +213,11 @@ public:
 
     // Cone samples around direction K that no present part blocks.
     SampleMask freeConeSamples(int axis, const std::vector<char>& present = {}) const;
+    // The first cone sample around direction K, nearest the axis first (ties by id), that no
+    // present part blocks and `accept` takes; what freeConeSamples gives, without expanding
+    // every mask (planning asks this for every unit it peels).
+    std::optional<std::uint32_t> firstFreeConeSample(int axis, const std::vector<char>& present,
+                                                     const std::function<bool(std::uint32_t)>& accept) const;
     // Along K the unit is free iff some cone sample is free of all present blockers; the motion
     // is the centre sample if free, else the free sample nearest to the axis (ties by id).
     std::optional<ConeMotion> coneMotion(int axis, const std::vector<char>& present = {}) const;

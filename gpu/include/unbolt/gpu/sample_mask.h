@@ -28,6 +28,8 @@ public:
     bool any() const;
     std::uint32_t count() const;
     SampleMask& operator|=(const SampleMask& other);
+    // Every bit flipped (bits past size() stay clear).
+    SampleMask complement() const;
     bool operator==(const SampleMask&) const = default;
     const std::vector<std::uint64_t>& words() const { return m_words; }
     std::vector<std::uint64_t>& words() { return m_words; }
@@ -58,6 +60,8 @@ public:
     std::span<const std::uint32_t> data() const { return m_data; }
     bool any() const { return m_encoding != Encoding::Empty; }
     bool test(std::uint32_t i) const;
+    // Bits 64·w … 64·w + 63 (those past size() clear), as SampleMask::words() holds them.
+    std::uint64_t word(std::uint32_t w) const;
     // mask |= this (mask.size() == size()).
     void orInto(SampleMask& mask) const;
     SampleMask expand() const;
