@@ -111,32 +111,21 @@ void MaskView::validate(Encoding encoding, std::uint32_t size, std::span<const s
     throw StoreFormatError("blocking data is corrupt (unknown mask encoding)");
 }
 
-bool MaskView::test(std::uint32_t i) const
-{
-    switch (m_encoding) {
-    case Encoding::Empty:
-        return false;
-    case Encoding::Full:
-        return i < m_size;
-    case Encoding::Bits:
-        return (m_data[i >> 5] >> (i & 31)) & 1u;
-    case Encoding::Runs: {
-        // The last run starting at or before i.
-        std::size_t lo = 0, hi = m_data.size() / 2;
-        while (lo < hi) {
-            const std::size_t mid = (lo + hi) / 2;
-            if (m_data[2 * mid] <= i)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
-        return lo > 0 && i - m_data[2 * (lo - 1)] < m_data[2 * (lo - 1) + 1];
-    }
-    }
-    return false;
-}
-
 namespace {
+
+// How many runs of a run list start at or before bit `i`.
+std::size_t runsStartingBy(std::span<const std::uint32_t> runs, std::uint64_t i)
+{
+    std::size_t lo = 0, hi = runs.size() / 2;
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (runs[2 * mid] <= i)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
 
 // Bits [first, end) of the 64-bit word that starts at bit `base`.
 std::uint64_t bitRange(std::uint64_t base, std::uint64_t first, std::uint64_t end)
@@ -151,6 +140,23 @@ std::uint64_t bitRange(std::uint64_t base, std::uint64_t first, std::uint64_t en
 }
 
 }  // namespace
+
+bool MaskView::test(std::uint32_t i) const
+{
+    switch (m_encoding) {
+    case Encoding::Empty:
+        return false;
+    case Encoding::Full:
+        return i < m_size;
+    case Encoding::Bits:
+        return (m_data[i >> 5] >> (i & 31)) & 1u;
+    case Encoding::Runs: {
+        const std::size_t after = runsStartingBy(m_data, i);  // the run that may hold i is the one before
+        return after > 0 && i - m_data[2 * (after - 1)] < m_data[2 * (after - 1) + 1];
+    }
+    }
+    return false;
+}
 
 std::uint64_t MaskView::word(std::uint32_t w) const
 {
@@ -168,16 +174,9 @@ std::uint64_t MaskView::word(std::uint32_t w) const
     }
     case Encoding::Runs: {
         // From the last run starting at or before `base`, every run that starts in the word.
-        std::size_t lo = 0, hi = m_data.size() / 2;
-        while (lo < hi) {
-            const std::size_t mid = (lo + hi) / 2;
-            if (m_data[2 * mid] <= base)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
+        const std::size_t after = runsStartingBy(m_data, base);
         std::uint64_t bits = 0;
-        for (std::size_t r = lo > 0 ? lo - 1 : 0; r < m_data.size() / 2 && m_data[2 * r] < base + 64; ++r)
+        for (std::size_t r = after > 0 ? after - 1 : 0; r < m_data.size() / 2 && m_data[2 * r] < base + 64; ++r)
             bits |= bitRange(base, m_data[2 * r], std::uint64_t(m_data[2 * r]) + m_data[2 * r + 1]);
         return bits;
     }
