@@ -8,9 +8,15 @@ add_executable(unbolt-cli
   src/cli_info.cpp
   src/cli_plan.cpp
   src/cli_recurrences.cpp
+  src/cli_export.cpp
 )
 target_link_libraries(unbolt-cli PRIVATE unbolt::model unbolt::examples Qt6::Core)
 target_compile_definitions(unbolt-cli PRIVATE UNBOLT_VERSION="${PROJECT_VERSION}")
+if(UNBOLT_GUI)
+  # export draws the manual's pages and pictures through the views library.
+  target_link_libraries(unbolt-cli PRIVATE unbolt::views)
+  target_compile_definitions(unbolt-cli PRIVATE UNBOLT_CLI_PAGES)
+endif()
 unbolt_qt_defaults(unbolt-cli)
 
 if(UNBOLT_GUI)
@@ -27,6 +33,7 @@ if(UNBOLT_GUI)
     src/main_window_docks.cpp
     src/main_window_planning.cpp
     src/main_window_project.cpp
+    src/main_window_publishing.cpp
     src/main_window_tools.cpp
     src/preprocess_dialog.cpp
     src/preprocess_dialog.h

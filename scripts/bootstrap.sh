@@ -58,7 +58,13 @@ run_demo() {
   "$cli" info "$out/press.glb"
   "$cli" preprocess "$out/press.glb" -o "$out/press.unbolt"
   "$cli" stats "$out/press.unbolt"
-  echo "bootstrap: the bundled example and its preprocessed project are in $out"
+  "$cli" plan "$out/press.unbolt" --save
+  # The manual's pictures need OpenGL: without a display, draw them on a virtual one.
+  local display=()
+  [ -z "${DISPLAY:-}" ] && display=(xvfb-run -a -s "-screen 0 1920x1080x24")
+  "${display[@]}" "$cli" export "$out/press.unbolt" --manual-title "Press" --pdf "$out/press-manual.pdf" \
+    --gltf "$out/press-animated.glb"
+  echo "bootstrap: the bundled example, its project and its manual ($out/press-manual.pdf) are in $out"
 }
 
 run_tests() {

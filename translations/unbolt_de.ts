@@ -578,6 +578,102 @@
             <numerusform>Auf %n Wiederholungen übertragen.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportieren</translation>
+    </message>
+    <message>
+        <source>Manual as &amp;PDF…</source>
+        <translation>Anleitung als &amp;PDF…</translation>
+    </message>
+    <message>
+        <source>Steps as &amp;SVG…</source>
+        <translation>Schritte als &amp;SVG…</translation>
+    </message>
+    <message>
+        <source>Steps as P&amp;NG…</source>
+        <translation>Schritte als P&amp;NG…</translation>
+    </message>
+    <message>
+        <source>Animated &amp;glTF…</source>
+        <translation>Animiertes &amp;glTF…</translation>
+    </message>
+    <message>
+        <source>Sequence &amp;JSON…</source>
+        <translation>Sequenz als &amp;JSON…</translation>
+    </message>
+    <message>
+        <source>&amp;Print…</source>
+        <translation>&amp;Drucken…</translation>
+    </message>
+    <message>
+        <source>Print Pre&amp;view…</source>
+        <translation>Druck&amp;vorschau…</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <source>There is no sequence to export yet: plan one first.</source>
+        <translation>Es gibt noch keine Sequenz zum Exportieren: Planen Sie zuerst eine.</translation>
+    </message>
+    <message>
+        <source>Export Manual as PDF</source>
+        <translation>Anleitung als PDF exportieren</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF-Dateien (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Folder for the Step Pictures</source>
+        <translation>Ordner für die Schrittbilder</translation>
+    </message>
+    <message>
+        <source>Export Animated glTF</source>
+        <translation>Animiertes glTF exportieren</translation>
+    </message>
+    <message>
+        <source>glTF files (*.glb *.gltf)</source>
+        <translation>glTF-Dateien (*.glb *.gltf)</translation>
+    </message>
+    <message>
+        <source>Export Sequence JSON</source>
+        <translation>Sequenz-JSON exportieren</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json)</source>
+        <translation>JSON-Dateien (*.json)</translation>
+    </message>
+    <message>
+        <source>Writing the manual…</source>
+        <translation>Die Anleitung wird geschrieben…</translation>
+    </message>
+    <message>
+        <source>Writing the step pictures…</source>
+        <translation>Die Schrittbilder werden geschrieben…</translation>
+    </message>
+    <message>
+        <source>Export cancelled</source>
+        <translation>Export abgebrochen</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Printing the manual…</source>
+        <translation>Die Anleitung wird gedruckt…</translation>
+    </message>
+    <message>
+        <source>Printing cancelled</source>
+        <translation>Drucken abgebrochen</translation>
+    </message>
+    <message>
+        <source>Print Preview</source>
+        <translation>Druckvorschau</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreferencesDialog</name>
@@ -1102,8 +1198,8 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
         <translation>Die Reihenfolge hat keine Schritte.</translation>
     </message>
     <message>
-        <source>Step %1 of %2</source>
-        <translation>Schritt %1 von %2</translation>
+        <source>%1, step %2</source>
+        <translation>%1, Schritt %2</translation>
     </message>
 </context>
 <context>
@@ -1658,6 +1754,68 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>%1 is blocked by %2.</source>
         <translation>%1 wird blockiert durch %2.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::ManualLayout</name>
+    <message>
+        <source>Attach %1</source>
+        <translation>%1 anbringen</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views::ManualPrinter</name>
+    <message>
+        <source>Assembly</source>
+        <translation>Baugruppe</translation>
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot make the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1: cannot write</source>
+        <translation>%1: kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>%1, step %2</source>
+        <translation>%1, Schritt %2</translation>
+    </message>
+    <message>
+        <source>Assembly instructions</source>
+        <translation>Montageanleitung</translation>
+    </message>
+    <message>
+        <source>Disassembly instructions</source>
+        <translation>Demontageanleitung</translation>
+    </message>
+    <message>
+        <source>%1 steps · %2 parts</source>
+        <translation>%1 Schritte · %2 Teile</translation>
+    </message>
+    <message>
+        <source>Bill of materials</source>
+        <translation>Stückliste</translation>
+    </message>
+    <message>
+        <source>Bill of materials (continued)</source>
+        <translation>Stückliste (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>+%1 more</source>
+        <translation>+%1 weitere</translation>
     </message>
 </context>
 </TS>

@@ -33,6 +33,11 @@ add_library(unbolt_views STATIC
   src/progressive_animation_panel.cpp
   include/unbolt/views/timeline_panel.h
   src/timeline_panel.cpp
+  # Publishing: the manual's page layout, painted for print, PDF, preview and step pictures.
+  include/unbolt/views/manual_layout.h
+  src/manual_layout.cpp
+  include/unbolt/views/manual_printer.h
+  src/manual_printer.cpp
   # The 3D viewport, in layers: widget adapter -> view (camera, tools) -> render list -> GL.
   include/unbolt/views/viewport_widget.h
   src/viewport_widget.cpp

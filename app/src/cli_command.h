@@ -25,6 +25,7 @@ int runStatsCommand(const QStringList& arguments);
 int runPlanCommand(const QStringList& arguments);
 int runRecurrencesCommand(const QStringList& arguments);
 int runSplitStackCommand(const QStringList& arguments);
+int runExportCommand(const QStringList& arguments);
 
 // Parses one import option at arguments[i] (--deflection D|P%, --angular-deflection DEGREES,
 // the tessellation of STEP, IGES and BREP files); returns false if it is not one, throws a

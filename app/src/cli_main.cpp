@@ -4,7 +4,13 @@
 #include <QCoreApplication>
 #include <QTextStream>
 
+#ifdef UNBOLT_CLI_PAGES
+#include <QGuiApplication>
+#endif
+
+#include <cstring>
 #include <exception>
+#include <memory>
 
 namespace {
 
@@ -30,6 +36,10 @@ QString usage()
         "                                          every instance of the selection's constellation\n"
         "  split-stack MODEL|PROJECT --separators IDS [--json FILE] [--apply -o OUT.unbolt]\n"
         "                                          the partitions between and beyond the separators\n"
+        "  export MODEL|PROJECT [--pdf FILE] [--svg DIR] [--png DIR] [--gltf FILE] [--json FILE]\n"
+        "                                          the manual, step pictures, animated glTF, sequence JSON:\n"
+        "                                          [--order disassembly|assembly] [--page-size A4|Letter|…]\n"
+        "                                          [--landscape] [--grid 2x2] [--dpi N] [--manual-title TEXT]\n"
         "\n"
         "Exit status: 0 success, 2 bad input, 3 target unreachable, 1 anything else.\n");
 }
@@ -38,7 +48,19 @@ QString usage()
 
 int main(int argc, char** argv)
 {
-    QCoreApplication application(argc, argv);
+    // Export draws pages and pictures: it needs a GUI application (fonts, OpenGL). Without a
+    // display it runs on the offscreen platform (glTF and JSON; pictures want xvfb-run).
+    std::unique_ptr<QCoreApplication> application;
+#ifdef UNBOLT_CLI_PAGES
+    if (argc > 1 && std::strcmp(argv[1], "export") == 0) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+            qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        application = std::make_unique<QGuiApplication>(argc, argv);
+    }
+#endif
+    if (!application)
+        application = std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("unbolt-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(UNBOLT_VERSION));
     QStringList arguments = QCoreApplication::arguments();
@@ -70,6 +92,8 @@ int main(int argc, char** argv)
             return unbolt::app::runRecurrencesCommand(arguments);
         if (command == QLatin1String("split-stack"))
             return unbolt::app::runSplitStackCommand(arguments);
+        if (command == QLatin1String("export"))
+            return unbolt::app::runExportCommand(arguments);
         return unbolt::app::badInput(
             QCoreApplication::translate("unbolt::app::Cli", "unknown command \"%1\" (try --help)").arg(command));
     } catch (const std::bad_alloc&) {

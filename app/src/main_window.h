@@ -83,6 +83,12 @@ public:
     // first use; null without blocking data).
     const model::MotionInspector* motionInspector();
 
+    // main_window_publishing.cpp: File ▸ Export ▸ …, Print…, Print Preview…. Exports without
+    // asking for a file (with the progress dialog); false with a message when it failed or was
+    // cancelled, or there is no sequence.
+    enum class Publication { Pdf, Svg, Png, AnimatedGltf, SequenceJson };
+    bool exportPublication(Publication kind, const QString& path);
+
 protected:
     void closeEvent(QCloseEvent* event) override;
     // QEvent::LanguageChange: every text of the window, its menus, docks and toolbars anew.
@@ -134,6 +140,11 @@ private:
     void choosePreprocessingSettings();
     void showPlanStatus();
     void showSelectionStatus();
+    // main_window_publishing.cpp
+    void createPublishingActions();
+    void choosePublicationFile(Publication kind);
+    void printManual();
+    void previewManual();
 
     std::vector<std::function<void()>> m_retranslations;
     model::Project* m_project = nullptr;
@@ -165,6 +176,7 @@ private:
     QAction* m_saveAction = nullptr;
     QAction* m_saveAsAction = nullptr;
     QAction* m_closeAction = nullptr;
+    QMenu* m_exportMenu = nullptr;
     QAction* m_undoAction = nullptr;
     QAction* m_redoAction = nullptr;
     QAction* m_deleteAction = nullptr;

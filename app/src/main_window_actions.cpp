@@ -69,6 +69,8 @@ void MainWindow::createFileMenu()
     m_closeAction = m_fileMenu->addAction(QString(), this, [this] { closeProject(); });
     m_closeAction->setShortcut(QKeySequence::Close);
     m_fileMenu->addSeparator();
+    createPublishingActions();
+    m_fileMenu->addSeparator();
     QAction* quit = m_fileMenu->addAction(QString(), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);

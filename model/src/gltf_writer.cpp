@@ -11,7 +11,9 @@
 #include <QSaveFile>
 #include <QtEndian>
 
+#include <algorithm>
 #include <map>
+#include <optional>
 
 namespace unbolt::model {
 namespace {
@@ -28,15 +30,18 @@ QString tr(const char* text)
 
 class BinaryBuffer {
 public:
-    // Appends raw bytes 4-byte aligned and returns the new buffer view's index.
+    // Appends raw bytes 4-byte aligned and returns the new buffer view's index; `target` 0 for
+    // data that is no vertex or index buffer (animation keys).
     int addView(QJsonArray& views, const QByteArray& bytes, int target)
     {
         while (m_data.size() % 4 != 0)
             m_data.append('\0');
-        views.append(QJsonObject{{QStringLiteral("buffer"), 0},
-                                 {QStringLiteral("byteOffset"), qint64(m_data.size())},
-                                 {QStringLiteral("byteLength"), qint64(bytes.size())},
-                                 {QStringLiteral("target"), target}});
+        QJsonObject view{{QStringLiteral("buffer"), 0},
+                         {QStringLiteral("byteOffset"), qint64(m_data.size())},
+                         {QStringLiteral("byteLength"), qint64(bytes.size())}};
+        if (target != 0)
+            view.insert(QStringLiteral("target"), target);
+        views.append(view);
         m_data.append(bytes);
         return int(views.size() - 1);
     }
@@ -82,9 +87,109 @@ QByteArray glbContainer(const QByteArray& json, const QByteArray& binary)
     return out;
 }
 
-}  // namespace
+// Key frames of the presentation: per step its start, the corners of its path and its end, at
+// `timing`; the poses of every part at each key.
+struct KeyFrames {
+    std::vector<float> times;
+    std::vector<std::vector<PartPose>> poses;
+};
 
-void writeGltf(const Assembly& assembly, const QString& path)
+KeyFrames keyFrames(const StepPresentation& presentation, GltfAnimationTiming timing)
+{
+    const double pause = std::max(timing.pauseSeconds, 1e-3);  // key times must strictly increase
+    KeyFrames keys;
+    for (std::size_t k = 0; k < presentation.size(); ++k) {
+        const PresentedStep& step = presentation.step(k);
+        std::vector<double> at{0.0};
+        const double length = step.length();
+        double along = 0;
+        for (std::size_t i = 1; i + 1 < step.path.size() && length > 0; ++i) {
+            along += (step.path[i] - step.path[i - 1]).norm();
+            if (along / length > at.back() + 1e-6 && along / length < 1.0 - 1e-6)
+                at.push_back(along / length);
+        }
+        at.push_back(1.0);
+        const double start = double(k) * (timing.motionSeconds + pause);
+        for (double t : at) {
+            keys.times.push_back(float(start + t * timing.motionSeconds));
+            keys.poses.push_back(presentation.posesAt(k, t));
+        }
+    }
+    return keys;
+}
+
+// The animation's samplers and channels for the parts whose nodes are `partNodes`: accessors and
+// data go to `accessors` and `buffer`.
+QJsonObject sequenceAnimation(const Assembly& assembly, const StepPresentation& presentation,
+                              GltfAnimationTiming timing, const std::vector<int>& partNodes, BinaryBuffer& buffer,
+                              QJsonArray& views, QJsonArray& accessors)
+{
+    const KeyFrames keys = keyFrames(presentation, timing);
+    QByteArray timeBytes;
+    for (float t : keys.times)
+        appendFloat(timeBytes, t);
+    accessors.append(QJsonObject{{QStringLiteral("bufferView"), buffer.addView(views, timeBytes, 0)},
+                                 {QStringLiteral("componentType"), kFloat},
+                                 {QStringLiteral("count"), qint64(keys.times.size())},
+                                 {QStringLiteral("type"), QStringLiteral("SCALAR")},
+                                 {QStringLiteral("min"), QJsonArray{keys.times.front()}},
+                                 {QStringLiteral("max"), QJsonArray{keys.times.back()}}});
+    const int input = int(accessors.size() - 1);
+
+    QJsonArray samplers, channels;
+    auto addChannel = [&](int node, const char* path, const char* interpolation, const QByteArray& values) {
+        accessors.append(QJsonObject{{QStringLiteral("bufferView"), buffer.addView(views, values, 0)},
+                                     {QStringLiteral("componentType"), kFloat},
+                                     {QStringLiteral("count"), qint64(keys.times.size())},
+                                     {QStringLiteral("type"), QStringLiteral("VEC3")}});
+        samplers.append(QJsonObject{{QStringLiteral("input"), input},
+                                    {QStringLiteral("output"), int(accessors.size() - 1)},
+                                    {QStringLiteral("interpolation"), QLatin1String(interpolation)}});
+        channels.append(
+            QJsonObject{{QStringLiteral("sampler"), int(samplers.size() - 1)},
+                        {QStringLiteral("target"),
+                         QJsonObject{{QStringLiteral("node"), node}, {QStringLiteral("path"), QLatin1String(path)}}}});
+    };
+    for (std::uint32_t p = 0; p < assembly.parts.size(); ++p) {
+        // Out of the picture a part keeps the offset it had last in it (before it first shows:
+        // the one it shows with), so it does not drift while hidden.
+        std::vector<Eigen::Vector3d> offsets(keys.times.size(), Eigen::Vector3d::Zero());
+        std::optional<Eigen::Vector3d> last;
+        bool moves = false, hides = false;
+        for (std::size_t k = 0; k < keys.times.size(); ++k) {
+            const PartPose& pose = keys.poses[k][p];
+            hides = hides || !pose.present;
+            if (pose.present) {
+                if (!last)
+                    std::fill(offsets.begin(), offsets.begin() + std::ptrdiff_t(k), pose.offset);
+                last = pose.offset;
+                moves = moves || pose.offset.squaredNorm() > 0;
+            }
+            offsets[k] = last.value_or(Eigen::Vector3d::Zero());
+        }
+        if (moves) {
+            QByteArray values;
+            const Eigen::Vector3d& base = assembly.parts[p].transform.translation;
+            for (const Eigen::Vector3d& offset : offsets)
+                for (int c = 0; c < 3; ++c)
+                    appendFloat(values, float(base[c] + offset[c]));
+            addChannel(partNodes[p], "translation", "LINEAR", values);
+        }
+        if (hides) {
+            QByteArray values;
+            for (const std::vector<PartPose>& poses : keys.poses)
+                for (int c = 0; c < 3; ++c)
+                    appendFloat(values, poses[p].present ? 1.0f : 0.0f);
+            addChannel(partNodes[p], "scale", "STEP", values);
+        }
+    }
+    return QJsonObject{{QStringLiteral("name"), QStringLiteral("sequence")},
+                       {QStringLiteral("samplers"), samplers},
+                       {QStringLiteral("channels"), channels}};
+}
+
+void writeDocument(const Assembly& assembly, const QString& path, const StepPresentation* presentation,
+                   GltfAnimationTiming timing)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix != QLatin1String("glb") && suffix != QLatin1String("gltf"))
@@ -177,6 +282,7 @@ void writeGltf(const Assembly& assembly, const QString& path)
         }
         return prefix;
     };
+    std::vector<int> partNodes;
     for (const Part& part : assembly.parts) {
         const int slash = int(part.nodePath.lastIndexOf(QLatin1Char('/')));
         const QString parent = slash > 0 ? groupFor(part.nodePath.left(slash)) : QString();
@@ -186,6 +292,7 @@ void writeGltf(const Assembly& assembly, const QString& path)
                          {QStringLiteral("mesh"), meshFor(part)},
                          {QStringLiteral("translation"), QJsonArray{t.x(), t.y(), t.z()}},
                          {QStringLiteral("rotation"), QJsonArray{q.x(), q.y(), q.z(), q.w()}}};
+        partNodes.push_back(int(nodeObjects.size()));
         nodeObjects.push_back(node);
         children.emplace_back();
         attach(int(nodeObjects.size() - 1), parent);
@@ -202,11 +309,15 @@ void writeGltf(const Assembly& assembly, const QString& path)
     for (int r : roots)
         sceneNodes.append(r);
 
+    QJsonArray animations;
+    if (presentation && !presentation->empty())
+        animations.append(sequenceAnimation(assembly, *presentation, timing, partNodes, buffer, views, accessors));
+
     QJsonObject bufferObject{{QStringLiteral("byteLength"), qint64(buffer.data().size())}};
     if (suffix == QLatin1String("gltf"))
         bufferObject.insert(QStringLiteral("uri"), QStringLiteral("data:application/octet-stream;base64,") +
                                                        QString::fromLatin1(buffer.data().toBase64()));
-    const QJsonObject document{
+    QJsonObject document{
         {QStringLiteral("asset"), QJsonObject{{QStringLiteral("version"), QStringLiteral("2.0")},
                                               {QStringLiteral("generator"), QStringLiteral("Unbolt")}}},
         {QStringLiteral("scene"), 0},
@@ -218,6 +329,8 @@ void writeGltf(const Assembly& assembly, const QString& path)
         {QStringLiteral("bufferViews"), views},
         {QStringLiteral("buffers"), QJsonArray{bufferObject}},
     };
+    if (!animations.isEmpty())
+        document.insert(QStringLiteral("animations"), animations);
     const QByteArray json = QJsonDocument(document).toJson(QJsonDocument::Compact);
 
     QSaveFile file(path);
@@ -226,6 +339,19 @@ void writeGltf(const Assembly& assembly, const QString& path)
     file.write(suffix == QLatin1String("glb") ? glbContainer(json, buffer.data()) : json);
     if (!file.commit())
         throw ExportError(tr("%1: cannot write (%2)").arg(path, file.errorString()).toStdString());
+}
+
+}  // namespace
+
+void writeGltf(const Assembly& assembly, const QString& path)
+{
+    writeDocument(assembly, path, nullptr, {});
+}
+
+void writeAnimatedGltf(const Assembly& assembly, const StepPresentation& presentation, const QString& path,
+                       GltfAnimationTiming timing)
+{
+    writeDocument(assembly, path, &presentation, timing);
 }
 
 }  // namespace unbolt::model

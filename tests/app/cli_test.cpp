@@ -1,4 +1,4 @@
-// unbolt-cli info, generate, preprocess, blockers, stats, plan, recurrences and split-stack:
+// unbolt-cli info, generate, preprocess, blockers, stats, plan, recurrences, split-stack and export:
 // output, JSON, exit status and one-line errors.
 #include "cli_process.h"
 #include "test_files.h"
@@ -7,12 +7,18 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/project_file.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QRegularExpression>
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
+
+#include <set>
 
 namespace {
 
@@ -271,6 +277,59 @@ TEST(Cli, SplitStackPrintsThePartitions)
     const CliRun one = cli({QStringLiteral("split-stack"), model, QStringLiteral("--separators"), brick(2)});
     EXPECT_EQ(one.status, 2);
     EXPECT_TRUE(one.err.startsWith(QStringLiteral("unbolt-cli: split-stack: "))) << one.err.toStdString();
+}
+
+// export on a model: preprocessed and planned on the fly, then the animated glTF (one animated
+// node per part a step moves), the sequence JSON and the manual as PDF (pages as the layout says).
+TEST(Cli, ExportWritesAnimatedGltfJsonAndManual)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("press.glb"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("press"), QStringLiteral("-o"), model}).status, 0);
+    const QString gltf = dir.filePath(QStringLiteral("press-animated.glb"));
+    const QString json = dir.filePath(QStringLiteral("press.json"));
+    const QString pdf = dir.filePath(QStringLiteral("press.pdf"));
+    const QStringList coarse{QStringLiteral("--backend"), QStringLiteral("cpu"),     QStringLiteral("--broad"),
+                             QStringLiteral("11"),        QStringLiteral("--dense"), QStringLiteral("5"),
+                             QStringLiteral("--dual"),    QStringLiteral("8")};
+    const CliRun run =
+        cli(QStringList{QStringLiteral("export"), model, QStringLiteral("--gltf"), gltf, QStringLiteral("--json"), json,
+                        QStringLiteral("--pdf"), pdf, QStringLiteral("--dpi"), QStringLiteral("100")} +
+            coarse);
+    ASSERT_EQ(run.status, 0) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("export: PDF 100%"))) << run.err.toStdString();
+
+    QFile jsonFile(json);
+    ASSERT_TRUE(jsonFile.open(QIODevice::ReadOnly));
+    const QJsonObject sequence = QJsonDocument::fromJson(jsonFile.readAll()).object();
+    const QJsonArray steps = sequence[QStringLiteral("steps")].toArray();
+    ASSERT_FALSE(steps.isEmpty());
+    std::set<int> moved;
+    for (const QJsonValue& step : steps)
+        for (const QJsonValue& part : step.toObject()[QStringLiteral("parts")].toArray())
+            moved.insert(part.isObject() ? part.toObject()[QStringLiteral("index")].toInt() : part.toInt());
+
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(gltf.toStdString(), 0);
+    ASSERT_TRUE(scene) << importer.GetErrorString();
+    ASSERT_EQ(scene->mNumAnimations, 1u);
+    EXPECT_EQ(scene->mAnimations[0]->mNumChannels, unsigned(moved.size()));
+
+    QProcess info;
+    info.start(QStringLiteral("pdfinfo"), {pdf});
+    ASSERT_TRUE(info.waitForFinished(30000));
+    const QString text = QString::fromUtf8(info.readAllStandardOutput());
+    const QRegularExpressionMatch pages = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(text);
+    ASSERT_TRUE(pages.hasMatch()) << text.toStdString();
+    // A cover, then four steps a page.
+    EXPECT_EQ(pages.captured(1).toInt(), 1 + (int(steps.size()) + 3) / 4);
+
+    // Bad options are bad input.
+    EXPECT_EQ(cli({QStringLiteral("export"), model, QStringLiteral("--grid"), QStringLiteral("0x2"),
+                   QStringLiteral("--pdf"), pdf})
+                  .status,
+              2);
+    EXPECT_EQ(cli({QStringLiteral("export"), model}).status, 2);
 }
 
 }  // namespace

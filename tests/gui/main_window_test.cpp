@@ -17,11 +17,13 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPrintPreviewDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -164,6 +166,66 @@ private Q_SLOTS:
         QVERIFY(unbolt::model::sameProject(reopened.project()->data(), window.project()->data()));
         QVERIFY(!reopened.isWindowModified());
         QCOMPARE(reopened.recentFiles().front(), QFileInfo(path).absoluteFilePath());
+    }
+
+    void exportsTheManualPicturesAndAnimationFromTheFileMenu()
+    {
+        QTemporaryDir dir;
+        auto window = unbolt::test::plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* exportMenu = window->findChild<QMenu*>(QStringLiteral("exportMenu"));
+        QVERIFY(exportMenu);
+        QStringList entries;
+        for (QAction* action : exportMenu->actions())
+            if (!action->isSeparator())
+                entries << action->text().remove(QLatin1Char('&'));
+        QCOMPARE(entries, (QStringList{QStringLiteral("Manual as PDF…"), QStringLiteral("Steps as SVG…"),
+                                       QStringLiteral("Steps as PNG…"), QStringLiteral("Animated glTF…"),
+                                       QStringLiteral("Sequence JSON…")}));
+        QStringList file;
+        for (QAction* action : window->findChild<QMenu*>(QStringLiteral("exportMenu"))->parentWidget()->actions())
+            file << action->text().remove(QLatin1Char('&'));
+        QVERIFY(file.contains(QStringLiteral("Print…")));
+        QVERIFY(file.contains(QStringLiteral("Print Preview…")));
+
+        using Publication = MainWindow::Publication;
+        const QString pdf = dir.filePath(QStringLiteral("press.pdf"));
+        QVERIFY(window->exportPublication(Publication::Pdf, pdf));
+        QVERIFY(QFileInfo(pdf).size() > 10000);
+        const QString png = dir.filePath(QStringLiteral("png"));
+        QVERIFY(window->exportPublication(Publication::Png, png));
+        const std::size_t steps = window->project()->data().sequence->steps.size();
+        QCOMPARE(std::size_t(QDir(png).entryList({QStringLiteral("step-*.png")}).size()), steps);
+        const QString glb = dir.filePath(QStringLiteral("press.glb"));
+        QVERIFY(window->exportPublication(Publication::AnimatedGltf, glb));
+        QVERIFY(QFileInfo::exists(glb));
+        const QString json = dir.filePath(QStringLiteral("press.json"));
+        QVERIFY(window->exportPublication(Publication::SequenceJson, json));
+        QVERIFY(QFileInfo::exists(json));
+        // Print Preview shows the manual's pages; looked at through its screenshot.
+        bool previewed = false;
+        QTimer::singleShot(0, [&] {
+            for (QWidget* top : QApplication::topLevelWidgets())
+                if (auto* preview = qobject_cast<QPrintPreviewDialog*>(top); preview && preview->isVisible()) {
+                    QTest::qWait(500);
+                    preview->resize(900, 1000);
+                    QTest::qWait(200);
+                    unbolt::test::saveScreenshot(*preview, QStringLiteral("print-preview"));
+                    previewed = true;
+                    preview->reject();
+                }
+        });
+        QAction* previewAction = nullptr;
+        for (QAction* action : exportMenu->parentWidget()->actions())
+            if (action->text().remove(QLatin1Char('&')) == QStringLiteral("Print Preview…"))
+                previewAction = action;
+        QVERIFY(previewAction);
+        previewAction->trigger();
+        QVERIFY(previewed);
+
+        // A folder that cannot be made fails with a message, not a crash.
+        unbolt::test::answerNextMessageBox(QMessageBox::Ok);
+        QVERIFY(!window->exportPublication(Publication::Svg, QStringLiteral("/proc/unbolt-no-such/svg")));
     }
 
     void theEventLoopTurnsDuringPreprocessing()

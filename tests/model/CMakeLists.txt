@@ -25,7 +25,7 @@ add_executable(unbolt_model_tests
   test_files.h
   test_main.cpp
 )
-target_link_libraries(unbolt_model_tests PRIVATE unbolt::model GTest::gtest Qt6::Core Qt6::Sql Qt6::Test SQLite::SQLite3)
+target_link_libraries(unbolt_model_tests PRIVATE unbolt::model assimp::assimp GTest::gtest Qt6::Core Qt6::Sql Qt6::Test SQLite::SQLite3)
 target_include_directories(unbolt_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../blocking)
 unbolt_qt_defaults(unbolt_model_tests)
 gtest_discover_tests(unbolt_model_tests DISCOVERY_TIMEOUT 60)

@@ -24,3 +24,4 @@ unbolt_views_test(unbolt_views_tests
   viewport_widget_test.cpp
 )
 unbolt_views_test(unbolt_sequence_views_tests sequence_views_test.cpp)
+unbolt_views_test(unbolt_publishing_tests publishing_test.cpp)

@@ -275,11 +275,15 @@ void AssemblyRenderer::draw(const model::Assembly& assembly, const RenderList& l
     m_context.bindFramebuffer(framebuffer);
     gl.glViewport(0, 0, pixels.width(), pixels.height());
     m_context.setDepthWrite(true);
-    gl.glClearColor(kBackgroundBottom.x(), kBackgroundBottom.y(), kBackgroundBottom.z(), 1.0f);
+    if (m_paperBackground)
+        gl.glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    else
+        gl.glClearColor(kBackgroundBottom.x(), kBackgroundBottom.y(), kBackgroundBottom.z(), 1.0f);
     gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m_context.setBlend(false);
     m_context.setCulling(GlContext::Culling::None);
-    drawBackground();
+    if (!m_paperBackground)
+        drawBackground();
 
     gl.glDepthFunc(GL_LEQUAL);
     m_context.setDepthTest(true);

@@ -39,6 +39,8 @@ public:
                                        QSize pixels, const QRect& rect, GLuint restoreFramebuffer);
 
     const FrameStatistics& lastFrame() const { return m_statistics; }
+    // White behind the model instead of the viewport's gradient (pictures for print).
+    void setPaperBackground(bool paper) { m_paperBackground = paper; }
 
 private:
     struct GeometryBuffers {
@@ -67,6 +69,7 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> m_idProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_backgroundProgram;
     GLuint m_emptyVertexArray = 0;
+    bool m_paperBackground = false;
 
     std::vector<GeometryBuffers> m_geometry;
     bool m_geometryValid = false;

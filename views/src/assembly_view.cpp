@@ -123,6 +123,12 @@ void AssemblyView::setPreviewOffset(std::vector<std::uint32_t> parts, const Eige
     emit repaintNeeded();
 }
 
+void AssemblyView::setPaperBackground(bool paper)
+{
+    m_renderer->setPaperBackground(paper);
+    emit repaintNeeded();
+}
+
 void AssemblyView::paintGL(unsigned framebuffer)
 {
     if (!m_renderer->isInitialized())

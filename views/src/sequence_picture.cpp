@@ -82,17 +82,17 @@ QRectF screenRect(const Camera& camera, const gpu::BoundingBox& box)
     return rect;
 }
 
-void drawArrow(QPainter& painter, QPointF from, QPointF to)
+void drawArrow(QPainter& painter, QPointF from, QPointF to, double scale)
 {
     const QPointF along = to - from;
     const double length = std::hypot(along.x(), along.y());
-    if (length < 1.0)
+    if (length < scale)
         return;
     const QPointF unit = along / length;
     const QPointF normal(-unit.y(), unit.x());
-    const double head = std::min(11.0, 0.6 * length);
+    const double head = std::min(11.0 * scale, 0.6 * length);
     const QPointF base = to - unit * head;
-    painter.setPen(QPen(kArrowColour, 2.5, Qt::SolidLine, Qt::RoundCap));
+    painter.setPen(QPen(kArrowColour, 2.5 * scale, Qt::SolidLine, Qt::RoundCap));
     painter.drawLine(from, base);
     painter.setPen(Qt::NoPen);
     painter.setBrush(kArrowColour);
@@ -227,17 +227,31 @@ QImage SequenceRenderer::render(const SequencePicture& picture, QSize size)
     QImage image = m_offscreen.renderImage(size);
     if (image.isNull())
         return image;
-    drawOverlay(image, picture);
+    {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        drawGuides(painter, picture);
+    }
     if (!picture.closeUp.empty())
         drawInset(image, picture);
     return image;
 }
 
-void SequenceRenderer::drawOverlay(QImage& image, const SequencePicture& picture)
+QImage SequenceRenderer::renderShaded(const SequencePicture& picture, QSize size, QRect* inset)
+{
+    stage(picture);
+    QImage image = m_offscreen.renderImage(size);
+    QRect target;
+    if (!image.isNull() && !picture.closeUp.empty())
+        target = drawInset(image, picture);
+    if (inset)
+        *inset = target;
+    return image;
+}
+
+void SequenceRenderer::drawGuides(QPainter& painter, const SequencePicture& picture, double scale)
 {
     const Camera& camera = view().camera();
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
     for (const model::PresentationGuide& guide : picture.guides) {
         std::vector<QPointF> pixels;
         for (const Eigen::Vector3d& point : guide.points)
@@ -245,7 +259,7 @@ void SequenceRenderer::drawOverlay(QImage& image, const SequencePicture& picture
                 pixels.push_back(*pixel);
         if (pixels.size() < 2)
             continue;
-        QPen dashed(kGuideColour, 1.5, Qt::CustomDashLine, Qt::FlatCap);
+        QPen dashed(kGuideColour, 1.5 * scale, Qt::CustomDashLine, Qt::FlatCap);
         dashed.setDashPattern({5.0, 4.0});
         painter.setPen(dashed);
         painter.setBrush(Qt::NoBrush);
@@ -254,7 +268,7 @@ void SequenceRenderer::drawOverlay(QImage& image, const SequencePicture& picture
         for (std::size_t i = 1; i < pixels.size(); ++i) {
             const QPointF a = pixels[i - 1];
             const QPointF b = pixels[i];
-            drawArrow(painter, a + 0.25 * (b - a), a + 0.75 * (b - a));
+            drawArrow(painter, a + 0.25 * (b - a), a + 0.75 * (b - a), scale);
         }
     }
     const model::Assembly& assembly = m_project->assembly();
@@ -264,7 +278,18 @@ void SequenceRenderer::drawOverlay(QImage& image, const SequencePicture& picture
         const QRectF rect = screenRect(camera, translated(partBounds(assembly, part), picture.poses[part].offset));
         if (rect.isNull())
             continue;
-        const double radius = std::max(16.0, 0.5 * std::hypot(rect.width(), rect.height()) + 8.0);
+        const double radius = std::max(16.0 * scale, 0.5 * std::hypot(rect.width(), rect.height()) + 8.0 * scale);
+        if (painter.device() && painter.device()->devType() != QInternal::Image) {
+            // PDF and SVG drop a gradient's alpha: a translucent ring of one colour instead.
+            QColor ring = kHaloColour;
+            ring.setAlpha(90);
+            painter.setPen(QPen(ring, 0.5 * radius));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawEllipse(rect.center(), 1.2 * radius, 1.2 * radius);
+            painter.setPen(QPen(kHaloColour.darker(115), 2.0 * scale));
+            painter.drawEllipse(rect.center(), radius, radius);
+            continue;
+        }
         QRadialGradient glow(rect.center(), radius * 1.4);
         QColor clear = kHaloColour;
         clear.setAlpha(0);
@@ -277,13 +302,13 @@ void SequenceRenderer::drawOverlay(QImage& image, const SequencePicture& picture
         painter.setPen(Qt::NoPen);
         painter.setBrush(glow);
         painter.drawEllipse(rect.center(), radius * 1.4, radius * 1.4);
-        painter.setPen(QPen(kHaloColour.darker(115), 2.0));
+        painter.setPen(QPen(kHaloColour.darker(115), 2.0 * scale));
         painter.setBrush(Qt::NoBrush);
         painter.drawEllipse(rect.center(), radius, radius);
     }
 }
 
-void SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)
+QRect SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)
 {
     const model::Assembly& assembly = m_project->assembly();
     gpu::BoundingBox focus;
@@ -291,7 +316,7 @@ void SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)
         if (part < picture.poses.size())
             focus.extend(translated(partBounds(assembly, part), picture.poses[part].offset));
     if (focus.isEmpty())
-        return;
+        return {};
     const Eigen::Vector3d centre = 0.5 * (focus.min + focus.max);
     const Eigen::Vector3d half = 0.5 * kCloseUpScale * (focus.max - focus.min).cwiseMax(1e-9);
     const QRectF halo = screenRect(view().camera(), focus);
@@ -315,7 +340,7 @@ void SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)
     view().resize(size, 1.0);
     stage(picture);
     if (inset.isNull())
-        return;
+        return {};
 
     QPainter painter(&image);
     painter.setRenderHint(QPainter::Antialiasing);
@@ -328,6 +353,7 @@ void SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)
     painter.setPen(QPen(kHaloColour.darker(115), 3.0));
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(target);
+    return target;
 }
 
 }  // namespace unbolt::views

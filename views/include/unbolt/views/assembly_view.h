@@ -70,6 +70,8 @@ public:
     QSize size() const { return m_size; }
     void paintGL(unsigned framebuffer);
     const FrameStatistics& lastFrame() const;
+    // White behind the model instead of the gradient: pictures for print and export.
+    void setPaperBackground(bool paper);
 
     // --- Camera tools.
     void fitAll();

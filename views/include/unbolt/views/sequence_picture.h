@@ -11,6 +11,7 @@
 #include "unbolt/views/part_selection.h"
 
 #include <QImage>
+#include <QPainter>
 #include <QSize>
 
 #include <cstdint>
@@ -67,10 +68,15 @@ public:
     void frame(const gpu::BoundingBox& bounds);
     // Stages and draws the picture with its guides, halos and insets at `size`.
     QImage render(const SequencePicture& picture, QSize size);
+    // The same without guides and halos (the close-up inset drawn, its rectangle in `inset`), for
+    // pages that draw those as vector paths over it with drawGuides().
+    QImage renderShaded(const SequencePicture& picture, QSize size, QRect* inset = nullptr);
+    // The picture's guides (dashed lines, arrows) and halos in the pixels of the last render,
+    // lines `scale` times as wide as on screen.
+    void drawGuides(QPainter& painter, const SequencePicture& picture, double scale = 1.0);
 
 private:
-    void drawOverlay(QImage& image, const SequencePicture& picture);
-    void drawInset(QImage& image, const SequencePicture& picture);
+    QRect drawInset(QImage& image, const SequencePicture& picture);
 
     model::Project* m_project;
     PartSelection m_selection;
