@@ -8,6 +8,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QPainter>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QSvgRenderer>
@@ -198,6 +199,14 @@ private Q_SLOTS:
                 ++stepsWithGuides;
         }
         QCOMPARE(stepsWithGuides, std::size_t(svgs.size()));
+        // Drawn back by Qt's SVG renderer, for looking at.
+        QImage drawn(QSize(840, 680), QImage::Format_RGB32);
+        drawn.fill(Qt::white);
+        {
+            QPainter painter(&drawn);
+            QSvgRenderer(svgs.front()).render(&painter);
+        }
+        saveScreenshot(drawn, QStringLiteral("press-step-01-svg"));
         // The first step's title is in its SVG as text.
         QFile first(svgs.front());
         QVERIFY(first.open(QIODevice::ReadOnly));
