@@ -36,9 +36,15 @@ add_library(unbolt_model STATIC
   src/project_data.cpp
   src/project_statistics.cpp
   src/recurrences.cpp
+  src/reimport.cpp
+  include/unbolt/model/reimport.h
   src/sequence_json.cpp
   src/sequence_step_model.cpp
   src/split_stack.cpp
+  src/step_authoring.cpp
+  include/unbolt/model/step_authoring.h
+  src/step_tools.cpp
+  include/unbolt/model/step_tools.h
   src/step_presentation.cpp
   include/unbolt/model/step_presentation.h
   include/unbolt/model/constraint_list_model.h

@@ -578,6 +578,26 @@
             <numerusform>Auf %n Wiederholungen übertragen.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Re-import Model</source>
+        <translation>Modell erneut importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Re-import Model…</source>
+        <translation>Modell &amp;erneut importieren…</translation>
+    </message>
+    <message>
+        <source>Import a revised version of the model, keeping constraints and notes of the parts that remain</source>
+        <translation>Eine überarbeitete Fassung des Modells importieren; Vorgaben und Notizen der verbleibenden Bauteile bleiben erhalten</translation>
+    </message>
+    <message>
+        <source>Re-import</source>
+        <translation>Erneuter Import</translation>
+    </message>
+    <message>
+        <source>Re-imported %1.</source>
+        <translation>%1 erneut importiert.</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreferencesDialog</name>
@@ -817,6 +837,17 @@
     <message>
         <source>Notes</source>
         <translation>Notizen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n motion(s)</source>
+        <translation>
+            <numerusform>%n Bewegung</numerusform>
+            <numerusform>%n Bewegungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
     </message>
 </context>
 <context>
@@ -1328,6 +1359,65 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
             <numerusform>, &lt;span style='color:#b3261e'&gt;%n blockiert&lt;/span&gt; (siehe Diagnose)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source> (%n planned)</source>
+        <translation>
+            <numerusform> (%n geplant)</numerusform>
+            <numerusform> (%n geplant)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The arrangement no longer fits the plan: %1</source>
+        <translation>Die Anordnung passt nicht mehr zum Plan: %1</translation>
+    </message>
+    <message>
+        <source>Group Identical</source>
+        <translation>Gleiche gruppieren</translation>
+    </message>
+    <message>
+        <source>Show steps that repeat one constellation with the same motion as one step</source>
+        <translation>Schritte, die eine Konstellation mit derselben Bewegung wiederholen, als einen Schritt zeigen</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Zusammenfassen</translation>
+    </message>
+    <message>
+        <source>Show the selected steps as one step</source>
+        <translation>Die gewählten Schritte als einen Schritt zeigen</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Aufteilen</translation>
+    </message>
+    <message>
+        <source>Show each motion of the selected step as a step of its own</source>
+        <translation>Jede Bewegung des gewählten Schritts als eigenen Schritt zeigen</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Back to the computed steps and order</source>
+        <translation>Zurück zu den berechneten Schritten und ihrer Reihenfolge</translation>
+    </message>
+    <message>
+        <source>Tools and Actions</source>
+        <translation>Werkzeuge und Handgriffe</translation>
+    </message>
+    <message>
+        <source>Size (e.g. 4 mm):</source>
+        <translation>Größe (z. B. 4 mm):</translation>
+    </message>
+    <message>
+        <source>Tools at Hand</source>
+        <translation>Verfügbare Werkzeuge</translation>
+    </message>
+    <message>
+        <source>Uncheck a hand tool that is not at hand: the steps that need it are planned without their motion</source>
+        <translation>Ein nicht verfügbares Werkzeug abwählen: Die Schritte, die es brauchen, werden ohne ihre Bewegung geplant</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::views::TimelinePanel</name>
@@ -1658,6 +1748,188 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>%1 is blocked by %2.</source>
         <translation>%1 wird blockiert durch %2.</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::StepAuthoring</name>
+    <message numerus="yes">
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 und %n weiteres</numerusform>
+            <numerusform>%1 und %n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 cannot come out there: %2 still blocks its motion.</source>
+        <translation>%1 kann dort nicht heraus: %2 blockiert seine Bewegung noch.</translation>
+    </message>
+    <message>
+        <source>Taking out %1 there leaves %2 floating.</source>
+        <translation>%1 dort herauszunehmen lässt %2 lose zurück.</translation>
+    </message>
+    <message>
+        <source>%1 belongs to %2, which is not taken out yet.</source>
+        <translation>%1 gehört zu %2, das noch nicht herausgenommen ist.</translation>
+    </message>
+    <message>
+        <source>There is no sequence yet.</source>
+        <translation>Es gibt noch keine Reihenfolge.</translation>
+    </message>
+    <message>
+        <source>No step to move.</source>
+        <translation>Kein Schritt zum Verschieben.</translation>
+    </message>
+    <message>
+        <source>The steps are already there.</source>
+        <translation>Die Schritte stehen bereits dort.</translation>
+    </message>
+    <message>
+        <source>Select two or more steps to merge.</source>
+        <translation>Wählen Sie zwei oder mehr Schritte zum Zusammenfassen.</translation>
+    </message>
+    <message>
+        <source>Steps of different sub-assemblies cannot be merged.</source>
+        <translation>Schritte verschiedener Unterbaugruppen lassen sich nicht zusammenfassen.</translation>
+    </message>
+    <message>
+        <source>No step to split.</source>
+        <translation>Kein Schritt zum Aufteilen.</translation>
+    </message>
+    <message>
+        <source>The step is one motion of one unit: there is nothing to split.</source>
+        <translation>Der Schritt ist eine Bewegung einer Einheit: Es gibt nichts aufzuteilen.</translation>
+    </message>
+    <message>
+        <source>No identical steps to group.</source>
+        <translation>Keine gleichen Schritte zum Gruppieren.</translation>
+    </message>
+    <message>
+        <source>%1 × %2</source>
+        <translation>%1 × %2</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::StepTools</name>
+    <message>
+        <source>Unscrew</source>
+        <translation>Herausdrehen</translation>
+    </message>
+    <message>
+        <source>Screw in</source>
+        <translation>Eindrehen</translation>
+    </message>
+    <message>
+        <source>Lift</source>
+        <translation>Anheben</translation>
+    </message>
+    <message>
+        <source>Push</source>
+        <translation>Drücken</translation>
+    </message>
+    <message>
+        <source>Pull</source>
+        <translation>Ziehen</translation>
+    </message>
+    <message>
+        <source>Hex key</source>
+        <translation>Innensechskantschlüssel</translation>
+    </message>
+    <message>
+        <source>Screwdriver</source>
+        <translation>Schraubendreher</translation>
+    </message>
+    <message>
+        <source>Hammer</source>
+        <translation>Hammer</translation>
+    </message>
+    <message>
+        <source>Wrench</source>
+        <translation>Schraubenschlüssel</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::Reimport</name>
+    <message>
+        <source>The revised model has the same parts at the same places.</source>
+        <translation>Das überarbeitete Modell hat dieselben Bauteile an denselben Stellen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Added (%n): %1</source>
+        <translation>
+            <numerusform>Hinzugekommen (%n): %1</numerusform>
+            <numerusform>Hinzugekommen (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Removed (%n): %1</source>
+        <translation>
+            <numerusform>Entfernt (%n): %1</numerusform>
+            <numerusform>Entfernt (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Moved (%n): %1</source>
+        <translation>
+            <numerusform>Verschoben (%n): %1</numerusform>
+            <numerusform>Verschoben (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Geometry changed (%n): %1</source>
+        <translation>
+            <numerusform>Geometrie geändert (%n): %1</numerusform>
+            <numerusform>Geometrie geändert (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Renamed (%n): %1</source>
+        <translation>
+            <numerusform>Umbenannt (%n): %1</numerusform>
+            <numerusform>Umbenannt (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Not kept (%n):</source>
+        <translation>
+            <numerusform>Nicht übernommen (%n):</numerusform>
+            <numerusform>Nicht übernommen (%n):</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 (now %2)</source>
+        <translation>%1 (jetzt %2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2): a part is gone</source>
+        <translation>%1 (%2): ein Bauteil fehlt</translation>
+    </message>
+    <message>
+        <source>Partition "%1"</source>
+        <translation>Partition „%1“</translation>
+    </message>
+    <message>
+        <source>Designated motion</source>
+        <translation>Vorgegebene Bewegung</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>Base part</source>
+        <translation>Basisteil</translation>
+    </message>
+    <message>
+        <source>Notes of a step</source>
+        <translation>Notizen eines Schritts</translation>
+    </message>
+    <message>
+        <source>Step "%1"</source>
+        <translation>Schritt „%1“</translation>
+    </message>
+    <message>
+        <source>Tools of a step</source>
+        <translation>Werkzeuge eines Schritts</translation>
     </message>
 </context>
 </TS>

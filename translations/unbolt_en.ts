@@ -127,5 +127,77 @@
             <numerusform>, &lt;span style=&apos;color:#b3261e&apos;&gt;%n stuck&lt;/span&gt; (see Diagnostics)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source> (%n planned)</source>
+        <translation>
+            <numerusform> (%n planned)</numerusform>
+            <numerusform> (%n planned)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::StepAuthoring</name>
+    <message numerus="yes">
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 and %n more</numerusform>
+            <numerusform>%1 and %n more</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::SequenceStepModel</name>
+    <message numerus="yes">
+        <source>%n motion(s)</source>
+        <translation>
+            <numerusform>%n motion</numerusform>
+            <numerusform>%n motions</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::Reimport</name>
+    <message numerus="yes">
+        <source>Added (%n): %1</source>
+        <translation>
+            <numerusform>Added (%n): %1</numerusform>
+            <numerusform>Added (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Removed (%n): %1</source>
+        <translation>
+            <numerusform>Removed (%n): %1</numerusform>
+            <numerusform>Removed (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Moved (%n): %1</source>
+        <translation>
+            <numerusform>Moved (%n): %1</numerusform>
+            <numerusform>Moved (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Geometry changed (%n): %1</source>
+        <translation>
+            <numerusform>Geometry changed (%n): %1</numerusform>
+            <numerusform>Geometry changed (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Renamed (%n): %1</source>
+        <translation>
+            <numerusform>Renamed (%n): %1</numerusform>
+            <numerusform>Renamed (%n): %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Not kept (%n):</source>
+        <translation>
+            <numerusform>Not kept (%n):</numerusform>
+            <numerusform>Not kept (%n):</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

@@ -14,6 +14,8 @@ add_library(unbolt_views STATIC
   src/statistics_panel.cpp
   include/unbolt/views/steps_panel.h
   src/steps_panel.cpp
+  include/unbolt/views/tool_icons.h
+  src/tool_icons.cpp
   # The sequence views (paper §4.2): one current step, pictures drawn through the offscreen view.
   include/unbolt/views/current_step.h
   src/current_step.cpp
@@ -77,4 +79,14 @@ qt_add_resources(unbolt_views unbolt_view_shaders
   PREFIX /unbolt/shaders
   BASE ${_unbolt_shader_dir}
   FILES ${_unbolt_shaders}
+)
+# The icons of the steps' tools and actions (step_tools.h), as :/unbolt/tools/<id>.svg.
+set(_unbolt_tool_dir ${PROJECT_SOURCE_DIR}/resources/tools)
+set(_unbolt_tool_icons unscrew.svg screw.svg lift.svg push.svg pull.svg hex_key.svg screwdriver.svg hammer.svg
+  wrench.svg)
+list(TRANSFORM _unbolt_tool_icons PREPEND ${_unbolt_tool_dir}/)
+qt_add_resources(unbolt_views unbolt_tool_icons
+  PREFIX /unbolt/tools
+  BASE ${_unbolt_tool_dir}
+  FILES ${_unbolt_tool_icons}
 )

@@ -51,6 +51,10 @@ public:
     // Imports a model file off the GUI thread with a progress dialog (an undoable edit of the
     // project), then preprocesses it; false if the import failed.
     bool importModel(const QString& path);
+    // Re-imports a revised version of the model (model/reimport.h): the author's work on the
+    // parts that still exist is kept, a report of what changed shows; then preprocesses.
+    // Without a model yet, imports it. False if the import failed.
+    bool reimportModel(const QString& path);
     // Computes the blocking data with the project's preprocessing settings in the
     // preprocessing dialog (an undoable edit); false if cancelled or failed.
     bool preprocess();
@@ -131,6 +135,11 @@ private:
     void updateTitle();
     // main_window_planning.cpp
     void chooseModelToImport();
+    void chooseModelToReimport();
+    QString modelFileFilter() const;
+    // The model in `path`, imported off the GUI thread with a progress dialog; null (after
+    // saying why) when the import failed or was cancelled.
+    std::unique_ptr<model::Assembly> loadAssembly(const QString& path);
     void choosePreprocessingSettings();
     void showPlanStatus();
     void showSelectionStatus();
@@ -161,6 +170,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     QMenu* m_panelsMenu = nullptr;
     QAction* m_importAction = nullptr;
+    QAction* m_reimportAction = nullptr;
     QAction* m_openAction = nullptr;
     QAction* m_saveAction = nullptr;
     QAction* m_saveAsAction = nullptr;

@@ -53,6 +53,8 @@ void MainWindow::createFileMenu()
     m_fileMenu = menuBar()->addMenu(QString());
     m_importAction = m_fileMenu->addAction(icon("document-import", QStyle::SP_FileDialogNewFolder), QString(), this,
                                            &MainWindow::chooseModelToImport);
+    m_reimportAction = m_fileMenu->addAction(QString(), this, &MainWindow::chooseModelToReimport);
+    m_reimportAction->setObjectName(QStringLiteral("reimportAction"));
     m_openAction = m_fileMenu->addAction(icon("document-open", QStyle::SP_DialogOpenButton), QString(), this,
                                          &MainWindow::chooseProjectToOpen);
     m_openAction->setShortcut(QKeySequence::Open);
@@ -77,6 +79,9 @@ void MainWindow::createFileMenu()
         m_importAction->setText(tr("&Import Model…"));
         m_importAction->setShortcut(QKeySequence(tr("Ctrl+I")));
         m_importAction->setStatusTip(tr("Import a CAD model (glTF, STEP, OBJ, STL, LDraw, …)"));
+        m_reimportAction->setText(tr("&Re-import Model…"));
+        m_reimportAction->setStatusTip(
+            tr("Import a revised version of the model, keeping constraints and notes of the parts that remain"));
         m_openAction->setText(tr("&Open Project…"));
         m_recentMenu->setTitle(tr("Open &Recent"));
         m_saveAction->setText(tr("&Save"));

@@ -9,6 +9,7 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/assembly_info.h"
 #include "unbolt/model/document_commands.h"
+#include "unbolt/model/reimport.h"
 #include "unbolt/views/diagnostics_panel.h"
 #include "unbolt/views/part_selection.h"
 #include "unbolt/views/statistics_panel.h"
@@ -34,18 +35,30 @@
 
 namespace unbolt::app {
 
-void MainWindow::chooseModelToImport()
+QString MainWindow::modelFileFilter() const
 {
     QStringList patterns;
     for (const QString& suffix : model::importableSuffixes())
         patterns << QStringLiteral("*.") + suffix;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import Model"), QString(), tr("3D models (%1);;All files (*)").arg(patterns.join(QLatin1Char(' '))));
+    return tr("3D models (%1);;All files (*)").arg(patterns.join(QLatin1Char(' ')));
+}
+
+void MainWindow::chooseModelToImport()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Model"), QString(), modelFileFilter());
     if (!path.isEmpty())
         importModel(path);
 }
 
-bool MainWindow::importModel(const QString& path)
+void MainWindow::chooseModelToReimport()
+{
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Re-import Model"), m_project->assembly().sourcePath, modelFileFilter());
+    if (!path.isEmpty())
+        reimportModel(path);
+}
+
+std::unique_ptr<model::Assembly> MainWindow::loadAssembly(const QString& path)
 {
     QProgressDialog progress(tr("Importing %1…").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
     progress.setWindowTitle(tr("Import"));
@@ -88,9 +101,16 @@ bool MainWindow::importModel(const QString& path)
         if (!cancelled)
             QMessageBox::warning(this, tr("Import Failed"), outcome->error);
         statusBar()->showMessage(cancelled ? tr("Import cancelled") : tr("Import failed"), 5000);
-        return false;
     }
-    m_project->undoStack()->push(new model::ReplaceModelCommand(m_project, std::move(*outcome->assembly)));
+    return std::move(outcome->assembly);
+}
+
+bool MainWindow::importModel(const QString& path)
+{
+    std::unique_ptr<model::Assembly> assembly = loadAssembly(path);
+    if (!assembly)
+        return false;
+    m_project->undoStack()->push(new model::ReplaceModelCommand(m_project, std::move(*assembly)));
     addRecentFile(path);
     const model::AssemblyInfo info = model::describeAssembly(m_project->assembly());
     statusBar()->showMessage(
@@ -98,6 +118,29 @@ bool MainWindow::importModel(const QString& path)
             (info.dropped.empty() ? QString() : tr(", %n dropped", nullptr, int(info.dropped.size()))),
         5000);
     preprocess();
+    return true;
+}
+
+bool MainWindow::reimportModel(const QString& path)
+{
+    if (m_project->assembly().parts.empty())
+        return importModel(path);
+    std::unique_ptr<model::Assembly> assembly = loadAssembly(path);
+    if (!assembly)
+        return false;
+    model::ReimportReport report;
+    model::ProjectData revised = model::reimported(m_project->data(), std::move(*assembly), &report);
+    m_project->undoStack()->push(new model::ReimportModelCommand(m_project, std::move(revised)));
+    addRecentFile(path);
+    preprocess();
+    // The report stays open beside the editor (not modal): what changed, what was not kept.
+    auto* box =
+        new QMessageBox(report.notKept.isEmpty() ? QMessageBox::Information : QMessageBox::Warning, tr("Re-import"),
+                        tr("Re-imported %1.").arg(QFileInfo(path).fileName()), QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("reimportReport"));
+    box->setInformativeText(report.summary());
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
     return true;
 }
 

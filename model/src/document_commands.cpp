@@ -1,7 +1,19 @@
 // Whole-document edits (see document_commands.h).
 #include "unbolt/model/document_commands.h"
 
+#include <algorithm>
+
 namespace unbolt::model {
+namespace {
+
+std::vector<StepTool> sortedTools(std::vector<StepTool> tools)
+{
+    std::sort(tools.begin(), tools.end());
+    tools.erase(std::unique(tools.begin(), tools.end()), tools.end());
+    return tools;
+}
+
+}  // namespace
 
 ReplaceModelCommand::ReplaceModelCommand(Project* project, Assembly assembly, QUndoCommand* parent)
     : ProjectCommand(project, project->assembly().parts.empty() ? undoText("Import Model") : undoText("Replace Model"),
@@ -23,6 +35,8 @@ void ReplaceModelCommand::swap()
     std::swap(current.blockingRevision, m_other.blockingRevision);
     std::swap(current.sequence, m_other.sequence);
     std::swap(current.annotations, m_other.annotations);
+    std::swap(current.stepEdits, m_other.stepEdits);
+    std::swap(current.stepTools, m_other.stepTools);
     announce({EverythingChanged, {}, {}});
 }
 
@@ -34,6 +48,22 @@ void ReplaceModelCommand::redo()
 void ReplaceModelCommand::undo()
 {
     swap();
+}
+
+ReimportModelCommand::ReimportModelCommand(Project* project, ProjectData revised, QUndoCommand* parent)
+    : ProjectCommand(project, undoText("Re-import Model"), parent), m_other(std::move(revised))
+{
+}
+
+void ReimportModelCommand::redo()
+{
+    std::swap(data(), m_other);
+    announce({EverythingChanged, {}, {}});
+}
+
+void ReimportModelCommand::undo()
+{
+    redo();
 }
 
 SetBlockingDataCommand::SetBlockingDataCommand(Project* project, std::optional<BlockingData> blocking,
@@ -108,6 +138,62 @@ ProjectChange EditStepAnnotationCommand::change() const
 bool EditStepAnnotationCommand::sameTarget(const ChangeValueCommand& other) const
 {
     return static_cast<const EditStepAnnotationCommand&>(other).m_step == m_step;
+}
+
+SetStepEditsCommand::SetStepEditsCommand(Project* project, StepEdits edits, const QString& text, QUndoCommand* parent)
+    : ProjectCommand(project, text, parent), m_edits(std::move(edits))
+{
+}
+
+void SetStepEditsCommand::redo()
+{
+    std::swap(data().stepEdits, m_edits);
+    announce({StepEditsChanged, {}, {}});
+}
+
+void SetStepEditsCommand::undo()
+{
+    redo();
+}
+
+SetStepToolsCommand::SetStepToolsCommand(Project* project, StepKey step, StepTools tools, QUndoCommand* parent)
+    : ChangeValueCommand(project, undoText("Set Step Tools"), std::move(tools), CommandId::NoMerge, parent),
+      m_step(std::move(step))
+{
+}
+
+StepTools SetStepToolsCommand::get(const ProjectData& data) const
+{
+    const auto it = data.stepTools.find(m_step);
+    return it == data.stepTools.end() ? StepTools() : it->second;
+}
+
+void SetStepToolsCommand::set(ProjectData& data, StepTools value) const
+{
+    if (value.uses.empty())
+        data.stepTools.erase(m_step);  // no empty entries: undo gives back exactly what was
+    else
+        data.stepTools[m_step] = std::move(value);
+}
+
+ProjectChange SetStepToolsCommand::change() const
+{
+    // The planner hears of it only when a tool is unavailable: then the exclusions may change.
+    const ProjectChanges what =
+        data().unavailableTools.empty() ? ProjectChanges(StepToolsChanged) : (StepToolsChanged | ConstraintsChanged);
+    return {what, {}, m_step};
+}
+
+bool SetStepToolsCommand::sameTarget(const ChangeValueCommand& other) const
+{
+    return static_cast<const SetStepToolsCommand&>(other).m_step == m_step;
+}
+
+SetUnavailableToolsCommand::SetUnavailableToolsCommand(Project* project, std::vector<StepTool> tools,
+                                                       QUndoCommand* parent)
+    : ChangeValueCommand(project, undoText("Change Available Tools"), sortedTools(std::move(tools)), CommandId::NoMerge,
+                         parent)
+{
 }
 
 SetPreprocessingSettingsCommand::SetPreprocessingSettingsCommand(Project* project,

@@ -146,6 +146,8 @@ void Planner::checkConstraints(const PlanConstraints& c) const
         if (d.motion.segments.empty())
             throw PlanConstraintError("a designated motion has no segments");
     }
+    for (const PartExclusion& x : c.partExcluded)
+        checkParts(x.parts, "a part's excluded direction");
     checkParts(c.targets, "--targets");
     if (c.base && *c.base >= m_partCount)
         throw PlanConstraintError("the base part " + std::to_string(*c.base) + " is out of range (the assembly has " +
@@ -275,8 +277,28 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
         if (members.size() >= 2)
             if (std::string notice = m_motions->limitation(members); !notice.empty())
                 result.notes.push_back(std::move(notice));
+    // Units with directions of their own to avoid: the common ones and theirs.
+    std::vector<std::vector<ExcludedDirection>> ownExcluded(units.size());
+    for (const PartExclusion& x : constraints.partExcluded) {
+        std::vector<int> holders;
+        for (std::uint32_t p : x.parts)
+            if (p < unitOf.size() && unitOf[p] >= 0)
+                holders.push_back(unitOf[p]);
+        std::sort(holders.begin(), holders.end());
+        holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
+        for (int u : holders) {
+            std::vector<ExcludedDirection>& own = ownExcluded[std::size_t(u)];
+            if (own.empty())
+                own = constraints.excluded;
+            own.push_back(x.direction);
+        }
+    }
     auto rulesFor = [&](int u) {  // u = −1: the rules of a unit with no designated motion
-        return MotionRules{u < 0 ? nullptr : designated[std::size_t(u)], constraints.excluded, constraints.dualMotions};
+        const bool own = u >= 0 && !ownExcluded[std::size_t(u)].empty();
+        return MotionRules{u < 0 ? nullptr : designated[std::size_t(u)],
+                           own ? std::span<const ExcludedDirection>(ownExcluded[std::size_t(u)])
+                               : std::span<const ExcludedDirection>(constraints.excluded),
+                           constraints.dualMotions};
     };
     const UnitGraph graph(*m_contacts, units, unitOf);
     const std::vector<int> component = graph.components(std::vector<char>(units.size(), 1));
@@ -336,8 +358,9 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
     }
     for (int u = 0; u < unitCount; ++u) {
         const MotionRules rules = rulesFor(u);
+        const bool plain = !rules.designated && ownExcluded[std::size_t(u)].empty();
         PlanCache::Data::UnitEntry& e = context.cache.entry(*m_motions, units[std::size_t(u)], rules,
-                                                            rules.designated ? rulesSignature(rules) : plainSignature);
+                                                            plain ? plainSignature : rulesSignature(rules));
         entries[std::size_t(u)] = &e;
         e.level = level;
         e.unit = u;

@@ -2,6 +2,7 @@
 #include "unbolt/model/project.h"
 
 #include "unbolt/model/project_file.h"
+#include "unbolt/model/step_authoring.h"
 
 #include <QDir>
 #include <QFile>
@@ -20,6 +21,8 @@ Project::~Project() = default;
 
 void Project::announce(const ProjectChange& change)
 {
+    if (change.what & (ModelChanged | BlockingChanged | SequenceChanged | StepEditsChanged | PartNamesChanged))
+        m_authored.reset();
     emit changed(change);
 }
 
@@ -101,6 +104,13 @@ void Project::installComputedSequence(std::optional<PlanResult> sequence)
 {
     m_data.sequence = std::move(sequence);
     announce({SequenceChanged, {}, {}});
+}
+
+const AuthoredSequence& Project::authoredSequence() const
+{
+    if (!m_authored)
+        m_authored = std::make_shared<const AuthoredSequence>(model::authoredSequence(m_data));
+    return *m_authored;
 }
 
 QString Project::partitionProblem(const std::vector<std::uint32_t>& parts) const

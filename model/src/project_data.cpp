@@ -3,6 +3,8 @@
 
 #include <QUuid>
 
+#include <algorithm>
+
 namespace unbolt::model {
 
 BlockingData blockingData(const gpu::BlockingModel& model)
@@ -55,6 +57,14 @@ PlanConstraints ProjectData::planConstraints() const
     if (planning.baseEnabled)
         c.base = planning.base;
     c.dualMotions = planning.dualMotions;
+    for (const auto& [parts, tools] : stepTools) {
+        const bool unavailable = std::any_of(tools.uses.begin(), tools.uses.end(), [&](const ToolUse& use) {
+            return std::binary_search(unavailableTools.begin(), unavailableTools.end(), use.tool);
+        });
+        if (unavailable)
+            for (const Eigen::Vector3d& d : tools.directions)
+                c.partExcluded.push_back({parts, {d, kToolExclusionTolerance, true}});
+    }
     return c;
 }
 
@@ -187,7 +197,8 @@ bool sameProject(const ProjectData& a, const ProjectData& b)
         a.constraints.targetsEnabled != b.constraints.targetsEnabled || !(a.preprocessing == b.preprocessing) ||
         !(a.planning == b.planning) || a.blockingRevision != b.blockingRevision ||
         a.blocking.has_value() != b.blocking.has_value() || a.sequence.has_value() != b.sequence.has_value() ||
-        a.annotations != b.annotations)
+        a.annotations != b.annotations || a.stepEdits != b.stepEdits || a.stepTools != b.stepTools ||
+        a.unavailableTools != b.unavailableTools)
         return false;
     if (a.blocking && !sameBlocking(*a.blocking, *b.blocking))
         return false;

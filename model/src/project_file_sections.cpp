@@ -359,6 +359,124 @@ void readDisabledIndices(const QString& text, std::vector<Constraint>& constrain
     }
 }
 
+// The author's arrangement of the steps as one setting: authored steps separated by ";", the
+// plan steps of one by "|", their parts by "," ("3|4;1,2": steps {3} and {4} shown as one, then
+// {1, 2}). No key: no arrangement, as in files written before there was one.
+QString stepEditsText(const StepEdits& edits)
+{
+    QStringList steps;
+    for (const std::vector<StepKey>& step : edits.steps) {
+        QStringList keys;
+        for (const StepKey& key : step) {
+            QStringList parts;
+            for (std::uint32_t p : key)
+                parts << QString::number(p);
+            keys << parts.join(QLatin1Char(','));
+        }
+        steps << keys.join(QLatin1Char('|'));
+    }
+    return steps.join(QLatin1Char(';'));
+}
+
+StepEdits stepEditsFrom(const QString& text, std::size_t partCount)
+{
+    StepEdits edits;
+    for (const QString& step : text.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+        std::vector<StepKey>& keys = edits.steps.emplace_back();
+        for (const QString& key : step.split(QLatin1Char('|'))) {
+            StepKey& parts = keys.emplace_back();
+            for (const QString& field : key.split(QLatin1Char(','))) {
+                bool ok = false;
+                const qulonglong p = field.toULongLong(&ok);
+                if (!ok || p >= partCount || (!parts.empty() && p <= parts.back()))
+                    throw DamagedSection{tr("the arrangement of the steps")};
+                parts.push_back(std::uint32_t(p));
+            }
+        }
+    }
+    return edits;
+}
+
+// The tools of the steps as one JSON setting: [{"parts": [..], "uses": [[tool, size], ..],
+// "directions": [[x, y, z], ..]}, ..], tools by their StepTool value.
+QString stepToolsText(const std::map<StepKey, StepTools>& tools)
+{
+    QJsonArray entries;
+    for (const auto& [key, t] : tools) {
+        QJsonArray parts, uses, directions;
+        for (std::uint32_t p : key)
+            parts.append(qint64(p));
+        for (const ToolUse& use : t.uses)
+            uses.append(QJsonArray{int(use.tool), use.size});
+        for (const Eigen::Vector3d& d : t.directions)
+            directions.append(QJsonArray{d.x(), d.y(), d.z()});
+        entries.append(QJsonObject{{QStringLiteral("parts"), parts},
+                                   {QStringLiteral("uses"), uses},
+                                   {QStringLiteral("directions"), directions}});
+    }
+    return entries.isEmpty() ? QString() : QString::fromUtf8(QJsonDocument(entries).toJson(QJsonDocument::Compact));
+}
+
+std::map<StepKey, StepTools> stepToolsFrom(const QString& text, std::size_t partCount)
+{
+    std::map<StepKey, StepTools> tools;
+    if (text.isEmpty())
+        return tools;
+    const QJsonDocument document = QJsonDocument::fromJson(text.toUtf8());
+    const DamagedSection damaged{tr("the tools of the steps")};
+    if (!document.isArray())
+        throw damaged;
+    for (const QJsonValue& entry : document.array()) {
+        const QJsonObject o = entry.toObject();
+        StepKey key;
+        for (const QJsonValue& p : o.value(QStringLiteral("parts")).toArray()) {
+            const qint64 part = p.toInteger(-1);
+            if (part < 0 || std::size_t(part) >= partCount || (!key.empty() && std::uint32_t(part) <= key.back()))
+                throw damaged;
+            key.push_back(std::uint32_t(part));
+        }
+        StepTools t;
+        for (const QJsonValue& u : o.value(QStringLiteral("uses")).toArray()) {
+            const QJsonArray use = u.toArray();
+            const int tool = use.at(0).toInt(-1);
+            if (use.size() != 2 || tool < 0 || tool > int(StepTool::Wrench))
+                throw damaged;
+            t.uses.push_back({StepTool(tool), use.at(1).toString()});
+        }
+        for (const QJsonValue& d : o.value(QStringLiteral("directions")).toArray()) {
+            const QJsonArray xyz = d.toArray();
+            if (xyz.size() != 3)
+                throw damaged;
+            t.directions.emplace_back(xyz.at(0).toDouble(), xyz.at(1).toDouble(), xyz.at(2).toDouble());
+        }
+        if (key.empty() || t.uses.empty())
+            throw damaged;
+        tools[std::move(key)] = std::move(t);
+    }
+    return tools;
+}
+
+QString unavailableToolsText(const std::vector<StepTool>& tools)
+{
+    QStringList values;
+    for (StepTool t : tools)
+        values << QString::number(int(t));
+    return values.join(QLatin1Char(','));
+}
+
+std::vector<StepTool> unavailableToolsFrom(const QString& text)
+{
+    std::vector<StepTool> tools;
+    for (const QString& field : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int t = field.toInt(&ok);
+        if (!ok || t < 0 || t > int(StepTool::Wrench) || (!tools.empty() && int(tools.back()) >= t))
+            throw DamagedSection{tr("the unavailable tools")};
+        tools.push_back(StepTool(t));
+    }
+    return tools;
+}
+
 }  // namespace
 
 void writeDocument(Database& db, const ProjectData& data)
@@ -424,7 +542,10 @@ void writeDocument(Database& db, const ProjectData& data)
          {QStringLiteral("constraints.disabled_designated"), disabledIndices(data.constraints.designated)},
          {QStringLiteral("constraints.disabled_excluded"), disabledIndices(data.constraints.excluded)},
          {QStringLiteral("constraints.targets_enabled"), QString::number(int(data.constraints.targetsEnabled))},
-         {QStringLiteral("plan.dual_motions"), QString::number(int(plan.dualMotions))}},
+         {QStringLiteral("plan.dual_motions"), QString::number(int(plan.dualMotions))},
+         {QStringLiteral("authoring.steps"), stepEditsText(data.stepEdits)},
+         {QStringLiteral("authoring.tools"), stepToolsText(data.stepTools)},
+         {QStringLiteral("authoring.unavailable_tools"), unavailableToolsText(data.unavailableTools)}},
         &hash);
     if (data.sequence) {
         Statement sequence(db, "INSERT INTO sequence VALUES (1, ?)");
@@ -653,6 +774,9 @@ void readDocument(Database& db, ProjectData& data)
         readDisabledIndices(value("constraints.disabled_partitions"), data.partitions);
         readDisabledIndices(value("constraints.disabled_designated"), c.designated);
         readDisabledIndices(value("constraints.disabled_excluded"), c.excluded);
+        data.stepEdits = stepEditsFrom(value("authoring.steps"), partCount);
+        data.stepTools = stepToolsFrom(value("authoring.tools"), partCount);
+        data.unavailableTools = unavailableToolsFrom(value("authoring.unavailable_tools"));
         if (data.planning.base && *data.planning.base >= partCount)
             throw DamagedSection{tr("the base part")};
         data.sequence.reset();

@@ -10,7 +10,9 @@
 
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_list_model.h"
+#include "unbolt/model/document_commands.h"
 #include "unbolt/model/sequence_step_model.h"
+#include "unbolt/model/step_authoring.h"
 #include "unbolt/views/action_diagram_panel.h"
 #include "unbolt/views/constraints_panel.h"
 #include "unbolt/views/current_step.h"
@@ -25,9 +27,11 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListView>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPainter>
 #include <QSettings>
@@ -39,6 +43,7 @@
 #include <QTreeView>
 #include <QTreeWidget>
 
+#include <algorithm>
 #include <memory>
 
 using unbolt::app::MainWindow;
@@ -235,6 +240,119 @@ private Q_SLOTS:
         QVERIFY(window->project()->data().annotations.empty());
         stack->redo();
         QCOMPARE(title.data().toString(), QStringLiteral("Lift off the handle"));
+    }
+
+    // The author's steps: identical steps grouped, tools set, a row dragged to a legal place,
+    // and one dragged where the blocking forbids it: refused, with the reason shown and the
+    // offending parts highlighted.
+    void stepsAreGroupedGivenToolsAndReorderedByDrag()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "valve");
+        QVERIFY(window);
+        auto* panel = window->findChild<unbolt::views::StepsPanel*>();
+        QTableView* table = panel->tableView();
+        auto* steps = panel->stepsModel();
+        const int planned = steps->rowCount();
+        QUndoStack* stack = window->project()->undoStack();
+        const int start = stack->index();
+        auto* group = panel->findChild<QToolButton*>(QStringLiteral("groupStepsButton"));
+        QVERIFY(group->isEnabled());
+        group->click();
+        QVERIFY(steps->rowCount() < planned);
+        int groupRow = -1;
+        for (int r = 0; r < steps->rowCount() && groupRow < 0; ++r)
+            if (steps->sequence().steps[std::size_t(r)].planSteps.size() >= 4)
+                groupRow = r;
+        QVERIFY(groupRow >= 0);
+        const QString label = steps->index(groupRow, unbolt::model::SequenceStepModel::PartsColumn).data().toString();
+        QVERIFY2(label.contains(QStringLiteral(" × ")), qPrintable(label));
+        steps->setTool(std::size_t(groupRow), unbolt::model::StepTool::Unscrew, true);
+        steps->setTool(std::size_t(groupRow), unbolt::model::StepTool::HexKey, true, QStringLiteral("5 mm"));
+        steps->setTool(0, unbolt::model::StepTool::Lift, true);
+        QVERIFY(steps->setData(steps->index(groupRow, unbolt::model::SequenceStepModel::TitleColumn),
+                               QStringLiteral("Undo the bonnet bolts")));
+
+        // A row that the blocking keeps after an earlier one: dropping it there is refused.
+        const unbolt::model::AuthoredSequence& authored = steps->sequence();
+        const unbolt::model::PlanResult& plan = *window->project()->data().sequence;
+        int blocked = -1, blocker = -1;
+        std::uint32_t blockingPart = 0;
+        for (int r = 0; r < steps->rowCount() && blocked < 0; ++r)
+            for (std::size_t i : authored.steps[std::size_t(r)].planSteps)
+                for (std::uint32_t b : plan.steps[i].blockers)
+                    for (int q = 0; q < r && blocked < 0; ++q)
+                        if (plan.steps[authored.steps[std::size_t(q)].planSteps.front()].parent ==
+                                plan.steps[i].parent &&
+                            std::binary_search(authored.steps[std::size_t(q)].key.begin(),
+                                               authored.steps[std::size_t(q)].key.end(), b)) {
+                            blocked = r;
+                            blocker = q;
+                            blockingPart = b;
+                        }
+        QVERIFY(blocked >= 0);
+        showDock(*window, "stepsDock");
+        auto drag = [&](int row, int onto) {
+            std::unique_ptr<QMimeData> mime(steps->mimeData({steps->index(row, 0)}));
+            const QModelIndex target = steps->index(onto, unbolt::model::SequenceStepModel::MotionColumn);
+            table->scrollTo(target);
+            const QPoint at = table->visualRect(target).center();
+            QDragEnterEvent enter(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(table->viewport(), &enter);
+            QDragMoveEvent move(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(table->viewport(), &move);
+            QDropEvent drop(QPointF(at), Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(table->viewport(), &drop);
+        };
+        const int pushed = stack->count();
+        drag(blocked, blocker);
+        QCOMPARE(stack->count(), pushed);
+        auto* refusal = panel->findChild<QLabel*>(QStringLiteral("stepsRefusal"));
+        QVERIFY(refusal->isVisible());
+        QVERIFY2(refusal->text().contains(window->assembly()->parts[blockingPart].name), qPrintable(refusal->text()));
+        const std::vector<std::uint32_t>& highlighted = window->partSelection()->highlighted();
+        QVERIFY(std::binary_search(highlighted.begin(), highlighted.end(), blockingPart));
+        table->selectRow(groupRow);
+        saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("stepsDock")),
+                       QStringLiteral("panel-steps-authored"));
+        saveScreenshot(*window, QStringLiteral("main-window-valve-authored"));
+
+        // A legal drag moves the row, one undo step.
+        bool moved = false;
+        for (int r = 0; r + 1 < steps->rowCount() && !moved; ++r) {
+            drag(r + 1, r);
+            moved = stack->count() == pushed + 1;
+        }
+        QVERIFY(moved);
+        QVERIFY(!refusal->isVisible());
+        stack->undo();
+        QCOMPARE(stack->index(), pushed);
+        while (stack->index() > start)
+            stack->undo();
+        QCOMPARE(steps->rowCount(), planned);
+        QVERIFY(window->project()->data().stepTools.empty());
+    }
+
+    // File ▸ Re-import of the same file: the author's notes stay, the report says nothing changed.
+    void reimportKeepsTheAuthorsWork()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        unbolt::model::Project* project = window->project();
+        const unbolt::model::StepKey key = project->data().sequence->steps[0].parts;
+        project->undoStack()->push(new unbolt::model::EditStepAnnotationCommand(
+            project, key, unbolt::model::EditStepAnnotationCommand::Field::Title, QStringLiteral("Take off")));
+        const std::size_t parts = project->assembly().parts.size();
+        QVERIFY(window->reimportModel(unbolt::test::writeExample(dir, "press")));
+        QVERIFY(unbolt::test::waitForPlan(*window));
+        QCOMPARE(project->assembly().parts.size(), parts);
+        QCOMPARE(project->data().annotations.at(key).title, QStringLiteral("Take off"));
+        auto* box = window->findChild<QMessageBox*>(QStringLiteral("reimportReport"));
+        QVERIFY(box);
+        QVERIFY2(box->informativeText().contains(QStringLiteral("same parts")), qPrintable(box->informativeText()));
+        saveScreenshot(*box, QStringLiteral("reimport-report"));
+        box->close();
     }
 
     void diagnosticsFuseTheInterlockingGroup()

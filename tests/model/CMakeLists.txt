@@ -17,7 +17,9 @@ add_executable(unbolt_model_tests
   project_fixtures.h
   project_undo_test.cpp
   recurrences_test.cpp
+  reimport_test.cpp
   split_stack_test.cpp
+  step_authoring_test.cpp
   step_presentation_test.cpp
   sqlite_fault_vfs.cpp
   sqlite_fault_vfs.h

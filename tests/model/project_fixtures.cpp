@@ -19,19 +19,21 @@ ProjectData exampleProject(const char* kind)
     return data;
 }
 
+ProjectData preprocessed(ProjectData d, int broadResolution)
+{
+    d.preprocessing.broadResolution = broadResolution;
+    d.preprocessing.denseResolution = 5;
+    d.preprocessing.dualMidpoints = 8;
+    gpu::BlockingSettings settings = d.preprocessing.blockingSettings();
+    settings.backend = gpu::BackendRequest::Cpu;
+    d.blocking = blockingData(gpu::preprocess(blockingScene(d.assembly), settings));
+    d.blockingRevision = newRevision();
+    return d;
+}
+
 const ProjectData& preprocessedContainer()
 {
-    static const ProjectData data = [] {
-        ProjectData d = exampleProject("container");
-        d.preprocessing.broadResolution = 11;
-        d.preprocessing.denseResolution = 5;
-        d.preprocessing.dualMidpoints = 8;
-        gpu::BlockingSettings settings = d.preprocessing.blockingSettings();
-        settings.backend = gpu::BackendRequest::Cpu;
-        d.blocking = blockingData(gpu::preprocess(blockingScene(d.assembly), settings));
-        d.blockingRevision = newRevision();
-        return d;
-    }();
+    static const ProjectData data = preprocessed(exampleProject("container"));
     return data;
 }
 

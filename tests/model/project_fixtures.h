@@ -11,6 +11,9 @@ namespace unbolt::model::test {
 
 // The example `kind` at its defaults as a project without blocking data.
 ProjectData exampleProject(const char* kind);
+// `d` preprocessed on the CPU with coarse settings: broad r = `broadResolution`, dense cones of
+// 5 × 5, 8 dual midpoints.
+ProjectData preprocessed(ProjectData d, int broadResolution = 11);
 // The container example preprocessed with coarse settings (computed once).
 const ProjectData& preprocessedContainer();
 // The container with everything a project can hold: edited parts, partitions, designated

@@ -2,6 +2,7 @@
 #include "unbolt/views/current_step.h"
 
 #include "unbolt/model/project.h"
+#include "unbolt/model/step_authoring.h"
 
 namespace unbolt::views {
 
@@ -13,7 +14,7 @@ CurrentStep::CurrentStep(model::Project* project, QObject* parent) : QObject(par
 
 void CurrentStep::projectChanged(const model::ProjectChange& change)
 {
-    if (change.what & (model::ModelChanged | model::SequenceChanged))
+    if (change.what & (model::ModelChanged | model::SequenceChanged | model::StepEditsChanged))
         rebuild(order());
 }
 
@@ -24,8 +25,9 @@ void CurrentStep::rebuild(model::PresentationOrder order)
     if (m_index)
         planStep = m_presentation.step(*m_index).planStep;
     const model::ProjectData& data = m_project->data();
-    m_presentation =
-        data.sequence ? model::StepPresentation(data.assembly, *data.sequence, order) : model::StepPresentation();
+    // The steps as the author arranged them: groups that share a motion move as one.
+    m_presentation = data.sequence ? model::StepPresentation(data.assembly, m_project->authoredSequence().plan, order)
+                                   : model::StepPresentation();
     const std::optional<std::size_t> old = m_index;
     m_index = planStep ? m_presentation.stepOfPlanStep(*planStep) : std::nullopt;
     emit presentationChanged();

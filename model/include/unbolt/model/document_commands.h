@@ -20,6 +20,18 @@ private:
     ProjectData m_other;  // the model-dependent part of the other state
 };
 
+// Re-imports a revised model: the document becomes what reimported() (reimport.h) made of it,
+// undo brings back the old one exactly.
+class ReimportModelCommand : public ProjectCommand {
+public:
+    ReimportModelCommand(Project* project, ProjectData revised, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    ProjectData m_other;
+};
+
 // Installs what preprocessing computed (or removes it, with nullopt).
 class SetBlockingDataCommand : public ProjectCommand {
 public:
@@ -60,6 +72,45 @@ protected:
 private:
     StepKey m_step;
     Field m_field;
+};
+
+// The author's grouping and order of the steps, as step_authoring.h's edits return it (they
+// refuse what blocking forbids, so only checked edits get here). `text`: the undo text.
+class SetStepEditsCommand : public ProjectCommand {
+public:
+    SetStepEditsCommand(Project* project, StepEdits edits, const QString& text, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    StepEdits m_edits;
+};
+
+// The tools and actions of one step (step_tools.h); no uses removes the entry.
+class SetStepToolsCommand : public ChangeValueCommand<StepTools> {
+public:
+    SetStepToolsCommand(Project* project, StepKey step, StepTools tools, QUndoCommand* parent = nullptr);
+
+protected:
+    StepTools get(const ProjectData& data) const override;
+    void set(ProjectData& data, StepTools value) const override;
+    ProjectChange change() const override;
+    bool sameTarget(const ChangeValueCommand& other) const override;
+
+private:
+    StepKey m_step;
+};
+
+// Which hand tools are at hand: the steps that need one that is not plan without its motion.
+class SetUnavailableToolsCommand : public ChangeValueCommand<std::vector<StepTool>> {
+public:
+    SetUnavailableToolsCommand(Project* project, std::vector<StepTool> tools, QUndoCommand* parent = nullptr);
+
+protected:
+    std::vector<StepTool> get(const ProjectData& data) const override { return data.unavailableTools; }
+    void set(ProjectData& data, std::vector<StepTool> value) const override { data.unavailableTools = value; }
+    ProjectChange change() const override { return {StepToolsChanged | ConstraintsChanged, {}, {}}; }
+    bool sameTarget(const ChangeValueCommand&) const override { return true; }
 };
 
 // Repeated edits (a spin box stepping) merge into one step.

@@ -7,6 +7,7 @@ namespace unbolt::model {
 
 enum ItemRole {
     PartsRole = Qt::UserRole + 1,  // QVariantList of the part indices an item stands for
+    ToolsRole,                     // QVariantList of {tool id, size} QStringLists (step_tools.h)
 };
 
 }  // namespace unbolt::model

@@ -31,15 +31,24 @@ struct DesignatedMotion {
     bool enabled = true;
 };
 
+// Directions only some parts may not use: every unit holding one of `parts` never moves
+// within the tolerance of `direction` (e.g. the screwing motion of screws when no screwdriver
+// is at hand, see step_tools.h).
+struct PartExclusion {
+    std::vector<std::uint32_t> parts;
+    ExcludedDirection direction;
+};
+
 struct PlanConstraints {
     // Fused partitions: each moves as one until separated, then is planned on its own.
     // Partitions are disjoint or nested (a partition inside another is a sub-assembly of it).
     std::vector<std::vector<std::uint32_t>> partitions;
     std::vector<DesignatedMotion> designated;
     std::vector<ExcludedDirection> excluded;
-    std::vector<std::uint32_t> targets;  // empty: full disassembly
-    std::optional<std::uint32_t> base;   // never moves; the reference of the stability test
-    bool dualMotions = true;             // false: straight translations only (paper Table 1, "Dual")
+    std::vector<PartExclusion> partExcluded;  // besides `excluded`, for the units holding those parts
+    std::vector<std::uint32_t> targets;       // empty: full disassembly
+    std::optional<std::uint32_t> base;        // never moves; the reference of the stability test
+    bool dualMotions = true;                  // false: straight translations only (paper Table 1, "Dual")
 };
 
 // What the planner needs to know of each part's mass.

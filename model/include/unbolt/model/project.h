@@ -9,7 +9,11 @@
 #include <QObject>
 #include <QUndoStack>
 
+#include <memory>
+
 namespace unbolt::model {
+
+struct AuthoredSequence;
 
 // What a change touched, so that a view refreshes only that.
 enum ProjectChangeFlag : unsigned {
@@ -25,7 +29,9 @@ enum ProjectChangeFlag : unsigned {
     BlockingChanged = 1u << 9,
     SequenceChanged = 1u << 10,
     AnnotationsChanged = 1u << 11,
-    EverythingChanged = (1u << 12) - 1,
+    StepEditsChanged = 1u << 12,  // the author's grouping and order of the steps
+    StepToolsChanged = 1u << 13,  // the tools of the steps, or which are unavailable
+    EverythingChanged = (1u << 14) - 1,
 };
 Q_DECLARE_FLAGS(ProjectChanges, ProjectChangeFlag)
 
@@ -75,6 +81,10 @@ public:
     // it was. SetSequenceCommand remains for an install the user wants to undo.
     void installComputedSequence(std::optional<PlanResult> sequence);
 
+    // The computed sequence with the author's step edits applied (step_authoring.h): what the
+    // Steps panel and the sequence views show. Computed when first asked after a change.
+    const AuthoredSequence& authoredSequence() const;
+
     // Why `parts` cannot become a partition (out of range, fewer than two, crossing an
     // existing partition, already one), or empty when they can.
     QString partitionProblem(const std::vector<std::uint32_t>& parts) const;
@@ -93,6 +103,7 @@ private:
     QUndoStack m_undoStack;
     QString m_filePath;
     QString m_unsavedRecoveryFolder;
+    mutable std::shared_ptr<const AuthoredSequence> m_authored;
 };
 
 }  // namespace unbolt::model

@@ -85,6 +85,37 @@ struct StepAnnotation {
 };
 using StepKey = std::vector<std::uint32_t>;  // the sorted parts of a step
 
+// The author's arrangement of the computed steps (step_authoring.h applies it): the steps as
+// the reader sees them, in order, each the keys of the plan steps it shows as one. Kept by
+// parts, as the annotations are, so that it survives a re-plan that keeps those steps. Empty:
+// the computed order, one step per plan step.
+struct StepEdits {
+    std::vector<std::vector<StepKey>> steps;
+    bool empty() const { return steps.empty(); }
+    bool operator==(const StepEdits&) const = default;
+};
+
+// The tools and actions a step's icons show (step_tools.h); the hand tools (hex key,
+// screwdriver, hammer, wrench) can be marked unavailable. The values are saved: append only.
+enum class StepTool : std::uint8_t { Unscrew, Screw, Lift, Push, Pull, HexKey, Screwdriver, Hammer, Wrench };
+
+struct ToolUse {
+    StepTool tool = StepTool::Lift;
+    QString size;  // "4 mm" for a hex key or a wrench; free text, may be empty
+    bool operator==(const ToolUse&) const = default;
+};
+
+// How far from a step's motion an unavailable tool's exclusion reaches: 5°.
+constexpr double kToolExclusionTolerance = 5.0 * M_PI / 180.0;
+
+// The tools of one step, kept by its parts like its annotation, with the directions of the
+// step's motion when they were set: the motion the tools serve.
+struct StepTools {
+    std::vector<ToolUse> uses;
+    std::vector<Eigen::Vector3d> directions;
+    bool operator==(const StepTools&) const = default;
+};
+
 struct ProjectData {
     Assembly assembly;
     QString modelRevision;  // new for every import; the file rewrites meshes only when it changes
@@ -96,8 +127,12 @@ struct ProjectData {
     QString blockingRevision;  // new for every preprocessing; the file writes the store once per revision
     std::optional<PlanResult> sequence;
     std::map<StepKey, StepAnnotation> annotations;
+    StepEdits stepEdits;
+    std::map<StepKey, StepTools> stepTools;
+    std::vector<StepTool> unavailableTools;  // sorted; their steps' motions become excluded (step_tools.h)
 
-    // The planner's view of the constraints and settings: only those switched on.
+    // The planner's view of the constraints and settings: only those switched on, and for
+    // every step that needs an unavailable tool its motion's directions excluded for its parts.
     PlanConstraints planConstraints() const;
 };
 

@@ -1,6 +1,10 @@
 // The Steps panel: the current sequence (SequenceStepModel) with step numbers, the parts each
 // step moves, its motion, and the author's title and notes, edited in place (each edit an
-// undo step). Selecting a step selects its parts.
+// undo step). Selecting a step selects its parts. The author arranges the steps here: drag rows
+// to reorder, merge, split and group identical steps (step_authoring.h); an edit the blocking
+// forbids is refused with the reason below the table and its parts highlighted. The Tools
+// column shows each step's tool and action icons, set from the context menu; the Tools button
+// says which hand tools are at hand (an unavailable one excludes its steps' motions).
 #pragma once
 
 #include "unbolt/model/project.h"
@@ -8,6 +12,7 @@
 #include <QWidget>
 
 class QLabel;
+class QToolButton;
 class QStackedWidget;
 class QTableView;
 
@@ -40,6 +45,11 @@ private:
     void stepsSelected();
     void sequenceChanged();
     void currentStepChanged();
+    void updateButtons();
+    void editRefused(const QString& reason, const std::vector<std::uint32_t>& parts);
+    std::vector<std::size_t> selectedRows() const;
+    void showContextMenu(const QPoint& position);
+    void fillAvailableTools();
 
     model::Project* m_project;
     PartSelection* m_selection;
@@ -50,6 +60,12 @@ private:
     QLabel* m_placeholder;
     QLabel* m_summary;
     QTableView* m_table;
+    QToolButton* m_group;
+    QToolButton* m_merge;
+    QToolButton* m_split;
+    QToolButton* m_reset;
+    QToolButton* m_tools;
+    QLabel* m_refusal;
 };
 
 }  // namespace unbolt::views
