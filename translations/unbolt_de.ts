@@ -1412,7 +1412,7 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     </message>
     <message>
         <source>Tools at Hand</source>
-        <translation>Verfügbare Werkzeuge</translation>
+        <translation>Werkzeuge</translation>
     </message>
     <message>
         <source>Uncheck a hand tool that is not at hand: the steps that need it are planned without their motion</source>

@@ -296,7 +296,8 @@ private Q_SLOTS:
             std::unique_ptr<QMimeData> mime(steps->mimeData({steps->index(row, 0)}));
             const QModelIndex target = steps->index(onto, unbolt::model::SequenceStepModel::MotionColumn);
             table->scrollTo(target);
-            const QPoint at = table->visualRect(target).center();
+            const QRect rect = table->visualRect(target);
+            const QPoint at(rect.center().x(), rect.top() + 2);  // the upper edge: before the row
             QDragEnterEvent enter(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
             QApplication::sendEvent(table->viewport(), &enter);
             QDragMoveEvent move(at, Qt::MoveAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
