@@ -15,3 +15,8 @@ if(TARGET unbolt::model)
   target_link_libraries(unbolt-bench PRIVATE unbolt::model)
   target_compile_definitions(unbolt-bench PRIVATE UNBOLT_BENCH_MODEL=1)
 endif()
+# The LDraw benchmark plans and validates with the planner tests' fixtures (exact oracle).
+if(TARGET unbolt_planner_fixtures)
+  target_sources(unbolt-bench PRIVATE ldraw_bench.cpp)
+  target_link_libraries(unbolt-bench PRIVATE unbolt_planner_fixtures)
+endif()

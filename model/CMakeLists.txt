@@ -15,6 +15,14 @@ add_library(unbolt_model STATIC
   src/import_support.h
   src/cad_import.h
   src/gltf_writer.cpp
+  src/ldraw_colours.cpp
+  src/ldraw_import.cpp
+  src/ldraw_import.h
+  src/ldraw_library.cpp
+  src/ldraw_library.h
+  src/official_order.cpp
+  include/unbolt/model/official_order.h
+  src/volumetric_repair.h
   src/part_commands.cpp
   src/parts_tree_model.cpp
   src/plan_job.cpp
@@ -64,6 +72,18 @@ if(UNBOLT_HAVE_OCCT)
   unbolt_qt_defaults(unbolt_cad_import)
   target_link_libraries(unbolt_model PRIVATE unbolt_cad_import)
   set_source_files_properties(src/assembly_import.cpp PROPERTIES COMPILE_DEFINITIONS UNBOLT_HAVE_OCCT)
+endif()
+# The volumetric repair of open LDraw parts: every OpenVDB include stays in this one translation
+# unit, built only with OpenVDB (as the OCCT importer above).
+if(UNBOLT_HAVE_OPENVDB)
+  add_library(unbolt_volumetric_repair OBJECT src/volumetric_repair.cpp)
+  target_include_directories(unbolt_volumetric_repair PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(unbolt_volumetric_repair PRIVATE unbolt::blocking Eigen3::Eigen
+    $<BUILD_INTERFACE:unbolt::openvdb>)
+  target_link_libraries(unbolt_volumetric_repair INTERFACE $<TARGET_PROPERTY:unbolt_openvdb,INTERFACE_LINK_LIBRARIES>)
+  unbolt_target_defaults(unbolt_volumetric_repair)
+  target_link_libraries(unbolt_model PRIVATE unbolt_volumetric_repair)
+  set_source_files_properties(src/ldraw_import.cpp PROPERTIES COMPILE_DEFINITIONS UNBOLT_HAVE_OPENVDB)
 endif()
 unbolt_qt_defaults(unbolt_model)
 

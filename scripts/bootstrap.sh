@@ -21,6 +21,8 @@ packages=(
   # STEP, IGES and BREP import (UNBOLT_OCCT): Open CASCADE and the libraries its CMake targets name
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-visualization-dev libocct-ocaf-dev
   libtbb-dev libfreetype-dev libfreeimage-dev
+  # volumetric repair of open LDraw parts (UNBOLT_OPENVDB)
+  libopenvdb-dev
 )
 
 install_missing_packages() {

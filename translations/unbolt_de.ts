@@ -15,6 +15,16 @@
         <source>info: %1</source>
         <translation>info: %1</translation>
     </message>
+    <message>
+        <source>--ldraw-library needs a folder</source>
+        <translation>--ldraw-library braucht einen Ordner</translation>
+    </message>
+    <message>
+        <source>Official steps:         %1 steps over %2 parts; the planned assembly order agrees on %3 % of the %4 part pairs from different steps it orders (τ = %5, %6 pairs tied)
+</source>
+        <translation>Offizielle Schritte:    %1 Schritte über %2 Bauteile; die geplante Montagereihenfolge stimmt bei %3 % der %4 Bauteilpaare aus verschiedenen Schritten überein, die sie ordnet (τ = %5, %6 Paare gleichauf)
+</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::Language</name>
@@ -593,6 +603,22 @@
         <source>The editor switches at once; the choice is kept for the next start.</source>
         <translation>Der Editor wechselt sofort; die Wahl bleibt für den nächsten Start erhalten.</translation>
     </message>
+    <message>
+        <source>LDraw Library</source>
+        <translation>LDraw-Bibliothek</translation>
+    </message>
+    <message>
+        <source>LDraw &amp;library:</source>
+        <translation>LDraw-&amp;Bibliothek:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>The folder with parts/ and p/ where LDraw models find the parts they do not embed.</source>
+        <translation>Der Ordner mit parts/ und p/, in dem LDraw-Modelle die Bauteile finden, die sie nicht selbst enthalten.</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreprocessDialog</name>
@@ -730,6 +756,73 @@
     <message>
         <source>%1: STEP, IGES and BREP files are read through Open CASCADE, which this build of Unbolt does not have (rebuild with -DUNBOLT_OCCT=ON, or convert the file to glTF)</source>
         <translation>%1: STEP-, IGES- und BREP-Dateien werden mit Open CASCADE gelesen, das diese Unbolt-Version nicht enthält (mit -DUNBOLT_OCCT=ON neu bauen oder die Datei nach glTF umwandeln)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open the file (%2)</source>
+        <translation>%1: die Datei lässt sich nicht öffnen (%2)</translation>
+    </message>
+    <message>
+        <source>%1: the file holds no LDraw model</source>
+        <translation>%1: die Datei enthält kein LDraw-Modell</translation>
+    </message>
+    <message>
+        <source>sub-model "%1" is nested too deep or contains itself; the repeat was skipped</source>
+        <translation>Untermodell „%1“ ist zu tief verschachtelt oder enthält sich selbst; die Wiederholung wurde übersprungen</translation>
+    </message>
+    <message>
+        <source>part file "%1" not found</source>
+        <translation>Bauteildatei „%1“ nicht gefunden</translation>
+    </message>
+    <message>
+        <source>its transform is singular (flattened to a plane)</source>
+        <translation>seine Transformation ist singulär (auf eine Ebene abgeflacht)</translation>
+    </message>
+    <message>
+        <source>part file "%1" has no faces</source>
+        <translation>Bauteildatei „%1“ hat keine Flächen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part file(s) not found, their parts were not imported: %1</source>
+        <translation>
+            <numerusform>%n Bauteildatei nicht gefunden, ihre Bauteile wurden nicht importiert: %1</numerusform>
+            <numerusform>%n Bauteildateien nicht gefunden, ihre Bauteile wurden nicht importiert: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n primitive or sub-part file(s) not found, the parts using them lack that geometry: %1</source>
+        <translation>
+            <numerusform>%n Primitiv- oder Teilbauteildatei nicht gefunden, den Bauteilen, die sie verwenden, fehlt diese Geometrie: %1</numerusform>
+            <numerusform>%n Primitiv- oder Teilbauteildateien nicht gefunden, den Bauteilen, die sie verwenden, fehlt diese Geometrie: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>unknown LDraw colour codes, shown grey: %1</source>
+        <translation>unbekannte LDraw-Farbcodes, grau dargestellt: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n face(s) outside any part file were ignored</source>
+        <translation>
+            <numerusform>%n Fläche außerhalb einer Bauteildatei wurde ignoriert</numerusform>
+            <numerusform>%n Flächen außerhalb von Bauteildateien wurden ignoriert</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n open part(s) closed by a volumetric repair</source>
+        <translation>
+            <numerusform>%n offenes Bauteil volumetrisch repariert und geschlossen</numerusform>
+            <numerusform>%n offene Bauteile volumetrisch repariert und geschlossen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n part(s) with holes too wide to tell inside from outside, closed as a thin skin: %1</source>
+        <translation>
+            <numerusform>%n Bauteil mit zu großen Löchern, um innen und außen zu unterscheiden, als dünne Haut geschlossen: %1</numerusform>
+            <numerusform>%n Bauteile mit zu großen Löchern, um innen und außen zu unterscheiden, als dünne Haut geschlossen: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>this build of Unbolt has no OpenVDB, so open LDraw parts stay open and their blocking is less reliable (rebuild with -DUNBOLT_OPENVDB=ON)</source>
+        <translation>diese Unbolt-Version hat kein OpenVDB, daher bleiben offene LDraw-Bauteile offen und ihre Blockierung ist weniger verlässlich (mit -DUNBOLT_OPENVDB=ON neu bauen)</translation>
     </message>
 </context>
 <context>

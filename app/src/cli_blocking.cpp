@@ -49,6 +49,12 @@ std::optional<int> countOrOff(const QString& text, int minimum, int maximum)
 bool parseImportOption(const QStringList& arguments, qsizetype& i, model::ImportOptions& options)
 {
     const QString& a = arguments[i];
+    if (a == QLatin1String("--ldraw-library")) {
+        if (++i == arguments.size())
+            throw tr("--ldraw-library needs a folder");
+        options.ldrawLibrary = arguments[i];
+        return true;
+    }
     if (a != QLatin1String("--deflection") && a != QLatin1String("--angular-deflection"))
         return false;
     if (++i == arguments.size())
@@ -509,6 +515,15 @@ int runStatsCommand(const QStringList& arguments)
                .arg(interference.planSeconds * 1e3, 0, 'f', 2)
                .arg(interference.steps)
                .arg(interference.stuck);
+    if (const std::optional<model::OfficialOrderAgreement>& o = interference.officialOrder)
+        out << tr("Official steps:         %1 steps over %2 parts; the planned assembly order agrees on %3 % of "
+                  "the %4 part pairs from different steps it orders (τ = %5, %6 pairs tied)\n")
+                   .arg(o->steps)
+                   .arg(o->parts)
+                   .arg(100 * o->agreement(), 0, 'f', 1)
+                   .arg(formatCount(o->agreeing + o->disagreeing))
+                   .arg(o->tau(), 0, 'f', 3)
+                   .arg(formatCount(o->tied));
     for (const gpu::OverlapReport& o : b.overlaps)
         out << tr("  overlap: %1 and %2 by %3\n")
                    .arg(contents.assembly.parts[o.a].name, contents.assembly.parts[o.b].name)

@@ -17,6 +17,7 @@ QString usage()
         "Commands:\n"
         "  info MODEL [--json]                     parts, triangles, geometries, bounds, warnings\n"
         "                                          STEP, IGES, BREP: [--deflection D|P%] [--angular-deflection A]\n"
+        "                                          LDraw: [--ldraw-library DIR] (parts not embedded in the model)\n"
         "  generate KIND [--PARAM VALUE] -o FILE   write a generated example assembly as glTF\n"
         "  generate --list                         list the example kinds and their parameters\n"
         "  preprocess MODEL -o PROJECT.unbolt      compute the blocking data: [--backend auto|cpu|cuda]\n"

@@ -5,6 +5,7 @@
 #include "main_window.h"
 
 #include "auto_planner.h"
+#include "preferences_dialog.h"
 #include "preprocess_dialog.h"
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/assembly_info.h"
@@ -59,6 +60,7 @@ bool MainWindow::importModel(const QString& path)
         QString error;
     };
     model::ImportOptions options;
+    options.ldrawLibrary = storedLDrawLibrary();
     options.progress = [&](double fraction) {
         permille = int(fraction * 1000);
         return !cancelled.load();

@@ -6,11 +6,31 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QEvent>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
 #include <QVBoxLayout>
 
 namespace unbolt::app {
+namespace {
+
+const QString kLDrawLibraryKey = QStringLiteral("import/ldrawLibrary");
+
+}  // namespace
+
+QString storedLDrawLibrary()
+{
+    return QSettings().value(kLDrawLibraryKey).toString();
+}
+
+void storeLDrawLibrary(const QString& folder)
+{
+    QSettings().setValue(kLDrawLibraryKey, folder);
+}
 
 PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent)
 {
@@ -31,9 +51,30 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent)
     m_languageNote->setEnabled(false);
     m_languageNote->setWordWrap(true);
 
+    m_ldrawLibrary = new QLineEdit(storedLDrawLibrary(), this);
+    m_ldrawLibrary->setObjectName(QStringLiteral("ldrawLibrary"));
+    m_ldrawLibrary->setClearButtonEnabled(true);
+    connect(m_ldrawLibrary, &QLineEdit::textChanged, this, [](const QString& text) { storeLDrawLibrary(text); });
+    m_ldrawBrowse = new QPushButton(this);
+    connect(m_ldrawBrowse, &QPushButton::clicked, this, [this] {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("LDraw Library"), m_ldrawLibrary->text());
+        if (!folder.isEmpty())
+            m_ldrawLibrary->setText(folder);
+    });
+    m_ldrawLabel = new QLabel(this);
+    m_ldrawLabel->setBuddy(m_ldrawLibrary);
+    m_ldrawNote = new QLabel(this);
+    m_ldrawNote->setEnabled(false);
+    m_ldrawNote->setWordWrap(true);
+    auto* ldrawRow = new QHBoxLayout;
+    ldrawRow->addWidget(m_ldrawLibrary, 1);
+    ldrawRow->addWidget(m_ldrawBrowse);
+
     auto* form = new QFormLayout;
     form->addRow(m_languageLabel, m_language);
     form->addRow(QString(), m_languageNote);
+    form->addRow(m_ldrawLabel, ldrawRow);
+    form->addRow(QString(), m_ldrawNote);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::accept);
     auto* layout = new QVBoxLayout(this);
@@ -55,6 +96,9 @@ void PreferencesDialog::retranslateUi()
     setWindowTitle(tr("Preferences"));
     m_languageLabel->setText(tr("&Language:"));
     m_languageNote->setText(tr("The editor switches at once; the choice is kept for the next start."));
+    m_ldrawLabel->setText(tr("LDraw &library:"));
+    m_ldrawBrowse->setText(tr("Browse…"));
+    m_ldrawNote->setText(tr("The folder with parts/ and p/ where LDraw models find the parts they do not embed."));
     // "System default" is the one entry not named in its own language.
     m_language->setItemText(0, languageChoices().front().name);
 }

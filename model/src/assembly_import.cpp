@@ -4,6 +4,7 @@
 
 #include "cad_import.h"
 #include "import_support.h"
+#include "ldraw_import.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
@@ -148,6 +149,7 @@ QStringList importableSuffixes()
     QStringList suffixes{QStringLiteral("gltf"), QStringLiteral("glb"), QStringLiteral("obj"),
                          QStringLiteral("stl"),  QStringLiteral("ply"), QStringLiteral("dae"),
                          QStringLiteral("3mf"),  QStringLiteral("fbx"), QStringLiteral("3ds")};
+    suffixes << detail::ldrawSuffixes();
     if (cadImportAvailable())
         suffixes << detail::cadSuffixes();
     return suffixes;
@@ -170,6 +172,8 @@ Assembly importAssembly(const QString& path, const ImportOptions& options)
     if (!file.isFile() || !file.isReadable())
         throw ImportError(tr("%1: not a readable file").arg(path).toStdString());
     const QString suffix = file.suffix().toLower();
+    if (detail::ldrawSuffixes().contains(suffix))
+        return detail::importLDrawAssembly(path, options);
     if (detail::cadSuffixes().contains(suffix)) {
 #ifdef UNBOLT_HAVE_OCCT
         return detail::importCadAssembly(path, suffix, options);

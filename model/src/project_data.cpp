@@ -94,7 +94,7 @@ bool sameAssembly(const Assembly& a, const Assembly& b)
     for (std::size_t p = 0; p < a.parts.size(); ++p) {
         const Part &x = a.parts[p], &y = b.parts[p];
         if (x.name != y.name || x.nodePath != y.nodePath || x.geometry != y.geometry || x.transform != y.transform ||
-            x.colour != y.colour || x.visible != y.visible)
+            x.colour != y.colour || x.visible != y.visible || x.officialStep != y.officialStep)
             return false;
     }
     return true;

@@ -242,6 +242,22 @@ std::optional<QString> sectionRevision(Database& db, const char* section)
     return s.text(0);
 }
 
+namespace {
+
+// The parts' official building steps (LDraw "0 STEP"), space-separated; empty when none has one.
+QString officialSteps(const Assembly& a)
+{
+    QStringList steps;
+    bool any = false;
+    for (const Part& part : a.parts) {
+        steps << QString::number(part.officialStep);
+        any = any || part.officialStep >= 0;
+    }
+    return any ? steps.join(QLatin1Char(' ')) : QString();
+}
+
+}  // namespace
+
 void writeModel(Database& db, const ProjectData& data)
 {
     clear(db, {"model_info", "geometries", "placements", "dropped_parts", "import_warnings"});
@@ -254,7 +270,8 @@ void writeModel(Database& db, const ProjectData& data)
          {QStringLiteral("units"), a.units},
          {QStringLiteral("up"), QStringLiteral("%1 %2 %3").arg(number(a.up.x()), number(a.up.y()), number(a.up.z()))},
          {QStringLiteral("file_instances"), QString::number(a.instancing.fileInstances)},
-         {QStringLiteral("detected_instances"), QString::number(a.instancing.detectedInstances)}},
+         {QStringLiteral("detected_instances"), QString::number(a.instancing.detectedInstances)},
+         {QStringLiteral("official_steps"), officialSteps(a)}},
         &hash);
     Statement geometries(db, "INSERT INTO geometries VALUES (?, ?, ?, ?, ?)");
     geometries.hashInto(&hash);
@@ -507,6 +524,13 @@ void readModel(Database& db, ProjectData& data)
     }
     if (a.parts.empty())
         throw DamagedSection{tr("no parts")};
+    if (const QString steps = info[QStringLiteral("official_steps")]; !steps.isEmpty()) {
+        const QStringList fields = steps.split(QLatin1Char(' '));
+        if (fields.size() != qsizetype(a.parts.size()))
+            throw DamagedSection{tr("official building steps")};
+        for (std::size_t p = 0; p < a.parts.size(); ++p)
+            a.parts[p].officialStep = fields[qsizetype(p)].toInt();
+    }
     Statement dropped(db, "SELECT node_path, reason FROM dropped_parts ORDER BY id");
     dropped.hashInto(&hash);
     while (dropped.next()) {

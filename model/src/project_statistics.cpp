@@ -61,6 +61,7 @@ InterferenceStatistics interferenceStatistics(const ProjectData& data, gpu::Task
     s.dual = compared.statistics.neededDual.size();
     s.steps = plan.steps.size();
     s.stuck = plan.stuck.size();
+    s.officialOrder = compareWithOfficialOrder(data.assembly, plan);
     return s;
 }
 

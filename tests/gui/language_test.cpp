@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStandardPaths>
@@ -137,6 +138,25 @@ private Q_SLOTS:
         QVERIFY(window->findChild<QLabel*>(QStringLiteral("stepsSummary"))
                     ->text()
                     .startsWith(QStringLiteral("16 steps, 6 parts stay")));
+    }
+
+    void theLDrawLibraryFolderIsKeptInThePreferences()
+    {
+        QSettings().remove(QStringLiteral("import/ldrawLibrary"));
+        {
+            unbolt::app::PreferencesDialog dialog;
+            dialog.show();
+            auto* folder = dialog.findChild<QLineEdit*>(QStringLiteral("ldrawLibrary"));
+            QVERIFY(folder);
+            QVERIFY(folder->text().isEmpty());
+            folder->setText(QStringLiteral("/opt/ldraw"));
+            QCoreApplication::processEvents();
+            unbolt::test::saveScreenshot(dialog, QStringLiteral("preferences-ldraw-library"));
+        }
+        QCOMPARE(unbolt::app::storedLDrawLibrary(), QStringLiteral("/opt/ldraw"));
+        unbolt::app::PreferencesDialog again;
+        QCOMPARE(again.findChild<QLineEdit*>(QStringLiteral("ldrawLibrary"))->text(), QStringLiteral("/opt/ldraw"));
+        QSettings().remove(QStringLiteral("import/ldrawLibrary"));
     }
 
     void everyGermanTextIsFinished()

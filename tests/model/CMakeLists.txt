@@ -11,6 +11,8 @@ add_executable(unbolt_model_tests
   geometry_identity_test.cpp
   gltf_writer_test.cpp
   item_models_test.cpp
+  ldraw_import_test.cpp
+  ldraw_test_models.h
   motion_inspection_test.cpp
   project_file_test.cpp
   project_fixtures.cpp

@@ -91,7 +91,7 @@ TEST(BadInput, GarbageAndTruncatedFilesFailCleanly)
     QByteArray noise(4096, '\0');
     for (char& c : noise)
         c = char(random());
-    for (const char* suffix : {"glb", "obj", "stl", "ply", "fbx", "3ds", "dae", "3mf"}) {
+    for (const char* suffix : {"glb", "obj", "stl", "ply", "fbx", "3ds", "dae", "3mf", "ldr", "mpd", "dat"}) {
         const QString path = dir.filePath(QStringLiteral("noise.") + QLatin1String(suffix));
         writeBytes(path, noise);
         EXPECT_NO_THROW({

@@ -27,15 +27,15 @@ int PlannedExample::partNamed(const std::string& name) const
     return -1;
 }
 
-std::unique_ptr<PlannedExample> planExample(examples::Assembly example, const gpu::BlockingSettings& settings)
+namespace {
+
+// Preprocesses planned->scene and builds the motion queries, planners and validator over it.
+std::unique_ptr<PlannedExample> preprocessAndPlan(std::unique_ptr<PlannedExample> planned, const Eigen::Vector3d& up,
+                                                  const gpu::BlockingSettings& settings)
 {
-    auto planned = std::make_unique<PlannedExample>();
-    planned->example = std::move(example);
-    planned->scene = oracle::sceneFromAssembly(planned->example);
     const auto t0 = std::chrono::steady_clock::now();
     planned->model = gpu::preprocess(planned->scene, settings);
     const auto t1 = std::chrono::steady_clock::now();
-    const Eigen::Vector3d up = planned->example.up;
     planned->global = std::make_unique<model::StoreUnitMotions>(
         planned->model.store, up,
         model::OnDemandGeometry{&planned->scene, &planned->model.geometries, settings.primitives});
@@ -54,6 +54,25 @@ std::unique_ptr<PlannedExample> planExample(examples::Assembly example, const gp
                      std::chrono::duration<double>(t1 - t0).count(), planned->model.statistics.secondsSampling,
                      std::chrono::duration<double>(t2 - t1).count());
     return planned;
+}
+
+}  // namespace
+
+std::unique_ptr<PlannedExample> planExample(examples::Assembly example, const gpu::BlockingSettings& settings)
+{
+    auto planned = std::make_unique<PlannedExample>();
+    planned->example = std::move(example);
+    planned->scene = oracle::sceneFromAssembly(planned->example);
+    const Eigen::Vector3d up = planned->example.up;
+    return preprocessAndPlan(std::move(planned), up, settings);
+}
+
+std::unique_ptr<PlannedExample> planScene(gpu::Scene scene, const Eigen::Vector3d& up,
+                                          const gpu::BlockingSettings& settings)
+{
+    auto planned = std::make_unique<PlannedExample>();
+    planned->scene = std::move(scene);
+    return preprocessAndPlan(std::move(planned), up, settings);
 }
 
 std::string partList(const std::vector<std::uint32_t>& parts)

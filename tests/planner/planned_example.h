@@ -37,6 +37,10 @@ struct PlannedExample {
 std::unique_ptr<PlannedExample> planExample(examples::Assembly example,
                                             const gpu::BlockingSettings& settings = coarseSettings());
 
+// The same for a scene that comes from elsewhere (an imported file); `example` stays empty.
+std::unique_ptr<PlannedExample> planScene(gpu::Scene scene, const Eigen::Vector3d& up,
+                                          const gpu::BlockingSettings& settings = coarseSettings());
+
 // " 3 5 7": part indices, each after a space.
 std::string partList(const std::vector<std::uint32_t>& parts);
 

@@ -2,15 +2,18 @@
 // a selection with hover and highlight, faded and hidden parts; and checks that the comparison
 // means something (a turned camera or a recoloured part fails it) and that an unchanged second
 // frame uploads nothing, also at half a million triangles.
+#include "ldraw_test_models.h"
 #include "view_fixtures.h"
 
 #include "unbolt/examples/generators.h"
+#include "unbolt/model/assembly_import.h"
 #include "unbolt/model/example_assembly.h"
 #include "unbolt/model/part_commands.h"
 #include "unbolt/views/offscreen_view.h"
 #include "unbolt/views/part_selection.h"
 
 #include <QElapsedTimer>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <algorithm>
@@ -118,6 +121,34 @@ private Q_SLOTS:
         selection.setHovered(0);
         offscreen.renderImage(kImageSize);
         QCOMPARE(offscreen.view().lastFrame().uploadedBytes, 4 * project->assembly().parts.size());
+    }
+
+    // Three LDraw bricks (red and blue side by side, yellow on the red one), imported and closed:
+    // −Y up reads upright, studs on top, the LDraw colours.
+    void ldrawBricksMatchTheirReference()
+    {
+        if (!model::volumetricRepairAvailable())
+            QSKIP("built without OpenVDB");
+        QTemporaryDir dir;
+        const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+        const QString path = dir.filePath(QStringLiteral("bricks.mpd"));
+        model::test::writeLDraw(path,
+                                QStringLiteral("0 FILE bricks.ldr\n") +
+                                    model::test::ldrawReference(4, {0, 0, 0}, I, QStringLiteral("brick2x2.dat")) +
+                                    model::test::ldrawReference(1, {40, 0, 0}, I, QStringLiteral("brick2x2.dat")) +
+                                    model::test::ldrawReference(14, {0, -24, 0}, I, QStringLiteral("brick2x2.dat")) +
+                                    QStringLiteral("0 NOFILE\n") + model::test::ldrawBrick2x2() +
+                                    model::test::ldrawBoxPrimitive() + model::test::ldrawStudPrimitive());
+        auto project = std::make_unique<model::Project>();
+        model::ProjectData data;
+        data.assembly = model::importAssembly(path);
+        project->reset(std::move(data));
+        PartSelection selection;
+        OffscreenView offscreen(project.get(), &selection);
+        QVERIFY2(offscreen.isValid(), qPrintable(offscreen.errorString()));
+        const QImage image = offscreen.renderImage(kImageSize);
+        QString message;
+        QVERIFY2(matchesReference(image, QStringLiteral("ldraw-bricks"), &message), qPrintable(message));
     }
 
     void aHalfMillionTrianglesDrawInstancedWithoutUploads()

@@ -36,6 +36,9 @@ struct Part {
     RigidTransform transform;
     std::array<float, 4> colour{0.72f, 0.72f, 0.74f, 1.0f};  // linear RGBA
     bool visible = true;                                     // shown in the viewport
+    // The file's own building order where it has one (LDraw "0 STEP"): the step, counted over
+    // the whole model in reading order with sub-models before the step that places them; -1: none.
+    int officialStep = -1;
 };
 
 // A part of the file that was not imported, and why.

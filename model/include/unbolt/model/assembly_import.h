@@ -1,5 +1,6 @@
-// Importing mesh files (glTF, OBJ, STL, PLY, DAE, 3MF, FBX, 3DS) through assimp, and B-rep files
-// (STEP, IGES, BREP) through Open CASCADE where the build has it, into an Assembly.
+// Importing mesh files (glTF, OBJ, STL, PLY, DAE, 3MF, FBX, 3DS) through assimp, B-rep files
+// (STEP, IGES, BREP) through Open CASCADE where the build has it, and LDraw models (LDR, MPD,
+// DAT) with their own reader, into an Assembly.
 #pragma once
 
 #include "unbolt/model/assembly.h"
@@ -31,6 +32,17 @@ struct ImportOptions {
     double angularDeflection = 0.35;
     // Worker threads that tessellate; 0: one per core.
     int threads = 0;
+    // LDraw: the library folder (with parts/, p/, models/) where parts not embedded in the model
+    // are looked up; empty: only the model's own and neighbouring files.
+    QString ldrawLibrary;
+    // LDraw parts that welding does not close are repaired volumetrically (OpenVDB builds): voxel
+    // edge in LDU, the remeshing's adaptivity in [0, 1], and the erosion done in the volume (LDU):
+    // the engine's per-vertex offset folds on remeshed surfaces, so these parts come eroded
+    // (touching repaired parts are 2 × repairErosion apart, within the contact tolerance).
+    bool volumetricRepair = true;
+    double repairVoxelSize = 1.0;
+    double repairAdaptivity = 0.5;
+    double repairErosion = 0.1;
     // Progress in [0, 1]; returning false cancels the import (ImportError "cancelled").
     std::function<bool(double)> progress;
 };
@@ -43,5 +55,8 @@ QStringList importableSuffixes();
 
 // Whether this build reads STEP, IGES and BREP files (built with Open CASCADE).
 bool cadImportAvailable();
+
+// Whether this build closes open LDraw parts volumetrically (built with OpenVDB).
+bool volumetricRepairAvailable();
 
 }  // namespace unbolt::model

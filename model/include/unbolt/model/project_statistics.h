@@ -3,6 +3,7 @@
 // interactions, and the interference columns ("Global", "Dual") and T_plan, which need plans.
 #pragma once
 
+#include "unbolt/model/official_order.h"
 #include "unbolt/model/planner.h"
 #include "unbolt/model/project_data.h"
 
@@ -37,6 +38,8 @@ struct InterferenceStatistics {
     std::size_t dual = 0;    // parts removed by a dual motion with no straight one free
     double planSeconds = 0;  // T_plan: one full plan, one thread, no cache
     std::size_t steps = 0, stuck = 0;
+    // The plan against the model's official building steps, where it has them (LDraw).
+    std::optional<OfficialOrderAgreement> officialOrder;
 };
 
 // Plans the project twice (once comparing with local blocking, once timed); needs blocking
