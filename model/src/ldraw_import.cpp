@@ -272,10 +272,14 @@ private:
             m_assembly.dropped.push_back({nodePath, importTr("its transform is singular (flattened to a plane)")});
             return std::nullopt;
         }
+        // LDraw writes rotations rounded to a few decimals (0.866 for cos 30°): what remains of
+        // such a matrix after the rotation is split off is rounding, not a scale.
+        if ((shape - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 2e-3)
+            shape.setIdentity();
         // One geometry per part file and fold-in shape, whatever the colour.
         std::vector<long long> shapeKey;
         for (int k = 0; k < 9; ++k)
-            shapeKey.push_back(std::llround(shape(k % 3, k / 3) * 1e6));
+            shapeKey.push_back(std::llround(shape(k % 3, k / 3) * 1e3));
         const auto key = std::make_pair(normalizedLDrawName(file.name), shapeKey);
         auto known = m_geometryByKey.find(key);
         if (known == m_geometryByKey.end()) {
