@@ -5,6 +5,7 @@
 #include "main_window.h"
 
 #include "auto_planner.h"
+#include "preferences_dialog.h"
 #include "preprocess_dialog.h"
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/assembly_info.h"
@@ -72,6 +73,7 @@ std::unique_ptr<model::Assembly> MainWindow::loadAssembly(const QString& path)
         QString error;
     };
     model::ImportOptions options;
+    options.ldrawLibrary = storedLDrawLibrary();
     options.progress = [&](double fraction) {
         permille = int(fraction * 1000);
         return !cancelled.load();
