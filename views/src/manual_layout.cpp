@@ -1,6 +1,8 @@
 // The page layout of instruction manuals (see manual_layout.h).
 #include "unbolt/views/manual_layout.h"
 
+#include "unbolt/model/step_authoring.h"
+
 #include <QCoreApplication>
 #include <QStringList>
 
@@ -151,6 +153,13 @@ std::vector<ManualPartEntry> billOfMaterials(const model::Assembly& assembly)
     return partsList(assembly, all);
 }
 
+model::StepPresentation manualPresentation(const model::ProjectData& data, model::PresentationOrder order)
+{
+    if (!data.sequence)
+        return {};
+    return model::StepPresentation(data.assembly, model::authoredSequence(data).plan, order);
+}
+
 std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model::StepPresentation& presentation)
 {
     std::vector<ManualStep> steps;
@@ -158,19 +167,23 @@ std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model:
         return steps;
     const model::Assembly& assembly = data.assembly;
     const bool assembling = presentation.order() == model::PresentationOrder::Assembly;
+    const model::AuthoredSequence authored = model::authoredSequence(data);
+    const std::vector<model::StepSheet> sheets = model::stepSheets(data, authored);
     for (std::size_t i = 0; i < presentation.size(); ++i) {
         const model::PresentedStep& presented = presentation.step(i);
         ManualStep step;
         step.number = int(i + 1);
         step.presented = i;
         step.parts = partsList(assembly, presented.parts);
-        if (presented.planStep < data.sequence->steps.size()) {
-            model::StepKey key = data.sequence->steps[presented.planStep].parts;
-            std::sort(key.begin(), key.end());
-            if (const auto found = data.annotations.find(key); found != data.annotations.end()) {
-                step.title = found->second.title;
-                step.notes = found->second.notes;
-            }
+        const std::optional<std::size_t> sheet = authored.stepOfPresented(presented.planStep);
+        if (sheet && *sheet < sheets.size()) {
+            const model::StepSheet& s = sheets[*sheet];
+            const auto annotation = data.annotations.find(s.parts);
+            const bool titled = annotation != data.annotations.end() && !annotation->second.title.isEmpty();
+            // The sheet's title is the author's, else the parts' label ("6 × bolt").
+            step.title = titled ? s.title : (assembling ? tr("Attach %1") : tr("Remove %1")).arg(s.title);
+            step.notes = s.notes;
+            step.tools = s.tools;
         }
         if (step.title.isEmpty()) {
             QStringList names;

@@ -1,6 +1,8 @@
 // Painting instruction manuals onto paged devices and step pictures (see manual_printer.h).
 #include "unbolt/views/manual_printer.h"
 
+#include "unbolt/model/step_tools.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -10,6 +12,7 @@
 #include <QRegion>
 #include <QSaveFile>
 #include <QSvgGenerator>
+#include <QSvgRenderer>
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +54,34 @@ QSize pixelsFor(const QSizeF& points, double dpi)
                  std::max(1, int(std::lround(points.height() * scale))));
 }
 
+// A step's tool and action icons at the right end of `row`, drawn from their SVGs (vector in a
+// PDF), each followed by its size when it has one. Returns the width used.
+double paintToolIcons(QPainter& painter, const QRectF& row, const std::vector<model::ToolUse>& uses)
+{
+    const double icon = std::min(row.height() - 6, 24.0);
+    painter.setFont(manualFont(9, true));
+    double width = 0;
+    for (const model::ToolUse& use : uses)
+        width += icon + 4 + (use.size.isEmpty() ? 0 : painter.fontMetrics().horizontalAdvance(use.size) + 2);
+    width = std::min(width, 0.5 * row.width());
+    double x = row.right() - width;
+    for (const model::ToolUse& use : uses) {
+        const double text = use.size.isEmpty() ? 0 : painter.fontMetrics().horizontalAdvance(use.size) + 2;
+        if (x + icon + text > row.right() + 0.5)
+            break;
+        QSvgRenderer svg(QStringLiteral(":/unbolt/tools/%1.svg").arg(model::stepToolId(use.tool)));
+        svg.render(&painter, QRectF(x, row.center().y() - icon / 2, icon, icon));
+        x += icon;
+        if (text > 0) {
+            painter.setPen(kInk);
+            painter.drawText(QRectF(x + 1, row.top(), text, row.height()), Qt::AlignLeft | Qt::AlignVCenter, use.size);
+            x += text;
+        }
+        x += 4;
+    }
+    return width;
+}
+
 SequencePicture assembledPicture(const model::Assembly& assembly)
 {
     SequencePicture picture;
@@ -65,8 +96,7 @@ ManualPrinter::ManualPrinter(model::Project* project, ManualSettings settings)
     : m_project(project), m_renderer(std::make_unique<SequenceRenderer>(project))
 {
     const model::ProjectData& data = project->data();
-    if (data.sequence)
-        m_presentation = model::StepPresentation(data.assembly, *data.sequence, settings.order);
+    m_presentation = manualPresentation(data, settings.order);
     m_steps = manualSteps(data, m_presentation);
     m_materials = billOfMaterials(data.assembly);
     m_layout = ManualLayout(settings, m_steps.size(), m_materials.size());
@@ -301,9 +331,11 @@ void ManualPrinter::paintStep(QPainter& painter, const ManualStep& step, const Q
     const double numberWidth = std::max(34.0, double(painter.fontMetrics().horizontalAdvance(number)) + 8);
     const QRectF numberRect(inner.left(), inner.top(), numberWidth, 34);
     painter.drawText(numberRect, Qt::AlignLeft | Qt::AlignVCenter, number);
+    const QRectF row(numberRect.right() + 4, inner.top(), inner.right() - numberRect.right() - 4, 34);
+    const double tools = step.tools.empty() ? 0.0 : paintToolIcons(painter, row, step.tools) + 6;
     painter.setPen(kInk);
     painter.setFont(manualFont(11, true));
-    const QRectF titleRect(numberRect.right() + 4, inner.top(), inner.right() - numberRect.right() - 4, 34);
+    const QRectF titleRect(row.left(), row.top(), row.width() - tools, row.height());
     const QString title = painter.fontMetrics().elidedText(step.title, Qt::ElideRight, int(2 * titleRect.width() - 20));
     painter.drawText(titleRect, Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, title);
 

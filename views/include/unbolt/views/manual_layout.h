@@ -28,13 +28,14 @@ struct ManualPartEntry {
     std::uint32_t part = 0;  // the part whose picture stands for the line
 };
 
-// Everything a page shows of one step. Later authoring data (a camera of its own, callouts, tool
-// icons) belongs here, filled in manualSteps().
+// Everything a page shows of one step, filled in manualSteps() (later authoring data, such as a
+// camera of its own or callouts, belongs here too).
 struct ManualStep {
-    int number = 0;             // 1-based, in the manual's order
-    std::size_t presented = 0;  // index into the StepPresentation: the action diagram drawn
-    QString title;              // the author's, else what the step does
-    QString notes;              // the author's notes, empty if none
+    int number = 0;                     // 1-based, in the manual's order
+    std::size_t presented = 0;          // index into the StepPresentation: the action diagram drawn
+    QString title;                      // the author's, else what the step does
+    QString notes;                      // the author's notes, empty if none
+    std::vector<model::ToolUse> tools;  // the author's tools and actions, drawn as icons
     std::vector<ManualPartEntry> parts;
     bool closeUp = true;  // small units get a halo and a close-up inset
 };
@@ -94,8 +95,11 @@ private:
 std::vector<ManualPartEntry> billOfMaterials(const model::Assembly& assembly);
 // The parts of one step, grouped the same way.
 std::vector<ManualPartEntry> partsList(const model::Assembly& assembly, const std::vector<std::uint32_t>& parts);
-// The manual's steps from the project: one per presented step, in its order, with the author's
-// titles and notes (kept by the step's parts).
+// The presentation a manual shows: the author's arrangement of the sequence (step_authoring.h:
+// grouped, merged, reordered steps) in `order`; empty without a sequence.
+model::StepPresentation manualPresentation(const model::ProjectData& data, model::PresentationOrder order);
+// The manual's steps from the project: one per presented step of manualPresentation(), in its
+// order, with the author's titles, notes and tools (kept by the authored step's parts).
 std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model::StepPresentation& presentation);
 
 }  // namespace unbolt::views
