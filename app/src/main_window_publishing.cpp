@@ -89,6 +89,24 @@ views::ManualSettings manualSettings(const model::Project& project, const views:
     return settings;
 }
 
+// The manual on the paper the user picked in the print or preview dialog.
+views::ManualSettings printSettings(const model::Project& project, const views::CurrentStep* current,
+                                    const QPrinter& printer)
+{
+    views::ManualSettings settings = manualSettings(project, current);
+    settings.pageSize = printer.pageLayout().pageSize();
+    settings.orientation = printer.pageLayout().orientation();
+    return settings;
+}
+
+// A printer that starts on the manual's default paper.
+void startOnManualPaper(QPrinter& printer)
+{
+    const views::ManualSettings defaults;
+    printer.setPageSize(defaults.pageSize);
+    printer.setPageOrientation(defaults.orientation);
+}
+
 }  // namespace
 
 void MainWindow::choosePublicationFile(Publication kind)
@@ -168,10 +186,11 @@ bool MainWindow::exportPublication(Publication kind, const QString& path)
 void MainWindow::printManual()
 {
     QPrinter printer(QPrinter::HighResolution);
+    startOnManualPaper(printer);
     QPrintDialog dialog(&printer, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    views::ManualPrinter manual(m_project, manualSettings(*m_project, m_currentStep));
+    views::ManualPrinter manual(m_project, printSettings(*m_project, m_currentStep, printer));
     ExportProgress progress(this, tr("Printing the manual…"));
     try {
         manual.print(printer, progress.control());
@@ -184,11 +203,14 @@ void MainWindow::printManual()
 void MainWindow::previewManual()
 {
     QPrinter printer(QPrinter::HighResolution);
-    views::ManualPrinter manual(m_project, manualSettings(*m_project, m_currentStep));
+    startOnManualPaper(printer);
     QPrintPreviewDialog preview(&printer, this);
     preview.setWindowTitle(tr("Print Preview"));
-    connect(&preview, &QPrintPreviewDialog::paintRequested, this,
-            [&manual](QPrinter* target) { manual.print(*target); });
+    // Laid out again whenever the preview's page setup changes.
+    connect(&preview, &QPrintPreviewDialog::paintRequested, this, [this](QPrinter* target) {
+        views::ManualPrinter manual(m_project, printSettings(*m_project, m_currentStep, *target));
+        manual.print(*target);
+    });
     preview.exec();
 }
 
