@@ -6,6 +6,8 @@
 
 #include "unbolt/views/manual_printer.h"
 
+#include "unbolt/model/step_authoring.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QPainter>
@@ -54,6 +56,39 @@ std::unique_ptr<model::Project> annotatedPress()
 class PublishingTest : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void manualStepsFollowTheAuthorsArrangementTitlesAndTools()
+    {
+        const auto project = annotatedPress();
+        model::ProjectData data = project->data();
+        const ManualSettings settings;
+        const std::vector<ManualStep> before = manualSteps(data, manualPresentation(data, settings.order));
+        QCOMPARE(before.front().title, QStringLiteral("Take out the knob"));
+        QVERIFY(before[2].title.startsWith(QStringLiteral("Remove ")));
+        QVERIFY(before.front().tools.empty());
+
+        // A hex key on the first step, and its last two steps shown as one.
+        const model::AuthoredSequence authored = model::authoredSequence(data);
+        data.stepTools[authored.steps.front().key] = {{{model::StepTool::HexKey, QStringLiteral("5 mm")}}, {}};
+        const std::size_t last = authored.steps.size() - 1;
+        const model::StepEditOutcome merged = model::mergeSteps(data, {last - 1, last});
+        QVERIFY2(merged.edits, qPrintable(merged.refusal));
+        data.stepEdits = *merged.edits;
+        const model::StepPresentation presentation = manualPresentation(data, settings.order);
+        const std::vector<ManualStep> after = manualSteps(data, presentation);
+        QCOMPARE(after.size(), presentation.size());
+        QCOMPARE(after.front().tools.size(), std::size_t(1));
+        QCOMPARE(after.front().tools.front().size, QStringLiteral("5 mm"));
+        QCOMPARE(after.front().title, QStringLiteral("Take out the knob"));
+        // The merged step's parts are those of both steps, in one step or in consecutive ones.
+        std::set<std::uint32_t> tail, mergedParts;
+        for (std::size_t s : {last - 1, last})
+            for (std::uint32_t p : authored.steps[s].key)
+                tail.insert(p);
+        for (std::uint32_t p : model::authoredSequence(data).steps.back().key)
+            mergedParts.insert(p);
+        QCOMPARE(mergedParts, tail);
+    }
+
     void layoutPutsCoverThenStepsInTheGrid()
     {
         ManualSettings settings;

@@ -179,9 +179,8 @@ std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model:
         if (sheet && *sheet < sheets.size()) {
             const model::StepSheet& s = sheets[*sheet];
             const auto annotation = data.annotations.find(s.parts);
-            const bool titled = annotation != data.annotations.end() && !annotation->second.title.isEmpty();
-            // The sheet's title is the author's, else the parts' label ("6 × bolt").
-            step.title = titled ? s.title : (assembling ? tr("Attach %1") : tr("Remove %1")).arg(s.title);
+            if (annotation != data.annotations.end() && !annotation->second.title.isEmpty())
+                step.title = s.title;  // the author's; else what the step does, below
             step.notes = s.notes;
             step.tools = s.tools;
         }
