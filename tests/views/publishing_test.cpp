@@ -79,14 +79,16 @@ private Q_SLOTS:
         QCOMPARE(after.front().tools.size(), std::size_t(1));
         QCOMPARE(after.front().tools.front().size, QStringLiteral("5 mm"));
         QCOMPARE(after.front().title, QStringLiteral("Take out the knob"));
-        // The merged step's parts are those of both steps, in one step or in consecutive ones.
-        std::set<std::uint32_t> tail, mergedParts;
-        for (std::size_t s : {last - 1, last})
-            for (std::uint32_t p : authored.steps[s].key)
-                tail.insert(p);
-        for (std::uint32_t p : model::authoredSequence(data).steps.back().key)
-            mergedParts.insert(p);
-        QCOMPARE(mergedParts, tail);
+        // One authored step now holds the parts of both, and the manual shows one step fewer
+        // or the same number (when their motions differ, each keeps its own picture).
+        model::StepKey both = authored.steps[last - 1].key;
+        both.insert(both.end(), authored.steps[last].key.begin(), authored.steps[last].key.end());
+        std::sort(both.begin(), both.end());
+        const model::AuthoredSequence rearranged = model::authoredSequence(data);
+        QCOMPARE(rearranged.steps.size(), authored.steps.size() - 1);
+        QVERIFY(std::any_of(rearranged.steps.begin(), rearranged.steps.end(),
+                            [&](const model::AuthoredStep& step) { return step.key == both; }));
+        QVERIFY(after.size() <= before.size());
     }
 
     void layoutPutsCoverThenStepsInTheGrid()
