@@ -60,7 +60,9 @@ run_demo() {
   "$cli" info "$out/press.glb"
   "$cli" preprocess "$out/press.glb" -o "$out/press.unbolt"
   "$cli" stats "$out/press.unbolt"
-  "$cli" plan "$out/press.unbolt" --save
+  # Exit status 3: some parts stay stuck (the press's rack and pinion interlock); the sequence
+  # of everything else is planned and saved all the same.
+  "$cli" plan "$out/press.unbolt" --save || [ $? -eq 3 ]
   # The manual's pictures need OpenGL: without a display, draw them on a virtual one.
   local display=()
   [ -z "${DISPLAY:-}" ] && display=(xvfb-run -a -s "-screen 0 1920x1080x24")
