@@ -114,6 +114,15 @@ void BlockingStore::finish()
         m_neighbours[m_pairs[i].lower].push_back({m_pairs[i].higher, i});
         m_neighbours[m_pairs[i].higher].push_back({m_pairs[i].lower, i});
     }
+    // The pairs that block most come first, so that "is it blocked?" is usually answered by
+    // the first neighbours (the antipodal remap keeps a mask's count).
+    std::vector<std::uint32_t> blocked(m_pairs.size());
+    for (std::uint32_t i = 0; i < m_pairs.size(); ++i)
+        blocked[i] = m_pairs[i].broad.count();
+    for (std::vector<Neighbour>& list : m_neighbours)
+        std::sort(list.begin(), list.end(), [&](const Neighbour& x, const Neighbour& y) {
+            return blocked[x.pair] != blocked[y.pair] ? blocked[x.pair] > blocked[y.pair] : x.other < y.other;
+        });
     if (std::all_of(m_unfinished.begin(), m_unfinished.end(),
                     [](const std::vector<DirectedBlocking>& part) { return part.empty(); }))
         return;
@@ -262,6 +271,18 @@ std::vector<std::uint32_t> BlockingStore::broadBlockers(std::uint32_t moving, st
     return blockers;
 }
 
+bool BlockingStore::anyBroadBlocker(std::uint32_t moving, std::uint32_t sample, const std::vector<char>& present) const
+{
+    for (const Neighbour& n : m_neighbours[moving]) {
+        if (!present.empty() && !present[n.other])
+            continue;
+        const PairEntry& pair = m_pairs[n.pair];
+        if (pair.broad.test(moving == pair.lower ? sample : m_broad.antipode(sample)))
+            return true;
+    }
+    return false;
+}
+
 SampleMask BlockingStore::broadMask(std::uint32_t moving, std::uint32_t blocker) const
 {
     SampleMask mask(m_broad.sampleCount());
@@ -288,12 +309,22 @@ SampleMask BlockingStore::freeBroadSamples(std::uint32_t moving, const std::vect
 {
     // Masks stored for the other order are ORed as stored and remapped once at the end (the
     // antipodal remap distributes over OR): a part of a big assembly has hundreds of pairs.
+    // The neighbours that block most come first: after 2, 4, 8, … of them, stop once their
+    // union already blocks every sample (usual for a part that cannot move yet).
     SampleMask blocked(m_broad.sampleCount()), reversed(m_broad.sampleCount());
+    std::size_t ored = 0, nextCheck = 2;
     for (const Neighbour& n : m_neighbours[moving]) {
         if (!present.empty() && !present[n.other])
             continue;
         const PairEntry& pair = m_pairs[n.pair];
         (moving == pair.lower ? blocked : reversed) |= pair.broad;
+        if (++ored == nextCheck) {
+            nextCheck *= 2;
+            SampleMask both = blocked;
+            orAntipodal(reversed, m_broad, both);
+            if (both.count() == both.size())
+                return SampleMask(m_broad.sampleCount());
+        }
     }
     orAntipodal(reversed, m_broad, blocked);
     SampleMask free(m_broad.sampleCount());

@@ -305,7 +305,7 @@ bool StoreUnitMotions::broadFree(std::span<const std::uint32_t> unit, std::uint3
                                  const std::vector<char>& present) const
 {
     if (unit.size() == 1)
-        return m_store->broadBlockers(unit.front(), sample, present).empty();
+        return !m_store->anyBroadBlocker(unit.front(), sample, present);
     return m_store->broadBlockers(unit, sample, present).empty();
 }
 

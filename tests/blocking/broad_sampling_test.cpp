@@ -74,6 +74,48 @@ Scene randomScene(std::mt19937& random, int parts)
     return scene;
 }
 
+// A cube boxed in by six slabs: the store's answers for random sets of present parts equal the
+// OR of the pair masks, also where the early stop (every sample already blocked) kicks in.
+TEST(BroadSampling, StoreQueriesEqualTheOrOfPairMasks)
+{
+    Scene scene;
+    auto add = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+        scene.geometries.push_back(test::box(lo, hi));
+        scene.parts.push_back(
+            {std::uint32_t(scene.geometries.size() - 1), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()});
+    };
+    add({0, 0, 0}, {1, 1, 1});
+    for (int axis = 0; axis < 3; ++axis)
+        for (double side : {-1.0, 1.0}) {
+            Eigen::Vector3d lo(-0.5, -0.5, -0.5), hi(1.5, 1.5, 1.5);
+            (side < 0 ? hi : lo)[axis] = side < 0 ? 0.0 : 1.0;
+            (side < 0 ? lo : hi)[axis] = side < 0 ? -0.3 : 1.3;
+            add(lo, hi);
+        }
+    const BlockingModel model = preprocess(scene, smallSettings(9));
+    const BlockingStore& store = model.store;
+    const std::uint32_t n = std::uint32_t(scene.parts.size()), samples = store.broadSampler().sampleCount();
+    EXPECT_FALSE(store.freeBroadSamples(0).any());  // boxed in
+    std::mt19937 random(3);
+    for (int round = 0; round < 40; ++round) {
+        std::vector<char> present(n);
+        for (char& p : present)
+            p = char(round == 0 || random() % 3 != 0);
+        for (std::uint32_t a = 0; a < n; ++a) {
+            SampleMask blocked(samples);
+            for (std::uint32_t b = 0; b < n; ++b)
+                if (b != a && present[b])
+                    blocked |= store.broadMask(a, b);
+            const SampleMask free = store.freeBroadSamples(a, present);
+            for (std::uint32_t s = 0; s < samples; ++s) {
+                ASSERT_EQ(free.test(s), !blocked.test(s)) << round << " part " << a << " sample " << s;
+                ASSERT_EQ(store.anyBroadBlocker(a, s, present), blocked.test(s)) << round << " " << a << " " << s;
+                ASSERT_EQ(store.broadBlockers(a, s, present).empty(), !blocked.test(s));
+            }
+        }
+    }
+}
+
 TEST(BroadSampling, FilteredEqualsUnfilteredAndCullingIsExact)
 {
     std::mt19937 random(29);

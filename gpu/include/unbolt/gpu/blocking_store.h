@@ -52,6 +52,8 @@ public:
     // Parts blocking `moving` along broad `sample`, among those with present[p] (all if empty).
     std::vector<std::uint32_t> broadBlockers(std::uint32_t moving, std::uint32_t sample,
                                              const std::vector<char>& present = {}) const;
+    // Whether some present part blocks `moving` along broad `sample` (broadBlockers non-empty).
+    bool anyBroadBlocker(std::uint32_t moving, std::uint32_t sample, const std::vector<char>& present = {}) const;
     // Samples along which `moving` is free of every present part.
     SampleMask freeBroadSamples(std::uint32_t moving, const std::vector<char>& present = {}) const;
     // The broad mask of `moving` against `blocker` (empty mask when nothing is blocked).
@@ -100,8 +102,8 @@ private:
 
     std::uint32_t m_partCount = 0;
     CubeMapSampler m_broad{0};
-    std::vector<PairEntry> m_pairs;  // sorted by (lower, higher) after finish()
-    std::vector<std::vector<Neighbour>> m_neighbours;
+    std::vector<PairEntry> m_pairs;                    // sorted by (lower, higher) after finish()
+    std::vector<std::vector<Neighbour>> m_neighbours;  // per part, the pairs that block most first
     DirectedRecordRange partRecords(std::uint32_t moving) const;
 
     MotionLayout m_layout;
