@@ -45,6 +45,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -495,14 +496,16 @@ void readBrep(const QString& path, CadScene& scene)
 {
     TopoDS_Shape shape;
     BRep_Builder builder;
-    bool read = false;
+    std::ifstream stream(QFile::encodeName(path).constData());
     try {
-        read = BRepTools::Read(shape, path.toUtf8().constData(), builder);
+        BRepTools::Read(shape, stream, builder);
     } catch (const Standard_Failure& failure) {
         throw ImportError(
             importTr("%1: cannot read the file as BREP (%2)").arg(path, failureText(failure)).toStdString());
     }
-    if (!read || shape.IsNull())
+    // A file cut short still gives a shape, of whatever the reader got before the end; the
+    // stream then failed on a number or a keyword that was not there.
+    if (!stream.is_open() || stream.fail() || shape.IsNull())
         throw ImportError(importTr("%1: cannot read the file as BREP (it is malformed, truncated or not BREP)")
                               .arg(path)
                               .toStdString());
