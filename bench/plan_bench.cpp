@@ -280,6 +280,7 @@ int runPlan(const std::vector<std::string>& arguments)
         Stopwatch first;
         const model::PlanResult full = planner.plan(s.before);
         const double firstSeconds = first.seconds();
+        std::fprintf(stderr, "first plan: %.2f s\n", firstSeconds);  // profilers may attach from here
         if (std::getenv("UNBOLT_BENCH_VERBOSE")) {
             for (const model::StuckUnit& u : full.stuck) {
                 std::fprintf(stderr, "  stuck {");

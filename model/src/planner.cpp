@@ -239,8 +239,8 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
         std::vector<const PartList*> partitions;
         for (const PartList& p : context.partitions)
             // A sub-assembly's own partition is what it is planned without.
-            if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) && scratch.local[p.front()] >= 0 &&
-                isSubset(p, parts))
+            if (p.size() >= 2 && (parent < 0 || p.size() < parts.size()) &&
+                std::all_of(p.begin(), p.end(), [&](std::uint32_t q) { return scratch.local[q] >= 0; }))
                 partitions.push_back(&p);
         std::stable_sort(partitions.begin(), partitions.end(),
                          [](const PartList* a, const PartList* b) { return a->size() > b->size(); });

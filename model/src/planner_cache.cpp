@@ -84,14 +84,8 @@ void PlanCache::Data::indexWatchers()
 {
     if (m_unindexed.empty())
         return;
-    std::vector<std::uint32_t> added(watchers.size(), 0);
-    for (const UnitEntry* e : m_unindexed)
-        for (std::uint32_t p : e->potential)
-            if (p < watchers.size())
-                ++added[p];
-    for (std::size_t p = 0; p < watchers.size(); ++p)
-        if (added[p])
-            watchers[p].reserve(watchers[p].size() + added[p]);
+    // Plain push_back: its geometric growth keeps a part that many levels' entries watch from
+    // being copied again for every level (an exact reserve per level did that).
     for (UnitEntry* e : m_unindexed)
         for (std::uint32_t p : e->potential)
             if (p < watchers.size())
