@@ -33,6 +33,8 @@ add_library(unbolt_model STATIC
   src/constraint_propagation.cpp
   src/constraint_list_model.cpp
   src/document_commands.cpp
+  src/step_view_commands.cpp
+  include/unbolt/model/step_view_commands.h
   src/example_assembly.cpp
   src/geometry_identity.cpp
   src/import_support.cpp
@@ -113,6 +115,7 @@ set(UNBOLT_PROJECT_FILE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/project_codec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/project_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/project_file_sections.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/step_view_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sqlite_database.cpp
   CACHE INTERNAL "")
 add_library(unbolt_project_file STATIC ${UNBOLT_PROJECT_FILE_SOURCES})

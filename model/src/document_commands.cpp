@@ -37,6 +37,7 @@ void ReplaceModelCommand::swap()
     std::swap(current.annotations, m_other.annotations);
     std::swap(current.stepEdits, m_other.stepEdits);
     std::swap(current.stepTools, m_other.stepTools);
+    std::swap(current.stepViews, m_other.stepViews);
     announce({EverythingChanged, {}, {}});
 }
 

@@ -198,7 +198,7 @@ bool sameProject(const ProjectData& a, const ProjectData& b)
         !(a.planning == b.planning) || a.blockingRevision != b.blockingRevision ||
         a.blocking.has_value() != b.blocking.has_value() || a.sequence.has_value() != b.sequence.has_value() ||
         a.annotations != b.annotations || a.stepEdits != b.stepEdits || a.stepTools != b.stepTools ||
-        a.unavailableTools != b.unavailableTools)
+        a.unavailableTools != b.unavailableTools || a.stepViews != b.stepViews || !(a.stepDisplay == b.stepDisplay))
         return false;
     if (a.blocking && !sameBlocking(*a.blocking, *b.blocking))
         return false;

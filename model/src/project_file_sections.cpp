@@ -2,6 +2,7 @@
 #include "project_file_sections.h"
 
 #include "project_codec.h"
+#include "step_view_file.h"
 #include "unbolt/gpu/contact_serialization.h"
 #include "unbolt/model/project_file.h"
 
@@ -195,6 +196,26 @@ std::optional<double> optionalNumberFrom(const QString& text)
 QString tr(const char* text)
 {
     return QCoreApplication::translate("unbolt::model::ProjectFile", text);
+}
+
+QJsonArray stepKeyJson(const StepKey& key)
+{
+    QJsonArray parts;
+    for (std::uint32_t p : key)
+        parts.append(qint64(p));
+    return parts;
+}
+
+StepKey stepKeyFrom(const QJsonValue& parts, std::size_t partCount, const DamagedSection& damaged)
+{
+    StepKey key;
+    for (const QJsonValue& p : parts.toArray()) {
+        const qint64 part = p.toInteger(-1);
+        if (part < 0 || std::size_t(part) >= partCount || (!key.empty() && std::uint32_t(part) <= key.back()))
+            throw damaged;
+        key.push_back(std::uint32_t(part));
+    }
+    return key;
 }
 
 void createTables(Database& db)
@@ -420,14 +441,12 @@ QString stepToolsText(const std::map<StepKey, StepTools>& tools)
 {
     QJsonArray entries;
     for (const auto& [key, t] : tools) {
-        QJsonArray parts, uses, directions;
-        for (std::uint32_t p : key)
-            parts.append(qint64(p));
+        QJsonArray uses, directions;
         for (const ToolUse& use : t.uses)
             uses.append(QJsonArray{int(use.tool), use.size});
         for (const Eigen::Vector3d& d : t.directions)
             directions.append(QJsonArray{d.x(), d.y(), d.z()});
-        entries.append(QJsonObject{{QStringLiteral("parts"), parts},
+        entries.append(QJsonObject{{QStringLiteral("parts"), stepKeyJson(key)},
                                    {QStringLiteral("uses"), uses},
                                    {QStringLiteral("directions"), directions}});
     }
@@ -445,13 +464,7 @@ std::map<StepKey, StepTools> stepToolsFrom(const QString& text, std::size_t part
         throw damaged;
     for (const QJsonValue& entry : document.array()) {
         const QJsonObject o = entry.toObject();
-        StepKey key;
-        for (const QJsonValue& p : o.value(QStringLiteral("parts")).toArray()) {
-            const qint64 part = p.toInteger(-1);
-            if (part < 0 || std::size_t(part) >= partCount || (!key.empty() && std::uint32_t(part) <= key.back()))
-                throw damaged;
-            key.push_back(std::uint32_t(part));
-        }
+        const StepKey key = stepKeyFrom(o.value(QStringLiteral("parts")), partCount, damaged);
         StepTools t;
         for (const QJsonValue& u : o.value(QStringLiteral("uses")).toArray()) {
             const QJsonArray use = u.toArray();
@@ -562,7 +575,9 @@ void writeDocument(Database& db, const ProjectData& data)
          {QStringLiteral("plan.dual_motions"), QString::number(int(plan.dualMotions))},
          {QStringLiteral("authoring.steps"), stepEditsText(data.stepEdits)},
          {QStringLiteral("authoring.tools"), stepToolsText(data.stepTools)},
-         {QStringLiteral("authoring.unavailable_tools"), unavailableToolsText(data.unavailableTools)}},
+         {QStringLiteral("authoring.unavailable_tools"), unavailableToolsText(data.unavailableTools)},
+         {QStringLiteral("authoring.views"), stepViewsText(data.stepViews)},
+         {QStringLiteral("authoring.display"), stepDisplayText(data.stepDisplay)}},
         &hash);
     if (data.sequence) {
         Statement sequence(db, "INSERT INTO sequence VALUES (1, ?)");
@@ -801,6 +816,8 @@ void readDocument(Database& db, ProjectData& data)
         data.stepEdits = stepEditsFrom(value("authoring.steps"), partCount);
         data.stepTools = stepToolsFrom(value("authoring.tools"), partCount);
         data.unavailableTools = unavailableToolsFrom(value("authoring.unavailable_tools"));
+        data.stepViews = stepViewsFrom(value("authoring.views"), partCount);
+        data.stepDisplay = stepDisplayFrom(value("authoring.display"));
         if (data.planning.base && *data.planning.base >= partCount)
             throw DamagedSection{tr("the base part")};
         data.sequence.reset();

@@ -5,6 +5,8 @@
 #include "sqlite_database.h"
 #include "unbolt/model/project_data.h"
 
+#include <QJsonArray>
+
 #include <optional>
 
 namespace unbolt::model::sections {
@@ -16,6 +18,11 @@ struct DamagedSection {
 
 // The project file's messages, in one translation context.
 QString tr(const char* text);
+
+// A step's key in the JSON settings: its sorted parts. Reading throws `damaged` for a part out
+// of range or out of order.
+QJsonArray stepKeyJson(const StepKey& key);
+StepKey stepKeyFrom(const QJsonValue& parts, std::size_t partCount, const DamagedSection& damaged);
 
 void createTables(sqlite::Database& db);
 // Rewrites the meta table: schema_version, application and `extra` key/value pairs.

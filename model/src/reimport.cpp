@@ -56,6 +56,33 @@ std::optional<std::vector<std::uint32_t>> renumbered(const std::vector<std::uint
     return result;
 }
 
+// The views of the steps whose parts all still exist, each with the callouts whose part does;
+// `lost` hears of the rest.
+template <typename Lost>
+void keepStepViews(const std::map<StepKey, StepView>& views, const std::vector<std::optional<std::uint32_t>>& newOfOld,
+                   std::map<StepKey, StepView>& kept, const Lost& lost)
+{
+    for (const auto& [key, view] : views) {
+        std::optional<StepKey> parts = renumbered(key, newOfOld);
+        if (!parts) {
+            lost(tr("View of a step"), key);
+            continue;
+        }
+        StepView now = view;
+        now.callouts.clear();
+        for (const Callout& callout : view.callouts) {
+            if (auto part = renumbered({callout.part}, newOfOld)) {
+                now.callouts.push_back(callout);
+                now.callouts.back().part = part->front();
+            } else {
+                lost(tr("Callout \"%1\"").arg(callout.text), {callout.part});
+            }
+        }
+        if (!now.empty())
+            kept[std::move(*parts)] = std::move(now);
+    }
+}
+
 QString names(const Assembly& assembly, const std::vector<std::uint32_t>& parts)
 {
     QStringList list;
@@ -148,6 +175,7 @@ ProjectData reimported(const ProjectData& old, Assembly revised, ReimportReport*
     result.preprocessing = old.preprocessing;
     result.planning = old.planning;
     result.unavailableTools = old.unavailableTools;
+    result.stepDisplay = old.stepDisplay;
     result.modelRevision = newRevision();
     for (std::uint32_t p = 0; p < oldCount; ++p) {
         const Part& part = before.parts[p];
@@ -227,6 +255,7 @@ ProjectData reimported(const ProjectData& old, Assembly revised, ReimportReport*
         else
             lost(tr("Tools of a step"), key);
     }
+    keepStepViews(old.stepViews, newOfOld, result.stepViews, lost);
     for (const std::vector<StepKey>& step : old.stepEdits.steps) {
         std::vector<StepKey> keys;
         for (const StepKey& key : step)

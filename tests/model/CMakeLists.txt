@@ -23,6 +23,7 @@ add_executable(unbolt_model_tests
   split_stack_test.cpp
   step_authoring_test.cpp
   step_presentation_test.cpp
+  step_views_test.cpp
   sqlite_fault_vfs.cpp
   sqlite_fault_vfs.h
   test_files.cpp

@@ -31,7 +31,8 @@ enum ProjectChangeFlag : unsigned {
     AnnotationsChanged = 1u << 11,
     StepEditsChanged = 1u << 12,  // the author's grouping and order of the steps
     StepToolsChanged = 1u << 13,  // the tools of the steps, or which are unavailable
-    EverythingChanged = (1u << 14) - 1,
+    StepViewsChanged = 1u << 14,  // the steps' cameras, callouts or display, or the default display
+    EverythingChanged = (1u << 15) - 1,
 };
 Q_DECLARE_FLAGS(ProjectChanges, ProjectChangeFlag)
 

@@ -116,6 +116,54 @@ struct StepTools {
     bool operator==(const StepTools&) const = default;
 };
 
+// A step's saved camera as plain numbers (the views build their camera from it): the point
+// looked at, the direction from it toward the eye, screen up, the distance to the eye, the
+// vertical field of view in radians and the projection.
+struct StepCamera {
+    Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+    Eigen::Vector3d back = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+    double distance = 1.0;
+    double fieldOfView = 30.0 * M_PI / 180.0;
+    bool orthographic = false;
+    bool operator==(const StepCamera&) const = default;
+};
+
+// A label of a step pointing at a part: its text in a box, a leader line to the part. The
+// label's offset from the part's anchor is in fractions of the picture's height (x right, y
+// down), so it sits alike in the viewport, a step picture and a page.
+struct Callout {
+    std::uint32_t part = 0;
+    QString text;
+    double offsetX = 0.14;
+    double offsetY = -0.14;
+    bool operator==(const Callout&) const = default;
+};
+
+// How a step's picture shows the parts besides the ones it moves. The values are saved:
+// append only.
+enum class ContextDisplay : std::uint8_t { Normal, Faded, Hidden };  // parts that stay
+enum class RemovedDisplay : std::uint8_t { Hidden, Ghosted };        // parts already taken out
+
+struct StepDisplay {
+    bool highlightMoving = false;  // tint the parts the step moves
+    ContextDisplay context = ContextDisplay::Faded;
+    double fadedOpacity = 0.22;  // of faded and ghosted parts, kMinFadedOpacity … kMaxFadedOpacity
+    RemovedDisplay removed = RemovedDisplay::Hidden;
+    bool operator==(const StepDisplay&) const = default;
+};
+constexpr double kMinFadedOpacity = 0.05;
+constexpr double kMaxFadedOpacity = 0.9;
+
+// What the author set for one step's picture, kept by its parts like its annotation.
+struct StepView {
+    std::optional<StepCamera> camera;  // none: frame the moving parts (views/step_camera.h)
+    std::vector<Callout> callouts;
+    std::optional<StepDisplay> display;  // none: the project's default
+    bool empty() const { return !camera && callouts.empty() && !display; }
+    bool operator==(const StepView&) const = default;
+};
+
 struct ProjectData {
     Assembly assembly;
     QString modelRevision;  // new for every import; the file rewrites meshes only when it changes
@@ -130,6 +178,8 @@ struct ProjectData {
     StepEdits stepEdits;
     std::map<StepKey, StepTools> stepTools;
     std::vector<StepTool> unavailableTools;  // sorted; their steps' motions become excluded (step_tools.h)
+    std::map<StepKey, StepView> stepViews;   // cameras, callouts and display of the steps
+    StepDisplay stepDisplay;                 // the display of steps that set none of their own
 
     // The planner's view of the constraints and settings: only those switched on, and for
     // every step that needs an unavailable tool its motion's directions excluded for its parts.

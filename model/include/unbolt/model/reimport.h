@@ -15,8 +15,9 @@
 //
 // Kept, with part indices renumbered: partitions, designated motions, targets and the base
 // whose parts all still exist; excluded directions and settings; step titles and notes, the
-// step arrangement and the steps' tools whose parts all still exist; colours and visibility of
-// matched parts. The blocking data and the sequence belong to the old geometry and go (the
+// step arrangement, the steps' tools and the steps' views (camera, display, and each callout
+// whose part still exists) whose parts all still exist; colours and visibility of matched
+// parts. The blocking data and the sequence belong to the old geometry and go (the
 // editor preprocesses again).
 #pragma once
 
