@@ -33,6 +33,7 @@ if(UNBOLT_GUI)
     src/main_window_docks.cpp
     src/main_window_planning.cpp
     src/main_window_project.cpp
+    src/main_window_steps.cpp
     src/main_window_publishing.cpp
     src/main_window_tools.cpp
     src/preprocess_dialog.cpp

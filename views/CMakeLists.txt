@@ -21,6 +21,10 @@ add_library(unbolt_views STATIC
   src/current_step.cpp
   include/unbolt/views/sequence_picture.h
   src/sequence_picture.cpp
+  include/unbolt/views/step_camera.h
+  src/step_camera.cpp
+  include/unbolt/views/viewport_step_display.h
+  src/viewport_step_display.cpp
   include/unbolt/views/sequence_canvas.h
   src/sequence_canvas.cpp
   include/unbolt/views/sequence_view_panel.h

@@ -31,6 +31,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createActions();
     addViewportActions();
     createConstraintTools();
+    createStepViewTools();
     connect(m_planner, &AutoPlanner::planningStarted, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planned, this, &MainWindow::showPlanStatus);
     connect(m_planner, &AutoPlanner::planFailed, this, &MainWindow::showPlanStatus);

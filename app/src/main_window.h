@@ -28,6 +28,7 @@ class MotionInspector;
 namespace unbolt::views {
 class ConstraintsPanel;
 class CurrentStep;
+class ViewportStepDisplay;
 class DiagnosticsPanel;
 class PartSelection;
 class PartsPanel;
@@ -93,6 +94,13 @@ public:
     enum class Publication { Pdf, Svg, Png, AnimatedGltf, SequenceJson };
     bool exportPublication(Publication kind, const QString& path);
 
+    // main_window_steps.cpp: the current step's view (false without a current step, or for
+    // a callout without text). The actions ask for the callout's text first.
+    bool saveStepView();
+    bool resetStepView();
+    bool addCallout(std::uint32_t part, const QString& text);
+    views::ViewportStepDisplay* stepDisplay() const { return m_stepDisplay; }
+
 protected:
     void closeEvent(QCloseEvent* event) override;
     // QEvent::LanguageChange: every text of the window, its menus, docks and toolbars anew.
@@ -131,6 +139,10 @@ private:
     void updateConstraintActions();
     void editTargets(std::vector<std::uint32_t> targets);
     void editBasePart(std::optional<std::uint32_t> part);
+    // main_window_steps.cpp
+    void createStepViewTools();
+    void updateStepViewActions();
+    void chooseCalloutText();
     // main_window_project.cpp
     void chooseProjectToOpen();
     void chooseProjectToSaveAs();
@@ -168,6 +180,10 @@ private:
     views::DiagnosticsPanel* m_diagnosticsPanel = nullptr;
     views::StatisticsPanel* m_statisticsPanel = nullptr;
     views::ViewportWidget* m_viewport = nullptr;
+    views::ViewportStepDisplay* m_stepDisplay = nullptr;
+    QAction* m_saveStepViewAction = nullptr;
+    QAction* m_resetStepViewAction = nullptr;
+    QAction* m_addCalloutAction = nullptr;
     views::RemovalPanel* m_removalPanel = nullptr;
     views::PathPanel* m_pathPanel = nullptr;
     std::unique_ptr<model::MotionInspector> m_inspector;

@@ -155,6 +155,8 @@ void MainWindow::createConstraintTools()
                 action->objectName() == QLatin1String("pathToolAction"))
                 context.addSeparator();
         }
+        context.addSeparator();
+        context.addAction(m_addCalloutAction);
         context.exec(m_viewport->mapToGlobal(pixel));
     });
     connect(m_selection, &views::PartSelection::selectionChanged, this, &MainWindow::updateConstraintActions);

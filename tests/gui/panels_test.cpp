@@ -24,6 +24,8 @@
 #include "unbolt/views/statistics_panel.h"
 #include "unbolt/views/steps_panel.h"
 #include "unbolt/views/timeline_panel.h"
+#include "unbolt/views/viewport_step_display.h"
+#include "unbolt/views/viewport_widget.h"
 
 #include <QApplication>
 #include <QDockWidget>
@@ -401,6 +403,64 @@ private Q_SLOTS:
         showDock(*window, "undoHistoryDock");
         saveScreenshot(*window->findChild<QDockWidget*>(QStringLiteral("undoHistoryDock")),
                        QStringLiteral("panel-undo-history"));
+    }
+
+    // "Save View for Step" keeps the viewport's camera for the current step: another step goes
+    // to its own (default) view, coming back restores the saved one; "Add Callout" labels a
+    // part in the step's display; both are undo steps.
+    void aSavedStepViewComesBackWithItsStep()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        auto* steps = window->findChild<unbolt::views::StepsPanel*>();
+        auto* viewport = window->findChild<unbolt::views::ViewportWidget*>();
+        QVERIFY(steps && viewport);
+        QTableView* table = steps->tableView();
+        QVERIFY(table->model()->rowCount() >= 3);
+        QUndoStack* stack = window->project()->undoStack();
+        const int before = stack->count();
+
+        table->selectRow(1);
+        QVERIFY(window->currentStep()->index());
+        QVERIFY(window->stepDisplay()->isShowing());
+        unbolt::views::Camera& camera = viewport->view().camera();
+        camera.orbit(0.7, -0.3);
+        camera.setDistance(camera.distance() * 1.7);
+        const Eigen::Vector3d eye = camera.eye();
+        const Eigen::Vector3d up = camera.upVector();
+        const double distance = camera.distance();
+        QVERIFY(window->saveStepView());
+        QCOMPARE(stack->count(), before + 1);
+        QCOMPARE(stack->text(stack->count() - 1), QStringLiteral("Save View for Step"));
+
+        table->selectRow(2);
+        QVERIFY((camera.eye() - eye).norm() > 1e-3 * distance);  // the other step's own view
+        table->selectRow(1);
+        QVERIFY((camera.eye() - eye).norm() < 1e-9 * distance);
+        QVERIFY((camera.upVector() - up).norm() < 1e-9);
+        QCOMPARE(camera.distance(), distance);
+        saveScreenshot(*window, QStringLiteral("main-window-step-view"));
+
+        // A callout on the step's first part shows in the viewport's step display.
+        const std::uint32_t part = window->currentStep()->presentation().step(1).parts.front();
+        QVERIFY(window->addCallout(part, QStringLiteral("Hold this")));
+        QCOMPARE(window->stepDisplay()->picture().callouts.size(), std::size_t(1));
+        QCOMPARE(window->stepDisplay()->picture().callouts.front().text, QStringLiteral("Hold this"));
+        QCoreApplication::processEvents();
+        saveScreenshot(*viewport, QStringLiteral("viewport-step-callout"));
+        stack->undo();
+        QVERIFY(window->stepDisplay()->picture().callouts.empty());
+
+        // Reset goes back to the default view; undoing it brings the saved one back.
+        QVERIFY(window->resetStepView());
+        QVERIFY((camera.eye() - eye).norm() > 1e-3 * distance);
+        stack->undo();
+        QVERIFY((camera.eye() - eye).norm() < 1e-9 * distance);
+        // No step chosen: the viewport shows the model again.
+        table->clearSelection();
+        QVERIFY(!window->currentStep()->index());
+        QVERIFY(!window->stepDisplay()->isShowing());
     }
 
     // The sequence views are docks that follow one current step with the timeline and the

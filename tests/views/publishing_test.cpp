@@ -7,6 +7,7 @@
 #include "unbolt/views/manual_printer.h"
 
 #include "unbolt/model/step_authoring.h"
+#include "unbolt/views/step_camera.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -49,6 +50,29 @@ std::unique_ptr<model::Project> annotatedPress()
     data.annotations[keyOf(0)] = {QStringLiteral("Take out the knob"), QStringLiteral("Pull it straight up.")};
     data.annotations[keyOf(1)] = {QStringLiteral("Unscrew the cover screws"), QString()};
     auto project = std::make_unique<model::Project>();
+    project->reset(std::move(data));
+    return project;
+}
+
+// The key of the authored step that presented step `step` belongs to.
+model::StepKey authoredKey(const model::ProjectData& data, const model::StepPresentation& presentation,
+                           std::size_t step)
+{
+    const model::AuthoredSequence authored = model::authoredSequence(data);
+    return authored.steps[*authored.stepOfPresented(presentation.step(step).planStep)].key;
+}
+
+// The annotated press with a callout on the first step's first part.
+std::unique_ptr<model::Project> pressWithCallout()
+{
+    auto project = annotatedPress();
+    model::ProjectData data = project->data();
+    const model::StepPresentation presentation = manualPresentation(data, model::PresentationOrder::Disassembly);
+    const model::StepKey key = authoredKey(data, presentation, 0);
+    model::Callout callout;
+    callout.part = presentation.step(0).parts.front();
+    callout.text = QStringLiteral("Grip here");
+    data.stepViews[key].callouts.push_back(callout);
     project->reset(std::move(data));
     return project;
 }
@@ -258,6 +282,159 @@ private Q_SLOTS:
         QString message;
         QVERIFY2(matchesReference(png.convertToFormat(QImage::Format_RGB32), QStringLiteral("press-step-01"), &message),
                  qPrintable(message));
+    }
+
+    // Without a saved camera a step's picture frames its moving parts, where they start and
+    // where they end, from the default direction: every one of them inside the picture.
+    void theDefaultStepCameraFramesTheMovingParts()
+    {
+        auto project = annotatedPress();
+        const model::ProjectData& data = project->data();
+        const model::StepPresentation presentation = manualPresentation(data, model::PresentationOrder::Disassembly);
+        SequenceRenderer renderer(project.get());
+        QVERIFY(renderer.isValid());
+        const QSize size(400, 300);
+        bool closerThanTheWhole = false;
+        for (std::size_t i = 0; i < presentation.size(); ++i) {
+            const SequencePicture picture = stepPicture(data.assembly, presentation, i, data.stepDisplay, {});
+            renderer.view().resize(size);
+            const gpu::BoundingBox framing = defaultStepFraming(presentation, i, picture.bounds);
+            renderer.showStep(std::nullopt, framing);
+            renderer.stage(picture);  // the depth range takes in what the picture draws, as a render does
+            const Camera& camera = renderer.view().camera();
+            const model::PresentedStep& step = presentation.step(i);
+            for (std::uint32_t part : step.parts) {
+                const gpu::BoundingBox box = model::worldBoundingBox(data.assembly, data.assembly.parts[part]);
+                QVERIFY2(camera.contains(box), qPrintable(QStringLiteral("step %1 at rest").arg(i + 1)));
+                const gpu::BoundingBox moved{box.min + step.separated, box.max + step.separated};
+                QVERIFY2(camera.contains(moved), qPrintable(QStringLiteral("step %1 separated").arg(i + 1)));
+            }
+            closerThanTheWhole |= framing.diagonal() < 0.9 * picture.bounds.diagonal();
+        }
+        QVERIFY(closerThanTheWhole);  // small steps are shown closer than the whole picture
+    }
+
+    // A saved camera turns into the same camera again, and a page shows the step through it.
+    void aSavedStepCameraIsWhatThePageShows()
+    {
+        Camera camera;
+        camera.setOrientation(Eigen::Vector3d(1, -2, 0.5), Eigen::Vector3d(0, 0, 1));
+        camera.setPivot(Eigen::Vector3d(0.3, 0.2, -0.1));
+        camera.setDistance(2.5);
+        camera.setVerticalFieldOfView(0.5);
+        camera.setProjection(Projection::Orthographic);
+        const model::StepCamera saved = stepCamera(camera);
+        Camera restored;
+        applyStepCamera(restored, saved);
+        QVERIFY((restored.eye() - camera.eye()).norm() < 1e-12);
+        QVERIFY((restored.upVector() - camera.upVector()).norm() < 1e-12);
+        QCOMPARE(restored.projection(), Projection::Orthographic);
+        QCOMPARE(restored.verticalFieldOfView(), 0.5);
+
+        auto project = annotatedPress();
+        const QImage framed = ManualPrinter(project.get(), ManualSettings{}).stepImage(0, 60);
+        model::ProjectData data = project->data();
+        const model::StepPresentation presentation = manualPresentation(data, model::PresentationOrder::Disassembly);
+        model::StepCamera top;
+        top.pivot = 0.5 * (presentation.step(0).bounds.min + presentation.step(0).bounds.max);
+        top.back = data.assembly.up;
+        top.up = data.assembly.up.unitOrthogonal();
+        top.distance = 3 * model::worldBoundingBox(data.assembly).diagonal();
+        data.stepViews[authoredKey(data, presentation, 0)].camera = top;
+        project->reset(std::move(data));
+        ManualPrinter printer(project.get(), ManualSettings{});
+        QCOMPARE(printer.steps().front().camera, std::optional<model::StepCamera>(top));
+        QVERIFY(printer.stepImage(0, 60) != framed);
+    }
+
+    // A callout is a label with a leader line to its part: the picture shows it, and the PDF
+    // and the SVG hold its text as text and its line as a path.
+    void calloutsAppearInPicturesPdfAndSvg()
+    {
+        auto plain = annotatedPress();
+        auto labelled = pressWithCallout();
+        ManualPrinter withCallout(labelled.get(), ManualSettings{});
+        QCOMPARE(withCallout.steps().front().callouts.size(), std::size_t(1));
+        const QImage without = ManualPrinter(plain.get(), ManualSettings{}).stepImage(0, 100);
+        const QImage with = withCallout.stepImage(0, 100);
+        QCOMPARE(with.size(), without.size());
+        const ImageDifference difference = compareImages(with, without, kChannelTolerance);
+        QVERIFY(difference.fractionOverTolerance > 0.001);
+        saveScreenshot(with, QStringLiteral("press-step-01-callout"));
+        QString message;
+        QVERIFY2(matchesReference(with.convertToFormat(QImage::Format_RGB32), QStringLiteral("press-step-01-callout"),
+                                  &message),
+                 qPrintable(message));
+
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("callout.pdf"));
+        withCallout.writePdf(pdf);
+        QString text;
+        QVERIFY(run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}, &text));
+        QVERIFY2(text.contains(QStringLiteral("Grip here")), qPrintable(text));
+
+        const QStringList svgs =
+            withCallout.writeStepImages(dir.filePath(QStringLiteral("svg")), ManualPrinter::ImageFormat::Svg, 96);
+        QFile file(svgs.front());
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&file);
+        std::vector<QString> strokes;
+        bool calloutText = false;
+        int calloutPaths = 0;
+        while (!xml.atEnd()) {
+            const QXmlStreamReader::TokenType token = xml.readNext();
+            if (token == QXmlStreamReader::StartElement) {
+                if (xml.name() == QLatin1String("g"))
+                    strokes.push_back(xml.attributes().value(QLatin1String("stroke")).toString());
+                if (xml.name() == QLatin1String("path") && !strokes.empty() &&
+                    strokes.back() == QLatin1String("#146991"))
+                    ++calloutPaths;
+                if (xml.name() == QLatin1String("text"))
+                    calloutText |= xml.readElementText(QXmlStreamReader::IncludeChildElements)
+                                       .contains(QStringLiteral("Grip here"));
+            } else if (token == QXmlStreamReader::EndElement && xml.name() == QLatin1String("g")) {
+                strokes.pop_back();
+            }
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QVERIFY(calloutText);
+        QVERIFY(calloutPaths >= 1);  // the leader line (and the label's box) as vector paths
+    }
+
+    // The display settings change what a step's picture draws.
+    void displaySettingsChangeTheStepPicture()
+    {
+        auto project = annotatedPress();
+        const model::ProjectData& data = project->data();
+        const model::StepPresentation presentation = manualPresentation(data, model::PresentationOrder::Disassembly);
+        const std::size_t index = 2;  // something has been taken out before it
+        const model::StepDisplay standard;
+        const SequencePicture normal = stepPicture(data.assembly, presentation, index, standard, {});
+        QVERIFY(!normal.faded.empty());
+        QVERIFY(normal.emphasised.empty());
+        model::StepDisplay display;
+        display.highlightMoving = true;
+        display.context = model::ContextDisplay::Hidden;
+        display.removed = model::RemovedDisplay::Ghosted;
+        display.fadedOpacity = 0.5;
+        const SequencePicture changed = stepPicture(data.assembly, presentation, index, display, {});
+        QCOMPARE(changed.emphasised, presentation.step(index).parts);
+        QCOMPARE(changed.fadedOpacity, 0.5);
+        for (std::uint32_t p : normal.faded)
+            QVERIFY(!changed.poses[p].present);  // the parts that stay: hidden
+        std::size_t ghosts = 0;
+        for (std::uint32_t p : changed.faded) {
+            QVERIFY(!normal.poses[p].present);  // the parts already out: ghosted where they were
+            QVERIFY(changed.poses[p].present && changed.poses[p].offset.isZero());
+            ++ghosts;
+        }
+        QVERIFY(ghosts >= 1);
+        SequenceRenderer renderer(project.get());
+        renderer.view().resize(QSize(320, 240));
+        renderer.frame(normal.bounds);
+        const QImage a = renderer.render(normal, QSize(320, 240));
+        const QImage b = renderer.render(changed, QSize(320, 240));
+        QVERIFY(a != b);
     }
 
     void cancellingLeavesNoFile()

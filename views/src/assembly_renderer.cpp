@@ -25,9 +25,9 @@ enum Attribute : GLuint {
     StateAttribute = 8,
 };
 
-// Faded parts are context, not content: see-through enough to show what they hide.
-constexpr float kFadedAlpha = 0.22f;
-constexpr float kFadedEdgeAlpha = 0.30f;
+// Faded parts are context, not content: their edges a little stronger than their faces, so
+// their outline stays readable.
+constexpr float kFadedEdgeEmphasis = 0.30f / 0.22f;
 constexpr float kOutlinePixels = 1.5f;  // logical pixels
 // Background gradient, sRGB.
 const QVector3D kBackgroundTop(0.78f, 0.82f, 0.88f);
@@ -320,12 +320,12 @@ void AssemblyRenderer::draw(const model::Assembly& assembly, const RenderList& l
         m_context.setDepthWrite(false);
         m_context.setCulling(GlContext::Culling::BackFaces);
         m_context.useProgram(m_fillProgram->programId());
-        m_fillProgram->setUniformValue("u_alpha", kFadedAlpha);
+        m_fillProgram->setUniformValue("u_alpha", m_fadedOpacity);
         m_context.setPolygonOffset(true);
         drawBatches(list.translucent, Primitives::Triangles);
         m_context.setPolygonOffset(false);
         m_context.useProgram(m_edgeProgram->programId());
-        m_edgeProgram->setUniformValue("u_alpha", kFadedEdgeAlpha);
+        m_edgeProgram->setUniformValue("u_alpha", std::min(1.0f, m_fadedOpacity * kFadedEdgeEmphasis));
         drawBatches(list.translucent, Primitives::Edges);
     }
     // Leave the defaults Qt's compositing expects.

@@ -41,6 +41,9 @@ public:
     const FrameStatistics& lastFrame() const { return m_statistics; }
     // White behind the model instead of the viewport's gradient (pictures for print).
     void setPaperBackground(bool paper) { m_paperBackground = paper; }
+    // How opaque faded parts are drawn, 0 … 1.
+    void setFadedOpacity(float opacity) { m_fadedOpacity = opacity; }
+    float fadedOpacity() const { return m_fadedOpacity; }
 
 private:
     struct GeometryBuffers {
@@ -70,6 +73,7 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> m_backgroundProgram;
     GLuint m_emptyVertexArray = 0;
     bool m_paperBackground = false;
+    float m_fadedOpacity = 0.22f;
 
     std::vector<GeometryBuffers> m_geometry;
     bool m_geometryValid = false;

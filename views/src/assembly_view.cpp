@@ -123,6 +123,14 @@ void AssemblyView::setPreviewOffset(std::vector<std::uint32_t> parts, const Eige
     emit repaintNeeded();
 }
 
+void AssemblyView::setFadedOpacity(double opacity)
+{
+    if (m_renderer->fadedOpacity() == float(opacity))
+        return;
+    m_renderer->setFadedOpacity(float(opacity));
+    emit repaintNeeded();
+}
+
 void AssemblyView::setPaperBackground(bool paper)
 {
     m_renderer->setPaperBackground(paper);

@@ -45,6 +45,17 @@ void CurrentStep::setIndex(std::optional<std::size_t> index)
     emit indexChanged();
 }
 
+std::optional<model::StepKey> CurrentStep::authoredKey() const
+{
+    if (!m_index)
+        return std::nullopt;
+    const model::AuthoredSequence& authored = m_project->authoredSequence();
+    const std::optional<std::size_t> step = authored.stepOfPresented(m_presentation.step(*m_index).planStep);
+    if (!step || *step >= authored.steps.size())
+        return std::nullopt;
+    return authored.steps[*step].key;
+}
+
 void CurrentStep::next()
 {
     if (m_presentation.empty())

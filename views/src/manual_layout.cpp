@@ -2,6 +2,7 @@
 #include "unbolt/views/manual_layout.h"
 
 #include "unbolt/model/step_authoring.h"
+#include "unbolt/model/step_view_commands.h"
 
 #include <QCoreApplication>
 #include <QStringList>
@@ -183,7 +184,12 @@ std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model:
                 step.title = s.title;  // the author's; else what the step does, below
             step.notes = s.notes;
             step.tools = s.tools;
+            const model::StepView view = model::stepViewOf(data, s.parts);
+            step.camera = view.camera;
+            step.callouts = view.callouts;
         }
+        step.display =
+            sheet && *sheet < sheets.size() ? model::stepDisplayOf(data, sheets[*sheet].parts) : data.stepDisplay;
         if (step.title.isEmpty()) {
             QStringList names;
             for (const ManualPartEntry& entry : step.parts)

@@ -2,6 +2,7 @@
 #include "unbolt/views/manual_printer.h"
 
 #include "unbolt/model/step_tools.h"
+#include "unbolt/views/step_camera.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -357,12 +358,18 @@ void ManualPrinter::paintStep(QPainter& painter, const ManualStep& step, const Q
                          inner.bottom() - notesHeight - strip.bottom() - 6);
     if (picture.height() > 10 && step.presented < m_presentation.size()) {
         const model::Assembly& assembly = m_project->data().assembly;
-        SequencePicture diagram = actionDiagramPicture(assembly, m_presentation, step.presented, 1);
+        SequencePicture diagram = stepPicture(assembly, m_presentation, step.presented, step.display, step.callouts);
         if (step.closeUp && m_presentation.step(step.presented).small) {
             diagram.halos = m_presentation.step(step.presented).parts;
             diagram.closeUp = diagram.halos;
         }
-        paintPicture(painter, diagram, picture, dpi);
+        // The step's own camera for its picture only: the cover and the thumbnails keep theirs.
+        const Camera before = m_renderer->view().camera();
+        const QSize pixels = pixelsFor(picture.size(), dpi);
+        m_renderer->view().resize(pixels);
+        m_renderer->showStep(step.camera, defaultStepFraming(m_presentation, step.presented, diagram.bounds));
+        paintPicture(painter, diagram, picture, dpi, Framing::Kept);
+        m_renderer->view().camera() = before;
     }
     painter.restore();
 }
@@ -413,13 +420,16 @@ void ManualPrinter::paintPartsStrip(QPainter& painter, const std::vector<ManualP
     }
 }
 
-void ManualPrinter::paintPicture(QPainter& painter, const SequencePicture& picture, const QRectF& target, double dpi)
+void ManualPrinter::paintPicture(QPainter& painter, const SequencePicture& picture, const QRectF& target, double dpi,
+                                 Framing framing)
 {
     if (!m_renderer->isValid() || target.isEmpty())
         return;
     const QSize pixels = pixelsFor(target.size(), dpi);
-    m_renderer->view().resize(pixels);
-    m_renderer->frame(picture.bounds);
+    if (framing == Framing::Fit) {
+        m_renderer->view().resize(pixels);
+        m_renderer->frame(picture.bounds);
+    }
     QRect inset;
     const QImage image = m_renderer->renderShaded(picture, pixels, &inset);
     if (image.isNull())

@@ -2,7 +2,9 @@
 #include "unbolt/views/sequence_picture.h"
 
 #include "unbolt/model/project.h"
+#include "unbolt/views/step_camera.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPolygonF>
@@ -19,6 +21,7 @@ namespace {
 const QColor kGuideColour(45, 60, 85);
 const QColor kArrowColour(205, 40, 35);
 const QColor kHaloColour(255, 176, 0);
+const QColor kCalloutColour(20, 105, 145);
 constexpr double kInsetFraction = 0.34;  // of the picture's shorter side
 constexpr double kCloseUpScale = 3.0;    // the inset shows this much around the small part
 
@@ -99,6 +102,42 @@ void drawArrow(QPainter& painter, QPointF from, QPointF to, double scale)
     painter.drawPolygon(QPolygonF({to, base + normal * head * 0.45, base - normal * head * 0.45}));
 }
 
+void drawCallouts(QPainter& painter, const Camera& camera, const model::Assembly& assembly,
+                  const SequencePicture& picture, double scale)
+{
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setStyleHint(QFont::SansSerif);
+    font.setPixelSize(std::max(6, int(std::lround(12.0 * scale))));
+    const QFontMetricsF metrics(font);
+    const double height = camera.viewportSize().height();
+    for (const model::Callout& callout : picture.callouts) {
+        if (callout.part >= picture.poses.size() || !picture.poses[callout.part].present || callout.text.isEmpty())
+            continue;
+        const std::optional<QPointF> anchor = toPixel(camera, calloutAnchor(assembly, picture, callout));
+        if (!anchor)
+            continue;
+        const QPointF label = *anchor + QPointF(callout.offsetX, callout.offsetY) * height;
+        QRectF box(QPointF(0, 0),
+                   QSizeF(metrics.horizontalAdvance(callout.text) + 12.0 * scale, metrics.height() + 6.0 * scale));
+        box.moveCenter(label);
+        // The leader as a path (vector in PDF and SVG), a dot on the part, the label over its end.
+        QPainterPath leader(*anchor);
+        leader.lineTo(label);
+        painter.setPen(QPen(kCalloutColour, 1.3 * scale, Qt::SolidLine, Qt::RoundCap));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(leader);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(kCalloutColour);
+        painter.drawEllipse(*anchor, 2.8 * scale, 2.8 * scale);
+        painter.setPen(QPen(kCalloutColour, 1.3 * scale));
+        painter.setBrush(Qt::white);
+        painter.drawRoundedRect(box, 3.0 * scale, 3.0 * scale);
+        painter.setFont(font);
+        painter.setPen(kCalloutColour.darker(160));
+        painter.drawText(box, Qt::AlignCenter, callout.text);
+    }
+}
+
 }  // namespace
 
 // --- Builders.
@@ -173,6 +212,38 @@ SequencePicture thumbnailPicture(const model::Assembly& assembly, const model::S
     return picture;
 }
 
+SequencePicture stepPicture(const model::Assembly& assembly, const model::StepPresentation& presentation,
+                            std::size_t index, const model::StepDisplay& display,
+                            const std::vector<model::Callout>& callouts)
+{
+    SequencePicture diagram = actionDiagramPicture(assembly, presentation, index, 1);
+    if (index >= presentation.size())
+        return diagram;
+    const std::vector<std::uint32_t>& moving = presentation.step(index).parts;
+    std::vector<model::PartPose> poses = std::move(diagram.poses);
+    std::vector<std::uint32_t> faded;
+    for (std::uint32_t p = 0; p < poses.size(); ++p) {
+        if (std::binary_search(moving.begin(), moving.end(), p))
+            continue;
+        if (poses[p].present && display.context == model::ContextDisplay::Hidden) {
+            poses[p].present = false;
+        } else if (poses[p].present && display.context == model::ContextDisplay::Faded) {
+            faded.push_back(p);
+        } else if (!poses[p].present && display.removed == model::RemovedDisplay::Ghosted) {
+            poses[p] = model::PartPose();  // where it was, see-through
+            faded.push_back(p);
+        }
+    }
+    SequencePicture picture = picturePosed(assembly, std::move(poses));
+    picture.faded = std::move(faded);
+    picture.guides = std::move(diagram.guides);
+    if (display.highlightMoving)
+        picture.emphasised = moving;
+    picture.callouts = callouts;
+    picture.fadedOpacity = display.fadedOpacity;
+    return picture;
+}
+
 gpu::BoundingBox regionOfChange(const model::StepPresentation& presentation, std::size_t first, std::size_t count)
 {
     gpu::BoundingBox region;
@@ -183,75 +254,20 @@ gpu::BoundingBox regionOfChange(const model::StepPresentation& presentation, std
     return region;
 }
 
-// --- The renderer.
-
-SequenceRenderer::SequenceRenderer(model::Project* project) : m_project(project), m_offscreen(project, &m_selection) {}
-
-void SequenceRenderer::stage(const SequencePicture& picture)
+Eigen::Vector3d calloutAnchor(const model::Assembly& assembly, const SequencePicture& picture,
+                              const model::Callout& callout)
 {
-    const model::Assembly& assembly = m_project->assembly();
-    const std::size_t n = assembly.parts.size();
-    std::vector<Eigen::Vector3d> offsets(n, Eigen::Vector3d::Zero());
-    std::vector<std::uint32_t> absent;
-    for (std::uint32_t p = 0; p < n; ++p) {
-        const bool present = p >= picture.poses.size() || picture.poses[p].present;
-        if (!present)
-            absent.push_back(p);
-        else if (p < picture.poses.size())
-            offsets[p] = picture.poses[p].offset;
-    }
-    AssemblyView& v = view();
-    v.showAll();
-    v.hide(absent);
-    v.fade(picture.faded);
-    v.setPartOffsets(std::move(offsets));
-    if (m_selection.highlighted() != picture.emphasised)
-        m_selection.highlight(picture.emphasised);
-    // The near and far planes must enclose what is drawn, wherever the parts went.
-    gpu::BoundingBox scene = model::worldBoundingBox(assembly);
-    scene.extend(picture.bounds);
-    scene.extend(m_framed);
-    v.camera().setSceneBounds(scene);
+    const gpu::BoundingBox box = partBounds(assembly, callout.part);
+    if (box.isEmpty())
+        return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d offset =
+        callout.part < picture.poses.size() ? picture.poses[callout.part].offset : Eigen::Vector3d::Zero();
+    return 0.5 * (box.min + box.max) + offset;
 }
 
-void SequenceRenderer::frame(const gpu::BoundingBox& bounds)
+void drawPictureGuides(QPainter& painter, const Camera& camera, const model::Assembly& assembly,
+                       const SequencePicture& picture, double scale)
 {
-    m_framed = bounds;
-    if (!bounds.isEmpty())
-        view().camera().fit(bounds);
-}
-
-QImage SequenceRenderer::render(const SequencePicture& picture, QSize size)
-{
-    stage(picture);
-    QImage image = m_offscreen.renderImage(size);
-    if (image.isNull())
-        return image;
-    {
-        QPainter painter(&image);
-        painter.setRenderHint(QPainter::Antialiasing);
-        drawGuides(painter, picture);
-    }
-    if (!picture.closeUp.empty())
-        drawInset(image, picture);
-    return image;
-}
-
-QImage SequenceRenderer::renderShaded(const SequencePicture& picture, QSize size, QRect* inset)
-{
-    stage(picture);
-    QImage image = m_offscreen.renderImage(size);
-    QRect target;
-    if (!image.isNull() && !picture.closeUp.empty())
-        target = drawInset(image, picture);
-    if (inset)
-        *inset = target;
-    return image;
-}
-
-void SequenceRenderer::drawGuides(QPainter& painter, const SequencePicture& picture, double scale)
-{
-    const Camera& camera = view().camera();
     for (const model::PresentationGuide& guide : picture.guides) {
         std::vector<QPointF> pixels;
         for (const Eigen::Vector3d& point : guide.points)
@@ -271,7 +287,6 @@ void SequenceRenderer::drawGuides(QPainter& painter, const SequencePicture& pict
             drawArrow(painter, a + 0.25 * (b - a), a + 0.75 * (b - a), scale);
         }
     }
-    const model::Assembly& assembly = m_project->assembly();
     for (std::uint32_t part : picture.halos) {
         if (part >= picture.poses.size())
             continue;
@@ -306,6 +321,85 @@ void SequenceRenderer::drawGuides(QPainter& painter, const SequencePicture& pict
         painter.setBrush(Qt::NoBrush);
         painter.drawEllipse(rect.center(), radius, radius);
     }
+    drawCallouts(painter, camera, assembly, picture, scale);
+}
+
+// --- The renderer.
+
+SequenceRenderer::SequenceRenderer(model::Project* project) : m_project(project), m_offscreen(project, &m_selection) {}
+
+void SequenceRenderer::stage(const SequencePicture& picture)
+{
+    const model::Assembly& assembly = m_project->assembly();
+    const std::size_t n = assembly.parts.size();
+    std::vector<Eigen::Vector3d> offsets(n, Eigen::Vector3d::Zero());
+    std::vector<std::uint32_t> absent;
+    for (std::uint32_t p = 0; p < n; ++p) {
+        const bool present = p >= picture.poses.size() || picture.poses[p].present;
+        if (!present)
+            absent.push_back(p);
+        else if (p < picture.poses.size())
+            offsets[p] = picture.poses[p].offset;
+    }
+    AssemblyView& v = view();
+    v.showAll();
+    v.hide(absent);
+    v.fade(picture.faded);
+    v.setFadedOpacity(picture.fadedOpacity);
+    v.setPartOffsets(std::move(offsets));
+    if (m_selection.highlighted() != picture.emphasised)
+        m_selection.highlight(picture.emphasised);
+    // The near and far planes must enclose what is drawn, wherever the parts went.
+    gpu::BoundingBox scene = model::worldBoundingBox(assembly);
+    scene.extend(picture.bounds);
+    scene.extend(m_framed);
+    v.camera().setSceneBounds(scene);
+}
+
+void SequenceRenderer::frame(const gpu::BoundingBox& bounds)
+{
+    m_framed = bounds;
+    if (!bounds.isEmpty())
+        view().camera().fit(bounds);
+}
+
+void SequenceRenderer::showStep(const std::optional<model::StepCamera>& saved, const gpu::BoundingBox& framing)
+{
+    m_framed = framing;
+    views::showStep(view().camera(), saved, framing);
+}
+
+QImage SequenceRenderer::render(const SequencePicture& picture, QSize size)
+{
+    stage(picture);
+    QImage image = m_offscreen.renderImage(size);
+    if (image.isNull())
+        return image;
+    {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        drawGuides(painter, picture);
+    }
+    if (!picture.closeUp.empty())
+        drawInset(image, picture);
+    return image;
+}
+
+QImage SequenceRenderer::renderShaded(const SequencePicture& picture, QSize size, QRect* inset)
+{
+    stage(picture);
+    QImage image = m_offscreen.renderImage(size);
+    QRect target;
+    if (!image.isNull() && !picture.closeUp.empty())
+        target = drawInset(image, picture);
+    if (inset)
+        *inset = target;
+    return image;
+}
+
+void SequenceRenderer::drawGuides(QPainter& painter, const SequencePicture& picture, double scale)
+{
+    drawPictureGuides(painter, view().camera(), m_project->assembly(), picture, scale);
 }
 
 QRect SequenceRenderer::drawInset(QImage& image, const SequencePicture& picture)

@@ -5,6 +5,7 @@
 
 #include "unbolt/model/sequence_step_model.h"
 #include "unbolt/model/step_tools.h"
+#include "unbolt/model/step_view_commands.h"
 #include "unbolt/views/current_step.h"
 #include "unbolt/views/part_selection.h"
 #include "unbolt/views/tool_icons.h"
@@ -24,6 +25,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace unbolt::views {
 
@@ -252,7 +254,90 @@ void StepsPanel::showContextMenu(const QPoint& position)
             m_model->setTool(row, tool, on, size.trimmed());
         });
     }
+    addCalloutMenu(menu, row);
+    addDisplayMenu(menu, row);
+    if (!m_contextActions.isEmpty()) {
+        menu.addSeparator();
+        menu.addActions(m_contextActions);
+    }
     menu.exec(m_table->viewport()->mapToGlobal(position));
+}
+
+void StepsPanel::addCalloutMenu(QMenu& menu, std::size_t row)
+{
+    const model::StepKey key = m_model->sequence().steps[row].key;
+    const std::vector<model::Callout> callouts = model::stepViewOf(m_project->data(), key).callouts;
+    QMenu* sub = menu.addMenu(tr("Callouts"));
+    sub->setEnabled(!callouts.empty());
+    const model::Assembly& assembly = m_project->assembly();
+    for (std::size_t i = 0; i < callouts.size(); ++i) {
+        const model::Callout& callout = callouts[i];
+        const QString part = callout.part < assembly.parts.size() ? assembly.parts[callout.part].name : QString();
+        QMenu* one = sub->addMenu(tr("“%1” on %2").arg(callout.text, part));
+        one->addAction(tr("Edit Text…"), this, [this, key, i, text = callout.text] {
+            bool ok = false;
+            const QString edited =
+                QInputDialog::getText(this, tr("Edit Callout"), tr("Label:"), QLineEdit::Normal, text, &ok);
+            if (ok && !edited.trimmed().isEmpty())
+                model::editCallout(m_project, key, i, edited.trimmed());
+        });
+        one->addAction(tr("Delete"), this, [this, key, i] { model::removeCallout(m_project, key, i); });
+    }
+}
+
+void StepsPanel::addDisplayMenu(QMenu& menu, std::size_t row)
+{
+    const model::StepKey key = m_model->sequence().steps[row].key;
+    const model::ProjectData& projectData = m_project->data();
+    const model::StepDisplay display = model::stepDisplayOf(projectData, key);
+    const bool own = model::stepViewOf(projectData, key).display.has_value();
+    QMenu* sub = menu.addMenu(tr("Step Display"));
+    auto set = [this, key, display](auto change) {
+        model::StepDisplay changed = display;
+        change(changed);
+        model::setStepDisplay(m_project, key, changed);
+    };
+    QAction* highlight = sub->addAction(tr("Highlight Moving Parts"));
+    highlight->setCheckable(true);
+    highlight->setChecked(display.highlightMoving);
+    connect(highlight, &QAction::toggled, this,
+            [set](bool on) { set([on](model::StepDisplay& d) { d.highlightMoving = on; }); });
+    sub->addSection(tr("Parts that stay"));
+    const std::pair<model::ContextDisplay, QString> contexts[] = {{model::ContextDisplay::Normal, tr("Normal")},
+                                                                  {model::ContextDisplay::Faded, tr("Faded")},
+                                                                  {model::ContextDisplay::Hidden, tr("Hidden")}};
+    for (const auto& [context, text] : contexts) {
+        QAction* action = sub->addAction(
+            text, this, [set, context] { set([context](model::StepDisplay& d) { d.context = context; }); });
+        action->setCheckable(true);
+        action->setChecked(display.context == context);
+    }
+    sub->addAction(tr("Fade Amount…"), this, [this, set, display] {
+        bool ok = false;
+        const int percent = QInputDialog::getInt(
+            this, tr("Fade Amount"), tr("Opacity of faded parts (%):"), int(std::lround(100 * display.fadedOpacity)),
+            int(100 * model::kMinFadedOpacity), int(100 * model::kMaxFadedOpacity), 1, &ok);
+        if (ok)
+            set([percent](model::StepDisplay& d) { d.fadedOpacity = percent / 100.0; });
+    });
+    sub->addSection(tr("Parts already removed"));
+    const std::pair<model::RemovedDisplay, QString> removed[] = {{model::RemovedDisplay::Hidden, tr("Hidden")},
+                                                                 {model::RemovedDisplay::Ghosted, tr("Ghosted")}};
+    for (const auto& [how, text] : removed) {
+        QAction* action =
+            sub->addAction(text, this, [set, how] { set([how](model::StepDisplay& d) { d.removed = how; }); });
+        action->setCheckable(true);
+        action->setChecked(display.removed == how);
+    }
+    sub->addSeparator();
+    sub->addAction(tr("Use for Every Step"), this, [this, key, display] {
+        m_project->undoStack()->beginMacro(model::undoText("Use Step Display for Every Step"));
+        m_project->undoStack()->push(new model::SetDefaultStepDisplayCommand(m_project, display));
+        model::setStepDisplay(m_project, key, std::nullopt);
+        m_project->undoStack()->endMacro();
+    });
+    sub->addAction(tr("Use the Default"), this, [this, key] { model::setStepDisplay(m_project, key, std::nullopt); })
+        ->setEnabled(own);
 }
 
 void StepsPanel::fillAvailableTools()
@@ -300,6 +385,8 @@ void StepsPanel::currentStepChanged()
 void StepsPanel::stepsSelected()
 {
     const QModelIndexList rows = m_table->selectionModel()->selectedRows();
+    if (m_current && !m_followingStep && rows.empty())
+        m_current->setIndex(std::nullopt);  // no step chosen: the viewport shows the model again
     if (m_current && !m_followingStep && rows.size() == 1)
         m_current->setIndex(m_current->presentation().stepOfPlanStep(
             m_model->sequence().steps[std::size_t(rows.front().row())].presented));

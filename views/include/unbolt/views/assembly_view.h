@@ -72,6 +72,8 @@ public:
     const FrameStatistics& lastFrame() const;
     // White behind the model instead of the gradient: pictures for print and export.
     void setPaperBackground(bool paper);
+    // How opaque faded parts are drawn (model::StepDisplay::fadedOpacity; 0.22 unless set).
+    void setFadedOpacity(double opacity);
 
     // --- Camera tools.
     void fitAll();

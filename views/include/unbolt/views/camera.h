@@ -38,6 +38,7 @@ public:
     double verticalFieldOfView() const { return m_fovY; }  // radians
 
     void setProjection(Projection projection) { m_projection = projection; }
+    void setVerticalFieldOfView(double radians) { m_fovY = radians; }
     void setStandardView(StandardView view);
     // Looks from `eye` side: `back` points from the pivot toward the eye, `up` is screen up.
     void setOrientation(const Eigen::Vector3d& back, const Eigen::Vector3d& up);

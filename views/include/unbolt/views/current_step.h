@@ -6,6 +6,7 @@
 // steps or switching the order is no edit.
 #pragma once
 
+#include "unbolt/model/project_data.h"
 #include "unbolt/model/step_presentation.h"
 
 #include <QObject>
@@ -32,6 +33,9 @@ public:
     // An index into presentation() (its order), or none (the views then show the first step).
     std::optional<std::size_t> index() const { return m_index; }
     void setIndex(std::optional<std::size_t> index);  // out of range: none
+    // The parts of the authored step the current one belongs to: the key of its annotation,
+    // tools and view (none without a current step).
+    std::optional<model::StepKey> authoredKey() const;
     void next();
     void previous();
 

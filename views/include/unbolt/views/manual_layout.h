@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace unbolt::views {
@@ -28,8 +29,7 @@ struct ManualPartEntry {
     std::uint32_t part = 0;  // the part whose picture stands for the line
 };
 
-// Everything a page shows of one step, filled in manualSteps() (later authoring data, such as a
-// camera of its own or callouts, belongs here too).
+// Everything a page shows of one step, filled in manualSteps().
 struct ManualStep {
     int number = 0;                     // 1-based, in the manual's order
     std::size_t presented = 0;          // index into the StepPresentation: the action diagram drawn
@@ -38,6 +38,11 @@ struct ManualStep {
     std::vector<model::ToolUse> tools;  // the author's tools and actions, drawn as icons
     std::vector<ManualPartEntry> parts;
     bool closeUp = true;  // small units get a halo and a close-up inset
+    // The author's view of the step: its camera (none: frame the moving parts), callouts and
+    // display (the project's default unless the step has its own).
+    std::optional<model::StepCamera> camera;
+    std::vector<model::Callout> callouts;
+    model::StepDisplay display;
 };
 
 struct ManualSettings {
@@ -99,7 +104,8 @@ std::vector<ManualPartEntry> partsList(const model::Assembly& assembly, const st
 // grouped, merged, reordered steps) in `order`; empty without a sequence.
 model::StepPresentation manualPresentation(const model::ProjectData& data, model::PresentationOrder order);
 // The manual's steps from the project: one per presented step of manualPresentation(), in its
-// order, with the author's titles, notes and tools (kept by the authored step's parts).
+// order, with the author's titles, notes, tools, cameras, callouts and display (kept by the
+// authored step's parts).
 std::vector<ManualStep> manualSteps(const model::ProjectData& data, const model::StepPresentation& presentation);
 
 }  // namespace unbolt::views

@@ -71,8 +71,11 @@ private:
     void paintMaterials(QPainter& painter, const ManualPage& page, const QRectF& area, double dpi);
     void paintFooter(QPainter& painter, const ManualPage& page);
     void paintPartsStrip(QPainter& painter, const std::vector<ManualPartEntry>& parts, const QRectF& strip, double dpi);
-    // The picture rendered into `target` (points) at `dpi`, its guides as vector paths.
-    void paintPicture(QPainter& painter, const SequencePicture& picture, const QRectF& target, double dpi);
+    // The picture rendered into `target` (points) at `dpi`, its guides and callouts as vector
+    // paths; framed to fit its bounds, or with the camera as it is (a step's own).
+    enum class Framing { Fit, Kept };
+    void paintPicture(QPainter& painter, const SequencePicture& picture, const QRectF& target, double dpi,
+                      Framing framing = Framing::Fit);
     void paintThumbnail(QPainter& painter, std::uint32_t part, const QRectF& target, double dpi);
 
     model::Project* m_project;

@@ -38,7 +38,7 @@ public:
     void renameCurrent();
     void setSelectionVisible(bool visible);
     // Actions of the window's tools, added to the tree's context menu after its own.
-    void addContextActions(const QList<QAction*>& actions) { m_contextActions = actions; }
+    void addContextActions(const QList<QAction*>& actions) { m_contextActions += actions; }
 
 protected:
     // QEvent::LanguageChange: headers, placeholders and buttons anew.

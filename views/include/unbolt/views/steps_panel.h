@@ -4,14 +4,18 @@
 // to reorder, merge, split and group identical steps (step_authoring.h); an edit the blocking
 // forbids is refused with the reason below the table and its parts highlighted. The Tools
 // column shows each step's tool and action icons, set from the context menu; the Tools button
-// says which hand tools are at hand (an unavailable one excludes its steps' motions).
+// says which hand tools are at hand (an unavailable one excludes its steps' motions). The
+// context menu also edits and deletes the step's callouts and sets how its pictures show the
+// other parts (its own display, or the project's default for every step).
 #pragma once
 
 #include "unbolt/model/project.h"
 
 #include <QWidget>
 
+class QAction;
 class QLabel;
+class QMenu;
 class QToolButton;
 class QStackedWidget;
 class QTableView;
@@ -35,6 +39,8 @@ public:
     // Follows the sequence views' current step (its row is selected) and sets it when one row
     // is selected.
     void setCurrentStep(CurrentStep* current);
+    // Actions of the window (the step's camera), added to the context menu after its own.
+    void addContextActions(const QList<QAction*>& actions) { m_contextActions += actions; }
 
 protected:
     // QEvent::LanguageChange: headers, placeholders and buttons anew.
@@ -50,6 +56,8 @@ private:
     std::vector<std::size_t> selectedRows() const;
     void showContextMenu(const QPoint& position);
     void fillAvailableTools();
+    void addCalloutMenu(QMenu& menu, std::size_t row);
+    void addDisplayMenu(QMenu& menu, std::size_t row);
 
     model::Project* m_project;
     PartSelection* m_selection;
@@ -66,6 +74,7 @@ private:
     QToolButton* m_reset;
     QToolButton* m_tools;
     QLabel* m_refusal;
+    QList<QAction*> m_contextActions;
 };
 
 }  // namespace unbolt::views
