@@ -69,6 +69,8 @@ add_library(unbolt_model STATIC
   include/unbolt/model/step_tools.h
   src/step_presentation.cpp
   include/unbolt/model/step_presentation.h
+  src/web_manual.cpp
+  include/unbolt/model/web_manual.h
   include/unbolt/model/constraint_list_model.h
   include/unbolt/model/parts_tree_model.h
   include/unbolt/model/project.h
@@ -106,6 +108,7 @@ if(UNBOLT_HAVE_OPENVDB)
   set_source_files_properties(src/ldraw_import.cpp PROPERTIES COMPILE_DEFINITIONS UNBOLT_HAVE_OPENVDB)
 endif()
 unbolt_qt_defaults(unbolt_model)
+include(UnboltWebManual)
 
 # The .unbolt reader and writer on their own, so that the corruption test can build them again
 # under AddressSanitizer (tests/model) without the rest of the model.

@@ -23,11 +23,18 @@ packages=(
   libtbb-dev libfreetype-dev libfreeimage-dev
   # volumetric repair of open LDraw parts (UNBOLT_OPENVDB)
   libopenvdb-dev
+  # the web manual: three.js from npm bundled at build time, its test in headless Chromium
+  nodejs npm chromium
 )
+
+# A command that stands for a package where another source (NodeSource's nodejs brings its own
+# npm) already provides it: installing Debian's would conflict.
+declare -A provided_by=([nodejs]=node [npm]=npm [chromium]=chromium)
 
 install_missing_packages() {
   local missing=()
   for package in "${packages[@]}"; do
+    [ -n "${provided_by[$package]:-}" ] && command -v "${provided_by[$package]}" >/dev/null && continue
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -36,6 +43,15 @@ install_missing_packages() {
   [ "$(id -u)" -ne 0 ] && sudo=(sudo)
   "${sudo[@]}" apt-get update -q
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+# The pinned JavaScript packages of resources/web/package-lock.json, once per lock file.
+install_web_packages() {
+  local web="$root/resources/web"
+  local stamp="$web/node_modules/.unbolt-installed-lock"
+  cmp -s "$web/package-lock.json" "$stamp" 2>/dev/null && return 0
+  (cd "$web" && npm ci --no-audit --no-fund)
+  cp "$web/package-lock.json" "$stamp"
 }
 
 configure_and_build() {
@@ -67,8 +83,9 @@ run_demo() {
   local display=()
   [ -z "${DISPLAY:-}" ] && display=(xvfb-run -a -s "-screen 0 1920x1080x24")
   "${display[@]}" "$cli" export "$out/press.unbolt" --manual-title "Press" --pdf "$out/press-manual.pdf" \
-    --gltf "$out/press-animated.glb"
-  echo "bootstrap: the bundled example, its project and its manual ($out/press-manual.pdf) are in $out"
+    --gltf "$out/press-animated.glb" --html "$out/press-web-manual"
+  echo "bootstrap: the bundled example, its project and its manual ($out/press-manual.pdf, and to open in a" \
+    "browser $out/press-web-manual/index.html) are in $out"
 }
 
 run_tests() {
@@ -78,6 +95,7 @@ run_tests() {
 }
 
 install_missing_packages
+install_web_packages
 configure_and_build
 case "$mode" in
   demo) run_demo ;;

@@ -1,13 +1,14 @@
 // unbolt-cli export: the manual as PDF, one picture per step as SVG or PNG, the sequence as an
-// animated glTF or as the sequence JSON (DESIGN.md §7), headless. A model is preprocessed and
-// planned first, as `plan` does; a project without a sequence is planned. Progress goes to stderr;
-// Ctrl+C cancels between pages through the TaskControl the exporters take.
+// animated glTF or as the sequence JSON (DESIGN.md §7), the interactive web manual, headless. A model is preprocessed
+// and planned first, as `plan` does; a project without a sequence is planned. Progress goes to stderr; Ctrl+C cancels
+// between pages through the TaskControl the exporters take.
 #include "cli_command.h"
 
 #include "unbolt/model/gltf_writer.h"
 #include "unbolt/model/planning_context.h"
 #include "unbolt/model/sequence_json.h"
 #include "unbolt/model/step_presentation.h"
+#include "unbolt/model/web_manual.h"
 
 #ifdef UNBOLT_CLI_PAGES
 #include "unbolt/model/project.h"
@@ -15,6 +16,7 @@
 #endif
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QTextStream>
 
@@ -30,10 +32,11 @@ QString tr(const char* text)
 }
 
 struct ExportRequest {
-    QString pdf, svg, png, gltf, json;
+    QString pdf, svg, png, gltf, json, html;
     bool any() const
     {
-        return !pdf.isEmpty() || !svg.isEmpty() || !png.isEmpty() || !gltf.isEmpty() || !json.isEmpty();
+        return !pdf.isEmpty() || !svg.isEmpty() || !png.isEmpty() || !gltf.isEmpty() || !json.isEmpty() ||
+               !html.isEmpty();
     }
     bool needsPictures() const { return !pdf.isEmpty() || !svg.isEmpty() || !png.isEmpty(); }
 };
@@ -77,7 +80,6 @@ std::optional<std::pair<int, int>> parseGrid(const QString& text)
     return std::pair{columns, rows};
 }
 
-#ifdef UNBOLT_CLI_PAGES
 gpu::TaskControl* g_running = nullptr;  // what Ctrl+C cancels
 
 void cancelOnInterrupt(int)
@@ -97,7 +99,33 @@ gpu::TaskControl::ProgressCallback progressPrinter(const QString& what)
         QTextStream(stderr) << tr("export: %1 %2%\n").arg(what).arg(tenth * 10);
     };
 }
-#endif
+
+// The web manual needs no OpenGL: the browser draws it.
+int exportWebManual(const model::ProjectData& contents, const QString& folder, const QString& title,
+                    model::PresentationOrder order)
+{
+    model::WebManualSettings settings;
+    settings.title = title;
+    settings.initialOrder = order;
+    gpu::TaskControl control;
+    control.setProgressCallback(progressPrinter(QStringLiteral("HTML")));
+    g_running = &control;
+    const auto previous = std::signal(SIGINT, cancelOnInterrupt);
+    int status = ExitSuccess;
+    try {
+        model::writeWebManual(contents, folder, settings, &control);
+        QTextStream(stderr)
+            << tr("export: wrote the web manual %1\n").arg(QDir(folder).filePath(QStringLiteral("index.html")));
+    } catch (const gpu::Cancelled&) {
+        QTextStream(stderr) << tr("export: cancelled\n");
+        status = ExitFailure;
+    } catch (const model::WebManualError& error) {
+        status = badInput(QStringLiteral("export: ") + QString::fromUtf8(error.what()));
+    }
+    std::signal(SIGINT, previous);
+    g_running = nullptr;
+    return status;
+}
 
 }  // namespace
 
@@ -112,7 +140,7 @@ int runExportCommand(const QStringList& arguments)
     std::pair<int, int> grid{0, 0};  // columns, rows; 0: the default
     int dpi = 300;
     const QString usage = tr("export: usage: unbolt-cli export MODEL|PROJECT [--pdf FILE] [--svg DIR] [--png DIR] "
-                             "[--gltf FILE.glb|.gltf] [--json FILE] [--order disassembly|assembly] "
+                             "[--gltf FILE.glb|.gltf] [--json FILE] [--html DIR] [--order disassembly|assembly] "
                              "[--page-size A4|A3|A5|Letter|Legal] [--landscape] [--grid COLUMNSxROWS] [--dpi N] "
                              "[--manual-title TEXT]");
     try {
@@ -135,6 +163,8 @@ int runExportCommand(const QStringList& arguments)
                 request.gltf = value("--gltf");
             } else if (a == QLatin1String("--json")) {
                 request.json = value("--json");
+            } else if (a == QLatin1String("--html")) {
+                request.html = value("--html");
             } else if (a == QLatin1String("--order")) {
                 const QString o = value("--order");
                 if (o == QLatin1String("assembly"))
@@ -174,7 +204,8 @@ int runExportCommand(const QStringList& arguments)
         return badInput(usage);
 #ifndef UNBOLT_CLI_PAGES
     if (request.needsPictures())
-        return badInput(tr("export: this unbolt-cli was built without the GUI libraries: only --gltf and --json"));
+        return badInput(
+            tr("export: this unbolt-cli was built without the GUI libraries: only --gltf, --json and --html"));
 #endif
 
     std::optional<model::ProjectData> opened = openForCommand(path, options);
@@ -210,10 +241,15 @@ int runExportCommand(const QStringList& arguments)
         }
         QTextStream(stderr) << tr("export: wrote %1\n").arg(request.gltf);
     }
+    const QString manualTitle = title.isEmpty() ? QFileInfo(path).completeBaseName() : title;
+    if (!request.html.isEmpty()) {
+        if (const int status = exportWebManual(contents, request.html, manualTitle, order); status != ExitSuccess)
+            return status;
+    }
 #ifdef UNBOLT_CLI_PAGES
     if (request.needsPictures()) {
         views::ManualSettings settings;
-        settings.title = title.isEmpty() ? QFileInfo(path).completeBaseName() : title;
+        settings.title = manualTitle;
         settings.order = order;
         settings.dpi = dpi;
         if (!pageSize.isEmpty())
@@ -267,7 +303,6 @@ int runExportCommand(const QStringList& arguments)
         g_running = nullptr;
     }
 #else
-    Q_UNUSED(title);
     Q_UNUSED(pageSize);
     Q_UNUSED(landscape);
     Q_UNUSED(grid);

@@ -90,7 +90,7 @@ public:
     // main_window_publishing.cpp: File ▸ Export ▸ …, Print…, Print Preview…. Exports without
     // asking for a file (with the progress dialog); false with a message when it failed or was
     // cancelled, or there is no sequence.
-    enum class Publication { Pdf, Svg, Png, AnimatedGltf, SequenceJson };
+    enum class Publication { Pdf, Svg, Png, AnimatedGltf, SequenceJson, WebManual };
     bool exportPublication(Publication kind, const QString& path);
 
 protected:

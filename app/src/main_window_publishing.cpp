@@ -1,5 +1,6 @@
 // Publishing from the editor (see main_window.h): File ▸ Export ▸ the manual as PDF, the steps
-// as SVG or PNG pictures, the sequence as an animated glTF or its JSON; File ▸ Print… and Print
+// as SVG or PNG pictures, the sequence as an animated glTF or its JSON, the interactive web
+// manual (a folder a browser opens); File ▸ Print… and Print
 // Preview…. Pages and pictures are drawn on the GUI thread (they come from the offscreen view),
 // with a progress dialog whose Cancel stops the export between pages.
 #include "main_window.h"
@@ -7,6 +8,7 @@
 #include "unbolt/model/gltf_writer.h"
 #include "unbolt/model/project_file.h"
 #include "unbolt/model/sequence_json.h"
+#include "unbolt/model/web_manual.h"
 #include "unbolt/views/current_step.h"
 #include "unbolt/views/manual_printer.h"
 
@@ -63,6 +65,7 @@ void MainWindow::createPublishingActions()
         m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::AnimatedGltf); });
     QAction* json =
         m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::SequenceJson); });
+    QAction* web = m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::WebManual); });
     QAction* print = m_fileMenu->addAction(QString(), this, &MainWindow::printManual);
     print->setShortcut(QKeySequence::Print);
     QAction* preview = m_fileMenu->addAction(QString(), this, &MainWindow::previewManual);
@@ -73,6 +76,7 @@ void MainWindow::createPublishingActions()
         png->setText(tr("Steps as P&NG…"));
         gltf->setText(tr("Animated &glTF…"));
         json->setText(tr("Sequence &JSON…"));
+        web->setText(tr("&Web Manual…"));
         print->setText(tr("&Print…"));
         preview->setText(tr("Print Pre&view…"));
     });
@@ -126,6 +130,9 @@ void MainWindow::choosePublicationFile(Publication kind)
     case Publication::Png:
         path = QFileDialog::getExistingDirectory(this, tr("Folder for the Step Pictures"));
         break;
+    case Publication::WebManual:
+        path = QFileDialog::getExistingDirectory(this, tr("Folder for the Web Manual"));
+        break;
     case Publication::AnimatedGltf:
         path = QFileDialog::getSaveFileName(this, tr("Export Animated glTF"), base + QStringLiteral(".glb"),
                                             tr("glTF files (*.glb *.gltf)"));
@@ -156,6 +163,14 @@ bool MainWindow::exportPublication(Publication kind, const QString& path)
         case Publication::SequenceJson:
             model::writeSequenceJson(path, contents.assembly, *contents.sequence);
             break;
+        case Publication::WebManual: {
+            model::WebManualSettings settings;
+            settings.title = manualSettings(*m_project, m_currentStep).title;
+            settings.initialOrder = m_currentStep->order();
+            ExportProgress progress(this, tr("Writing the web manual…"));
+            model::writeWebManual(contents, path, settings, progress.control());
+            break;
+        }
         case Publication::Pdf:
         case Publication::Svg:
         case Publication::Png: {

@@ -288,10 +288,13 @@ void writeDocument(const Assembly& assembly, const QString& path, const StepPres
         const QString parent = slash > 0 ? groupFor(part.nodePath.left(slash)) : QString();
         const Eigen::Quaterniond q(part.transform.rotation);
         const Eigen::Vector3d& t = part.transform.translation;
-        QJsonObject node{{QStringLiteral("name"), slash > 0 ? part.nodePath.mid(slash + 1) : part.name},
-                         {QStringLiteral("mesh"), meshFor(part)},
-                         {QStringLiteral("translation"), QJsonArray{t.x(), t.y(), t.z()}},
-                         {QStringLiteral("rotation"), QJsonArray{q.x(), q.y(), q.z(), q.w()}}};
+        QJsonObject node{
+            {QStringLiteral("name"), slash > 0 ? part.nodePath.mid(slash + 1) : part.name},
+            {QStringLiteral("mesh"), meshFor(part)},
+            {QStringLiteral("translation"), QJsonArray{t.x(), t.y(), t.z()}},
+            {QStringLiteral("rotation"), QJsonArray{q.x(), q.y(), q.z(), q.w()}},
+            // The part's index, for readers that follow the sequence JSON (the web manual).
+            {QStringLiteral("extras"), QJsonObject{{QStringLiteral("unboltPart"), qint64(partNodes.size())}}}};
         partNodes.push_back(int(nodeObjects.size()));
         nodeObjects.push_back(node);
         children.emplace_back();

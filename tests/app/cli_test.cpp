@@ -6,6 +6,7 @@
 
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/project_file.h"
+#include "unbolt/model/web_manual.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -330,6 +331,32 @@ TEST(Cli, ExportWritesAnimatedGltfJsonAndManual)
                   .status,
               2);
     EXPECT_EQ(cli({QStringLiteral("export"), model}).status, 2);
+}
+
+// export --html: the web manual's folder (its contents are tested in tests/model and, in a
+// browser, in tests/web); a build without three.js says so as bad input.
+TEST(Cli, ExportWritesTheWebManual)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("container.glb"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("container"), QStringLiteral("-o"), model}).status, 0);
+    const QString folder = dir.filePath(QStringLiteral("web"));
+    const CliRun run =
+        cli({QStringLiteral("export"), model, QStringLiteral("--html"), folder, QStringLiteral("--manual-title"),
+             QStringLiteral("Container"), QStringLiteral("--backend"), QStringLiteral("cpu"), QStringLiteral("--broad"),
+             QStringLiteral("11"), QStringLiteral("--dense"), QStringLiteral("5")});
+    if (!unbolt::model::webManualAvailable()) {
+        EXPECT_EQ(run.status, 2);
+        EXPECT_TRUE(run.err.contains(QStringLiteral("npm ci"))) << run.err.toStdString();
+        GTEST_SKIP() << "built without three.js";
+    }
+    ASSERT_EQ(run.status, 0) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("export: HTML 100%"))) << run.err.toStdString();
+    for (const char* name : {"index.html", "unbolt-manual.js", "manual-data.js", "model-data.js", "model.glb"})
+        EXPECT_TRUE(QFileInfo::exists(folder + QLatin1Char('/') + QLatin1String(name))) << name;
+    QFile page(folder + QStringLiteral("/index.html"));
+    ASSERT_TRUE(page.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(page.readAll().contains("<title>Container</title>"));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "unbolt/model/part_commands.h"
 #include "unbolt/model/parts_tree_model.h"
+#include "unbolt/model/web_manual.h"
 #include "unbolt/views/part_selection.h"
 #include "unbolt/views/parts_panel.h"
 #include "unbolt/views/statistics_panel.h"
@@ -181,7 +182,7 @@ private Q_SLOTS:
                 entries << action->text().remove(QLatin1Char('&'));
         QCOMPARE(entries, (QStringList{QStringLiteral("Manual as PDF…"), QStringLiteral("Steps as SVG…"),
                                        QStringLiteral("Steps as PNG…"), QStringLiteral("Animated glTF…"),
-                                       QStringLiteral("Sequence JSON…")}));
+                                       QStringLiteral("Sequence JSON…"), QStringLiteral("Web Manual…")}));
         QStringList file;
         for (QAction* action : window->findChild<QMenu*>(QStringLiteral("exportMenu"))->parentWidget()->actions())
             file << action->text().remove(QLatin1Char('&'));
@@ -202,6 +203,11 @@ private Q_SLOTS:
         const QString json = dir.filePath(QStringLiteral("press.json"));
         QVERIFY(window->exportPublication(Publication::SequenceJson, json));
         QVERIFY(QFileInfo::exists(json));
+        if (unbolt::model::webManualAvailable()) {
+            const QString web = dir.filePath(QStringLiteral("web"));
+            QVERIFY(window->exportPublication(Publication::WebManual, web));
+            QVERIFY(QFileInfo::exists(web + QStringLiteral("/index.html")));
+        }
         // Print Preview shows the manual's pages; looked at through its screenshot.
         bool previewed = false;
         QTimer::singleShot(0, [&] {

@@ -1,5 +1,5 @@
 # Tests of the model library: import, geometry identity, glTF output, the project document,
-# its item models and its file, recurring constellations and split stack.
+# its item models and its file, recurring constellations and split stack, the web manual's folder.
 include(GoogleTest)
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_package(SQLite3 REQUIRED)
@@ -28,6 +28,7 @@ add_executable(unbolt_model_tests
   test_files.cpp
   test_files.h
   test_main.cpp
+  web_manual_test.cpp
 )
 target_link_libraries(unbolt_model_tests PRIVATE unbolt::model assimp::assimp GTest::gtest Qt6::Core Qt6::Sql Qt6::Test SQLite::SQLite3)
 target_include_directories(unbolt_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../blocking)
