@@ -45,13 +45,17 @@ install_missing_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-# The pinned JavaScript packages of resources/web/package-lock.json, once per lock file.
+# The pinned JavaScript packages of resources/web/package-lock.json, once per lock file. Without
+# them (no registry in reach) everything but the web manual still builds.
 install_web_packages() {
   local web="$root/resources/web"
   local stamp="$web/node_modules/.unbolt-installed-lock"
   cmp -s "$web/package-lock.json" "$stamp" 2>/dev/null && return 0
-  (cd "$web" && npm ci --no-audit --no-fund)
-  cp "$web/package-lock.json" "$stamp"
+  if (cd "$web" && npm ci --no-audit --no-fund); then
+    cp "$web/package-lock.json" "$stamp"
+  else
+    echo "bootstrap: npm ci failed in $web: building without the web manual" >&2
+  fi
 }
 
 configure_and_build() {
