@@ -1,6 +1,7 @@
 // The web manual's folder: its files are there, its data scripts hold JSON with one step per
 // presented step in both orders (assembly the reverse of disassembly), the model is a GLB with
-// every part tagged by its index, and the author's titles and notes reach the page. The page
+// every part tagged by its index, and the author's titles, notes and tools (with their icons)
+// reach the page. The page
 // itself is driven in a browser by tests/web.
 #include "project_fixtures.h"
 
@@ -14,6 +15,8 @@
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace unbolt::model {
 namespace {
@@ -58,6 +61,7 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
     const StepKey firstKey = stepSheets(d, authored).front().parts;
     d.annotations[firstKey].title = QStringLiteral("Lift the <lid>");
     d.annotations[firstKey].notes = QStringLiteral("Mind the hinge.");
+    d.stepTools[firstKey] = {{{StepTool::HexKey, QStringLiteral("4 mm")}}, {}};
 
     const QJsonObject data = webManualData(d, {QStringLiteral("Container"), QStringLiteral("en")});
     EXPECT_EQ(data[QLatin1String("format")].toString(), QStringLiteral("unbolt-web-manual"));
@@ -73,6 +77,10 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
     EXPECT_EQ(first[QLatin1String("title")].toString(), QStringLiteral("Lift the <lid>"));
     EXPECT_EQ(first[QLatin1String("notes")].toString(), QStringLiteral("Mind the hinge."));
     EXPECT_EQ(first[QLatin1String("number")].toInt(), 1);
+    const QJsonArray tools = first[QLatin1String("tools")].toArray();
+    ASSERT_EQ(tools.size(), 1);
+    EXPECT_EQ(tools[0][QLatin1String("id")].toString(), QStringLiteral("hex_key"));
+    EXPECT_EQ(tools[0][QLatin1String("label")].toString(), QStringLiteral("Hex key 4 mm"));
     EXPECT_FALSE(first[QLatin1String("partsList")].toArray().isEmpty());
     EXPECT_GE(first[QLatin1String("path")].toArray().size(), 2);
     // Every part is present at the first step of a disassembly.
@@ -82,7 +90,8 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
 
 TEST(WebManual, FolderHoldsPageScriptsModelAndSequence)
 {
-    const ProjectData d = plannedContainer();
+    ProjectData d = plannedContainer();
+    d.stepTools[authoredSequence(d).steps.front().key] = {{{StepTool::Screwdriver, QString()}}, {}};
     QTemporaryDir dir;
     const QString folder = dir.filePath(QStringLiteral("manual"));
     if (!webManualAvailable()) {
@@ -91,7 +100,7 @@ TEST(WebManual, FolderHoldsPageScriptsModelAndSequence)
     }
     writeWebManual(d, folder, {QStringLiteral("Box & lid"), QStringLiteral("en")});
     for (const char* name : {"index.html", "unbolt-manual.js", "unbolt-manual.css", "manual-data.js", "model-data.js",
-                             "model.glb", "sequence.json", "three-LICENSE.txt"})
+                             "model.glb", "sequence.json", "three-LICENSE.txt", "tools/screwdriver.svg"})
         EXPECT_TRUE(QFile::exists(folder + QLatin1Char('/') + QLatin1String(name))) << name;
 
     const QByteArray page = test::fileBytes(folder + QStringLiteral("/index.html"));
