@@ -5,6 +5,8 @@
 // with a progress dialog whose Cancel stops the export between pages.
 #include "main_window.h"
 
+#include "language.h"
+
 #include "unbolt/model/gltf_writer.h"
 #include "unbolt/model/project_file.h"
 #include "unbolt/model/sequence_json.h"
@@ -17,6 +19,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPrintDialog>
@@ -103,6 +106,18 @@ views::ManualSettings printSettings(const model::Project& project, const views::
     return settings;
 }
 
+// The language the editor shows (the web manual's strings come through tr()), for the page's
+// lang attribute: the stored choice, else the system's where the editor has it, else English.
+QString editorLanguage()
+{
+    const QString stored = storedLanguage();
+    const QString code = stored.isEmpty() ? QLocale::system().name().section(QLatin1Char('_'), 0, 0) : stored;
+    for (const LanguageChoice& choice : languageChoices())
+        if (!choice.code.isEmpty() && choice.code == code)
+            return code;
+    return QStringLiteral("en");
+}
+
 // A printer that starts on the manual's default paper.
 void startOnManualPaper(QPrinter& printer)
 {
@@ -167,6 +182,7 @@ bool MainWindow::exportPublication(Publication kind, const QString& path)
             model::WebManualSettings settings;
             settings.title = manualSettings(*m_project, m_currentStep).title;
             settings.initialOrder = m_currentStep->order();
+            settings.language = editorLanguage();
             ExportProgress progress(this, tr("Writing the web manual…"));
             model::writeWebManual(contents, path, settings, progress.control());
             break;
