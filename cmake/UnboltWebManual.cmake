@@ -27,12 +27,12 @@ if(UNBOLT_NODE AND EXISTS ${_web_modules}/three/package.json AND EXISTS ${_web_m
   configure_file(${_web_modules}/three/LICENSE ${_web_build}/three-LICENSE.txt COPYONLY)
   set_source_files_properties(${_web_build}/unbolt-manual.js PROPERTIES GENERATED TRUE)
   list(APPEND _web_files ${_web_build}/unbolt-manual.js ${_web_build}/three-LICENSE.txt)
-  set(UNBOLT_HAVE_WEB_MANUAL ON CACHE INTERNAL "")
   # A later `npm ci` of other versions configures again.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_web_source}/package-lock.json)
 else()
   message(STATUS "Web manual: no three.js in ${_web_modules} (run \"npm ci\" there): its export is left out")
-  set(UNBOLT_HAVE_WEB_MANUAL OFF CACHE INTERNAL "")
+  # An `npm ci` later (it adds node_modules to the folder) configures again.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_web_source})
 endif()
 qt_add_resources(unbolt_model unbolt_web_manual
   PREFIX /unbolt/web
