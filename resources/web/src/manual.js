@@ -206,7 +206,7 @@ class Manual {
     this.animation = null;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
-    this.renderer.setClearColor(0xf4f5f7);
+    this.renderer.setClearColor(kBackdrop);
     viewport.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8d8f96, 2.0));
@@ -344,7 +344,7 @@ class Manual {
     this.index = Math.min(Math.max(index, 0), steps.length - 1);
     const step = steps[this.index];
     this.showStep(step);
-    if (this.guide) this.scene.remove(this.guide);
+    if (this.guide) this.removeGuide();
     this.guide = guideFor(step, this.size);
     this.scene.add(this.guide);
     this.parts.emphasise(new Set(step.parts));
@@ -353,18 +353,21 @@ class Manual {
     if (animate) requestAnimationFrame((now) => this.tick(now));
   }
 
+  removeGuide() {
+    this.scene.remove(this.guide);
+    this.guide.traverse((object) => {
+      if (!object.isMesh) return;
+      object.geometry.dispose();
+      object.material.dispose();
+    });
+  }
+
   tick(now) {
     if (!this.animation) return;
     const t = Math.min((now - this.animation.start) / (kMotionSeconds * 1000), 1);
     this.pose(this.animation.step, t < 1 ? 0.5 - 0.5 * Math.cos(Math.PI * t) : 1);
     if (t < 1) requestAnimationFrame((later) => this.tick(later));
     else this.animation = null;
-  }
-
-  finishAnimation() {
-    if (!this.animation) return;
-    this.pose(this.animation.step, 1);
-    this.animation = null;
   }
 
   pose(step, t) {
@@ -437,7 +440,6 @@ function testHook(manual) {
     order: () => manual.order,
     setOrder: (order) => manual.setOrder(order),
     goTo: (index, animate = false) => manual.goTo(index, { animate }),
-    finishAnimation: () => manual.finishAnimation(),
     animating: () => manual.animation !== null,
     step: (index) => manual.steps()[index],
     partState: (part) => ({ present: manual.parts.present[part], offset: manual.parts.offsets[part].toArray() }),
