@@ -1,6 +1,7 @@
 // Drives an exported web manual in headless Chromium (SwiftShader WebGL) through playwright-core:
 // the page loads from file:// without console errors, lists one step per step of the sequence,
-// Next moves exactly the step's parts (read back through window.unboltManual), the arrow keys
+// Next moves exactly the step's parts (read back through window.unboltManual) and shows its
+// title, parts and guide, the arrow keys
 // step, the order switch reverses the steps, the model draws once per geometry, the layout fits
 // a tablet, and the first and a middle step look like their references.
 //   node manual_test.mjs NODE_MODULES CHROMIUM MANUAL_DIR REFERENCE_DIR SCREENSHOT_DIR
@@ -74,6 +75,10 @@ check(await hook(() => window.unboltManual.currentStep()) === 1, 'Next shows ste
 check(second.every((s, p) => moved(s) === secondParts.has(p)), 'step 2 moves exactly its parts');
 check([...firstParts].every((p) => !second[p].present), "step 1's parts are gone at step 2");
 check((await page.textContent('#step-counter')).includes('2'), 'the counter says step 2');
+const secondTitle = await hook(() => window.unboltManual.step(1).title);
+check(await page.textContent('#step-title') === secondTitle, `the details show step 2's title "${secondTitle}"`);
+check(await page.locator('#step-parts tr').count() > 0, "the details list step 2's parts");
+check(await hook(() => window.unboltManual.guidePieces()) > 0, 'step 2 has a guide');
 
 // Arrow keys.
 await page.keyboard.press('ArrowRight');

@@ -444,6 +444,7 @@ function testHook(manual) {
     step: (index) => manual.steps()[index],
     partState: (part) => ({ present: manual.parts.present[part], offset: manual.parts.offsets[part].toArray() }),
     instancedMeshes: () => manual.parts.meshes.length,
+    guidePieces: () => (manual.guide ? manual.guide.children.length : 0),
     modelDrawCalls: () => {
       const guide = manual.guide;
       if (guide) guide.visible = false;
