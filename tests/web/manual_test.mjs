@@ -12,9 +12,10 @@ import { pathToFileURL } from 'node:url';
 const [modules, chromiumPath, manualDir, referenceDir, screenshotDir] = process.argv.slice(2);
 const { chromium } = await import(pathToFileURL(path.join(modules, 'playwright-core', 'index.mjs')).href);
 
-// As tests/views/reference_images.h: a channel may differ by 24, 1% of the pixels by more.
+// As tests/views/reference_images.h a channel may differ by 24, but only 0.2% of the pixels by
+// more (not 1%): two steps of the press differ in a washer, under 1% of the picture.
 const kChannelTolerance = 24;
-const kAllowedFraction = 0.01;
+const kAllowedFraction = 0.002;
 const kViewport = { width: 1280, height: 800 };
 
 const failures = [];
