@@ -1,12 +1,16 @@
 // Publishing from the editor (see main_window.h): File ▸ Export ▸ the manual as PDF, the steps
-// as SVG or PNG pictures, the sequence as an animated glTF or its JSON; File ▸ Print… and Print
+// as SVG or PNG pictures, the sequence as an animated glTF or its JSON, the interactive web
+// manual (a folder a browser opens); File ▸ Print… and Print
 // Preview…. Pages and pictures are drawn on the GUI thread (they come from the offscreen view),
 // with a progress dialog whose Cancel stops the export between pages.
 #include "main_window.h"
 
+#include "language.h"
+
 #include "unbolt/model/gltf_writer.h"
 #include "unbolt/model/project_file.h"
 #include "unbolt/model/sequence_json.h"
+#include "unbolt/model/web_manual.h"
 #include "unbolt/views/current_step.h"
 #include "unbolt/views/manual_printer.h"
 
@@ -15,6 +19,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPrintDialog>
@@ -63,6 +68,7 @@ void MainWindow::createPublishingActions()
         m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::AnimatedGltf); });
     QAction* json =
         m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::SequenceJson); });
+    QAction* web = m_exportMenu->addAction(QString(), this, [this] { choosePublicationFile(Publication::WebManual); });
     QAction* print = m_fileMenu->addAction(QString(), this, &MainWindow::printManual);
     print->setShortcut(QKeySequence::Print);
     QAction* preview = m_fileMenu->addAction(QString(), this, &MainWindow::previewManual);
@@ -73,6 +79,7 @@ void MainWindow::createPublishingActions()
         png->setText(tr("Steps as P&NG…"));
         gltf->setText(tr("Animated &glTF…"));
         json->setText(tr("Sequence &JSON…"));
+        web->setText(tr("&Web Manual…"));
         print->setText(tr("&Print…"));
         preview->setText(tr("Print Pre&view…"));
     });
@@ -97,6 +104,18 @@ views::ManualSettings printSettings(const model::Project& project, const views::
     settings.pageSize = printer.pageLayout().pageSize();
     settings.orientation = printer.pageLayout().orientation();
     return settings;
+}
+
+// The language the editor shows (the web manual's strings come through tr()), for the page's
+// lang attribute: the stored choice, else the system's where the editor has it, else English.
+QString editorLanguage()
+{
+    const QString stored = storedLanguage();
+    const QString code = stored.isEmpty() ? QLocale::system().name().section(QLatin1Char('_'), 0, 0) : stored;
+    for (const LanguageChoice& choice : languageChoices())
+        if (!choice.code.isEmpty() && choice.code == code)
+            return code;
+    return QStringLiteral("en");
 }
 
 // A printer that starts on the manual's default paper.
@@ -125,6 +144,9 @@ void MainWindow::choosePublicationFile(Publication kind)
     case Publication::Svg:
     case Publication::Png:
         path = QFileDialog::getExistingDirectory(this, tr("Folder for the Step Pictures"));
+        break;
+    case Publication::WebManual:
+        path = QFileDialog::getExistingDirectory(this, tr("Folder for the Web Manual"));
         break;
     case Publication::AnimatedGltf:
         path = QFileDialog::getSaveFileName(this, tr("Export Animated glTF"), base + QStringLiteral(".glb"),
@@ -156,6 +178,15 @@ bool MainWindow::exportPublication(Publication kind, const QString& path)
         case Publication::SequenceJson:
             model::writeSequenceJson(path, contents.assembly, *contents.sequence);
             break;
+        case Publication::WebManual: {
+            model::WebManualSettings settings;
+            settings.title = manualSettings(*m_project, m_currentStep).title;
+            settings.initialOrder = m_currentStep->order();
+            settings.language = editorLanguage();
+            ExportProgress progress(this, tr("Writing the web manual…"));
+            model::writeWebManual(contents, path, settings, progress.control());
+            break;
+        }
         case Publication::Pdf:
         case Publication::Svg:
         case Publication::Png: {
