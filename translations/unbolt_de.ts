@@ -704,6 +704,54 @@
         <source>Re-imported %1.</source>
         <translation>%1 erneut importiert.</translation>
     </message>
+    <message>
+        <source>&amp;Web Manual…</source>
+        <translation>&amp;Web-Anleitung…</translation>
+    </message>
+    <message>
+        <source>Folder for the Web Manual</source>
+        <translation>Ordner für die Web-Anleitung</translation>
+    </message>
+    <message>
+        <source>Writing the web manual…</source>
+        <translation>Web-Anleitung wird geschrieben…</translation>
+    </message>
+    <message>
+        <source>Save &amp;View for Step</source>
+        <translation>&amp;Ansicht für Schritt speichern</translation>
+    </message>
+    <message>
+        <source>The current step&apos;s pictures show it as the viewport does now</source>
+        <translation>Die Bilder des aktuellen Schritts zeigen ihn so, wie die Ansicht ihn jetzt zeigt</translation>
+    </message>
+    <message>
+        <source>Reset Step Vie&amp;w</source>
+        <translation>Schrittansicht &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>The current step&apos;s pictures frame its moving parts again</source>
+        <translation>Die Bilder des aktuellen Schritts rahmen wieder seine bewegten Bauteile ein</translation>
+    </message>
+    <message>
+        <source>Add &amp;Callout…</source>
+        <translation>&amp;Beschriftung hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Label the selected part in the current step&apos;s pictures</source>
+        <translation>Das gewählte Bauteil in den Bildern des aktuellen Schritts beschriften</translation>
+    </message>
+    <message>
+        <source>View saved for the step</source>
+        <translation>Ansicht für den Schritt gespeichert</translation>
+    </message>
+    <message>
+        <source>Add Callout</source>
+        <translation>Beschriftung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Label:</source>
+        <translation>Text:</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::PreferencesDialog</name>
@@ -1325,6 +1373,10 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
         <source>%1, step %2</source>
         <translation>%1, Schritt %2</translation>
     </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <translation>Schritt %1 von %2</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::views::StatisticsPanel</name>
@@ -1606,6 +1658,82 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>Uncheck a hand tool that is not at hand: the steps that need it are planned without their motion</source>
         <translation>Ein nicht verfügbares Werkzeug abwählen: Die Schritte, die es brauchen, werden ohne ihre Bewegung geplant</translation>
+    </message>
+    <message>
+        <source>Callouts</source>
+        <translation>Beschriftungen</translation>
+    </message>
+    <message>
+        <source>“%1” on %2</source>
+        <translation>„%1“ an %2</translation>
+    </message>
+    <message>
+        <source>Edit Text…</source>
+        <translation>Text bearbeiten…</translation>
+    </message>
+    <message>
+        <source>Edit Callout</source>
+        <translation>Beschriftung bearbeiten</translation>
+    </message>
+    <message>
+        <source>Label:</source>
+        <translation>Text:</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Step Display</source>
+        <translation>Schrittdarstellung</translation>
+    </message>
+    <message>
+        <source>Highlight Moving Parts</source>
+        <translation>Bewegte Bauteile hervorheben</translation>
+    </message>
+    <message>
+        <source>Parts that stay</source>
+        <translation>Bleibende Bauteile</translation>
+    </message>
+    <message>
+        <source>Normal</source>
+        <translation>Normal</translation>
+    </message>
+    <message>
+        <source>Faded</source>
+        <translation>Abgeblendet</translation>
+    </message>
+    <message>
+        <source>Hidden</source>
+        <translation>Ausgeblendet</translation>
+    </message>
+    <message>
+        <source>Fade Amount…</source>
+        <translation>Abblendstärke…</translation>
+    </message>
+    <message>
+        <source>Fade Amount</source>
+        <translation>Abblendstärke</translation>
+    </message>
+    <message>
+        <source>Opacity of faded parts (%):</source>
+        <translation>Deckkraft abgeblendeter Bauteile (%):</translation>
+    </message>
+    <message>
+        <source>Parts already removed</source>
+        <translation>Bereits entfernte Bauteile</translation>
+    </message>
+    <message>
+        <source>Ghosted</source>
+        <translation>Durchscheinend</translation>
+    </message>
+    <message>
+        <source>Use for Every Step</source>
+        <translation>Für jeden Schritt verwenden</translation>
+    </message>
+    <message>
+        <source>Use the Default</source>
+        <translation>Standard verwenden</translation>
     </message>
 </context>
 <context>
@@ -2181,6 +2309,95 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>Tools of a step</source>
         <translation>Werkzeuge eines Schritts</translation>
+    </message>
+    <message>
+        <source>View of a step</source>
+        <translation>Ansicht eines Schritts</translation>
+    </message>
+    <message>
+        <source>Callout &quot;%1&quot;</source>
+        <translation>Beschriftung „%1“</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::views</name>
+    <message>
+        <source>Attach %1</source>
+        <translation>%1 anbringen</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::ProjectFile</name>
+    <message>
+        <source>the views of the steps</source>
+        <translation>die Ansichten der Schritte</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::WebManual</name>
+    <message>
+        <source>Attach %1</source>
+        <translation>%1 anbringen</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+    <message>
+        <source>Disassembly</source>
+        <translation>Demontage</translation>
+    </message>
+    <message>
+        <source>Assembly</source>
+        <translation>Montage</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>Play the step again</source>
+        <translation>Schritt noch einmal abspielen</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Schritte</translation>
+    </message>
+    <message>
+        <source>Parts</source>
+        <translation>Bauteile</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <translation>Schritt %1 von %2</translation>
+    </message>
+    <message>
+        <source>This sequence has no steps.</source>
+        <translation>Diese Reihenfolge hat keine Schritte.</translation>
+    </message>
+    <message>
+        <source>The web manual&apos;s %1 is missing from this build</source>
+        <translation>Die Datei %1 der Web-Anleitung fehlt in diesem Build</translation>
+    </message>
+    <message>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1: cannot read back (%2)</source>
+        <translation>%1: kann nicht zurückgelesen werden (%2)</translation>
     </message>
 </context>
 </TS>
