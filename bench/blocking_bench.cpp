@@ -13,6 +13,9 @@
 #include <optional>
 #include <string>
 
+#ifdef UNBOLT_BENCH_SCENE_FILES
+#include "blocking_snapshot.h"
+#endif
 #ifdef UNBOLT_BENCH_MODEL
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
@@ -31,6 +34,7 @@ struct Options {
     std::vector<Case> cases;
     bool withoutCatalog = true;
     double withoutCatalogPartLimit = 1200;  // the uncatalogued run of bigger cases takes too long
+    std::string sceneFolder;                // --write-scenes: write each case's scene there instead
 };
 
 void usage()
@@ -38,7 +42,8 @@ void usage()
     std::fprintf(stderr,
                  "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
                  "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
-                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]...\n"
+                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
+                 "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
 
@@ -114,6 +119,13 @@ int runBlocking(const std::vector<std::string>& arguments)
             const std::string kind = v.substr(0, colon);
             options.cases.push_back(exampleCase(
                 kind, colon == std::string::npos ? examples::Parameters{} : parseParameters(v.substr(colon + 1)), v));
+#ifdef UNBOLT_BENCH_SCENE_FILES
+        } else if (a == "--scene") {
+            const std::string file = value();
+            options.cases.push_back({file.substr(file.find_last_of('/') + 1), [file] { return readSceneFile(file); }});
+        } else if (a == "--write-scenes") {
+            options.sceneFolder = value();
+#endif
 #ifdef UNBOLT_BENCH_MODEL
         } else if (a == "--model") {
             const std::string file = value();
@@ -143,6 +155,14 @@ int runBlocking(const std::vector<std::string>& arguments)
             std::fprintf(stderr, "%s: %s\n", c.label.c_str(), error.what());
             continue;
         }
+#ifdef UNBOLT_BENCH_SCENE_FILES
+        if (!options.sceneFolder.empty()) {
+            const std::string path = options.sceneFolder + "/" + c.label + ".scene";
+            writeSceneFile(path, scene);
+            std::fprintf(stderr, "wrote %s (%zu parts)\n", path.c_str(), scene.parts.size());
+            continue;
+        }
+#endif
         resetPeakMemory();
         const gpu::BlockingModel model = gpu::preprocess(scene, options.settings);
         const double peak = peakMemoryMiB();

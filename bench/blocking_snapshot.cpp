@@ -18,6 +18,7 @@ namespace unbolt::bench {
 namespace {
 
 constexpr char kMagic[8] = {'U', 'B', 'S', 'N', 'A', 'P', '0', '1'};
+constexpr char kSceneMagic[8] = {'U', 'B', 'S', 'C', 'E', 'N', '0', '1'};
 
 class Writer {
 public:
@@ -73,6 +74,28 @@ private:
     std::size_t m_at = 0;
 };
 
+// Written beside the target and renamed, so a file of that name is always whole.
+void writeFile(const std::string& path, const Writer& w)
+{
+    const std::string partial = path + ".partial";
+    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
+    file.write(reinterpret_cast<const char*>(w.bytes().data()), std::streamsize(w.bytes().size()));
+    file.close();
+    if (!file || std::rename(partial.c_str(), path.c_str()) != 0)
+        throw std::runtime_error("cannot write " + path);
+}
+
+Reader openFile(const std::string& path, const char (&magic)[8], const std::string& what)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        throw std::runtime_error("cannot open " + path);
+    Reader r(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(file), {}));
+    if (std::memcmp(r.take(sizeof magic), magic, sizeof magic) != 0)
+        throw std::runtime_error(path + " is not " + what);
+    return r;
+}
+
 }  // namespace
 
 void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& model)
@@ -99,22 +122,12 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
     w.putBlock(gpu::serializeContacts(model.contacts));
     w.putBlock(model.store.serialize());
 
-    const std::string partial = path + ".partial";
-    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
-    file.write(reinterpret_cast<const char*>(w.bytes().data()), std::streamsize(w.bytes().size()));
-    file.close();
-    if (!file || std::rename(partial.c_str(), path.c_str()) != 0)
-        throw std::runtime_error("cannot write " + path);
+    writeFile(path, w);
 }
 
 gpu::BlockingModel readBlockingSnapshot(const std::string& path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file)
-        throw std::runtime_error("cannot open " + path);
-    Reader r(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(file), {}));
-    if (std::memcmp(r.take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
-        throw std::runtime_error(path + " is not a blocking snapshot");
+    Reader r = openFile(path, kMagic, "a blocking snapshot");
     gpu::BlockingModel model;
     gpu::BlockingSettings& s = model.settings;
     s.broadResolution = r.get<std::int32_t>();
@@ -141,6 +154,56 @@ gpu::BlockingModel readBlockingSnapshot(const std::string& path)
     model.contacts = gpu::deserializeContacts(r.getBlock());
     model.store = gpu::BlockingStore::deserialize(r.getBlock());
     return model;
+}
+
+void writeSceneFile(const std::string& path, const gpu::Scene& scene)
+{
+    Writer w;
+    w.raw(kSceneMagic, sizeof kSceneMagic);
+    w.put(std::uint64_t(scene.geometries.size()));
+    for (const gpu::TriangleMesh& mesh : scene.geometries) {
+        w.put(std::uint64_t(mesh.vertices.size()));
+        w.put(std::uint64_t(mesh.triangles.size()));
+        for (const Eigen::Vector3d& v : mesh.vertices)
+            w.raw(v.data(), 3 * sizeof(double));
+        for (const gpu::Triangle& t : mesh.triangles)
+            w.raw(t.data(), sizeof t);
+    }
+    w.put(std::uint64_t(scene.parts.size()));
+    for (const gpu::ScenePart& part : scene.parts) {
+        w.put(part.geometry);
+        w.raw(part.rotation.data(), 9 * sizeof(double));
+        w.raw(part.translation.data(), 3 * sizeof(double));
+    }
+    writeFile(path, w);
+}
+
+gpu::Scene readSceneFile(const std::string& path)
+{
+    Reader r = openFile(path, kSceneMagic, "a scene file");
+    gpu::Scene scene;
+    scene.geometries.resize(r.get<std::uint64_t>());
+    for (gpu::TriangleMesh& mesh : scene.geometries) {
+        mesh.vertices.resize(r.get<std::uint64_t>());
+        mesh.triangles.resize(r.get<std::uint64_t>());
+        for (Eigen::Vector3d& v : mesh.vertices)
+            std::memcpy(v.data(), r.take(3 * sizeof(double)), 3 * sizeof(double));
+        for (gpu::Triangle& t : mesh.triangles) {
+            std::memcpy(t.data(), r.take(sizeof t), sizeof t);
+            for (std::uint32_t corner : t)
+                if (corner >= mesh.vertices.size())
+                    throw std::runtime_error(path + ": a triangle names a vertex it does not have");
+        }
+    }
+    scene.parts.resize(r.get<std::uint64_t>());
+    for (gpu::ScenePart& part : scene.parts) {
+        part.geometry = r.get<std::uint32_t>();
+        if (part.geometry >= scene.geometries.size())
+            throw std::runtime_error(path + ": a part names a geometry it does not have");
+        std::memcpy(part.rotation.data(), r.take(9 * sizeof(double)), 9 * sizeof(double));
+        std::memcpy(part.translation.data(), r.take(3 * sizeof(double)), 3 * sizeof(double));
+    }
+    return scene;
 }
 
 }  // namespace unbolt::bench

@@ -16,4 +16,9 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
 // preprocessing time); throws std::runtime_error (or gpu::StoreFormatError) on a bad file.
 gpu::BlockingModel readBlockingSnapshot(const std::string& path);
 
+// A scene (geometries and placed parts) in a file of the benchmarks' own, so that models only
+// the full build can import (LDraw, glTF) can be preprocessed on the GPU machine.
+void writeSceneFile(const std::string& path, const gpu::Scene& scene);
+gpu::Scene readSceneFile(const std::string& path);
+
 }  // namespace unbolt::bench
