@@ -53,6 +53,10 @@ if(UNBOLT_GUI)
   # translation; the English file holds only the plural forms of the "%n part(s)" strings
   # (lupdate -pluralonly). `cmake --build . --target update_translations` refreshes both
   # from the sources: the editor's windows and panels and the item models they show.
+  # Careful: lupdate does not see the model's own translation helpers (importTr, undoText, the
+  # contexts AssemblyImport, Reimport, StepAuthoring, StepTools, WebManual, ProjectFile and
+  # "Undo Commands"), whose entries were added by hand; -no-obsolete drops them, so put them
+  # back (git diff shows them) after running it.
   set(_unbolt_ts_dir ${PROJECT_SOURCE_DIR}/translations)
   file(GLOB _unbolt_translated_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/src/main_window*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*dialog.cpp

@@ -2400,4 +2400,213 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
         <translation>%1: kann nicht zurückgelesen werden (%2)</translation>
     </message>
 </context>
+<context>
+    <name>Undo Commands</name>
+    <message>
+        <source>Add Callout</source>
+        <translation>Beschriftung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Change Available Tools</source>
+        <translation>Verfügbare Werkzeuge ändern</translation>
+    </message>
+    <message>
+        <source>Change Default Step Display</source>
+        <translation>Standard-Schrittdarstellung ändern</translation>
+    </message>
+    <message>
+        <source>Change Planning Settings</source>
+        <translation>Planungseinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>Change Preprocessing Settings</source>
+        <translation>Vorverarbeitungseinstellungen ändern</translation>
+    </message>
+    <message>
+        <source>Change Step Display</source>
+        <translation>Schrittdarstellung ändern</translation>
+    </message>
+    <message>
+        <source>Collapse Partition</source>
+        <translation>Baugruppe auflösen</translation>
+    </message>
+    <message>
+        <source>Delete Callout</source>
+        <translation>Beschriftung löschen</translation>
+    </message>
+    <message>
+        <source>Designate Cascaded Path</source>
+        <translation>Mehrstufigen Pfad festlegen</translation>
+    </message>
+    <message>
+        <source>Designate Removal Action</source>
+        <translation>Entnahmebewegung festlegen</translation>
+    </message>
+    <message>
+        <source>Disable Constraint</source>
+        <translation>Randbedingung deaktivieren</translation>
+    </message>
+    <message>
+        <source>Discard Blocking Data</source>
+        <translation>Blockierdaten verwerfen</translation>
+    </message>
+    <message>
+        <source>Edit Callout</source>
+        <translation>Beschriftung bearbeiten</translation>
+    </message>
+    <message>
+        <source>Edit Step Notes</source>
+        <translation>Schrittnotizen bearbeiten</translation>
+    </message>
+    <message>
+        <source>Edit Step Title</source>
+        <translation>Schritttitel bearbeiten</translation>
+    </message>
+    <message>
+        <source>Enable Constraint</source>
+        <translation>Randbedingung aktivieren</translation>
+    </message>
+    <message>
+        <source>Exclude Direction</source>
+        <translation>Richtung ausschließen</translation>
+    </message>
+    <message>
+        <source>Group Identical Steps</source>
+        <translation>Gleiche Schritte zusammenfassen</translation>
+    </message>
+    <message>
+        <source>Import Model</source>
+        <translation>Modell importieren</translation>
+    </message>
+    <message>
+        <source>Merge Steps</source>
+        <translation>Schritte zusammenführen</translation>
+    </message>
+    <message>
+        <source>Move Steps</source>
+        <translation>Schritte verschieben</translation>
+    </message>
+    <message>
+        <source>Plan Sequence</source>
+        <translation>Reihenfolge planen</translation>
+    </message>
+    <message>
+        <source>Preprocess</source>
+        <translation>Vorverarbeiten</translation>
+    </message>
+    <message>
+        <source>Re-import Model</source>
+        <translation>Modell neu importieren</translation>
+    </message>
+    <message>
+        <source>Remove Constraint</source>
+        <translation>Randbedingung entfernen</translation>
+    </message>
+    <message>
+        <source>Rename Part</source>
+        <translation>Bauteil umbenennen</translation>
+    </message>
+    <message>
+        <source>Rename Partition</source>
+        <translation>Baugruppe umbenennen</translation>
+    </message>
+    <message>
+        <source>Replace Model</source>
+        <translation>Modell ersetzen</translation>
+    </message>
+    <message>
+        <source>Reset Step Arrangement</source>
+        <translation>Schrittanordnung zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Reset Step View</source>
+        <translation>Schrittansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Save View for Step</source>
+        <translation>Ansicht für Schritt speichern</translation>
+    </message>
+    <message>
+        <source>Set Step Tools</source>
+        <translation>Schrittwerkzeuge festlegen</translation>
+    </message>
+    <message>
+        <source>Split Step</source>
+        <translation>Schritt aufteilen</translation>
+    </message>
+    <message>
+        <source>Use Step Display for Every Step</source>
+        <translation>Schrittdarstellung für jeden Schritt verwenden</translation>
+    </message>
+    <message numerus="yes">
+        <source>Change Colour of %n Part(s)</source>
+        <translation>
+            <numerusform>Farbe von %n Bauteil ändern</numerusform>
+            <numerusform>Farbe von %n Bauteilen ändern</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Collapse %n Partition(s)</source>
+        <translation>
+            <numerusform>%n Baugruppe auflösen</numerusform>
+            <numerusform>%n Baugruppen auflösen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Fuse %n Part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil verbinden</numerusform>
+            <numerusform>%n Bauteile verbinden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Hide %n Part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil ausblenden</numerusform>
+            <numerusform>%n Bauteile ausblenden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagate Fuse to %n Recurrence(s)</source>
+        <translation>
+            <numerusform>Verbindung auf %n Wiederholung übertragen</numerusform>
+            <numerusform>Verbindung auf %n Wiederholungen übertragen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagate Removal Action to %n Recurrence(s)</source>
+        <translation>
+            <numerusform>Entnahmebewegung auf %n Wiederholung übertragen</numerusform>
+            <numerusform>Entnahmebewegung auf %n Wiederholungen übertragen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n Constraint(s)</source>
+        <translation>
+            <numerusform>%n Randbedingung entfernen</numerusform>
+            <numerusform>%n Randbedingungen entfernen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Set %n Target(s)</source>
+        <translation>
+            <numerusform>%n Ziel festlegen</numerusform>
+            <numerusform>%n Ziele festlegen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Show %n Part(s)</source>
+        <translation>
+            <numerusform>%n Bauteil einblenden</numerusform>
+            <numerusform>%n Bauteile einblenden</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Split Stack into %n Partition(s)</source>
+        <translation>
+            <numerusform>Stapel in %n Baugruppe teilen</numerusform>
+            <numerusform>Stapel in %n Baugruppen teilen</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

@@ -200,4 +200,77 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>Undo Commands</name>
+    <message numerus="yes">
+        <source>Change Colour of %n Part(s)</source>
+        <translation>
+            <numerusform>Change Colour of %n Part</numerusform>
+            <numerusform>Change Colour of %n Parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Collapse %n Partition(s)</source>
+        <translation>
+            <numerusform>Collapse %n Partition</numerusform>
+            <numerusform>Collapse %n Partitions</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Fuse %n Part(s)</source>
+        <translation>
+            <numerusform>Fuse %n Part</numerusform>
+            <numerusform>Fuse %n Parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Hide %n Part(s)</source>
+        <translation>
+            <numerusform>Hide %n Part</numerusform>
+            <numerusform>Hide %n Parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagate Fuse to %n Recurrence(s)</source>
+        <translation>
+            <numerusform>Propagate Fuse to %n Recurrence</numerusform>
+            <numerusform>Propagate Fuse to %n Recurrences</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Propagate Removal Action to %n Recurrence(s)</source>
+        <translation>
+            <numerusform>Propagate Removal Action to %n Recurrence</numerusform>
+            <numerusform>Propagate Removal Action to %n Recurrences</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n Constraint(s)</source>
+        <translation>
+            <numerusform>Remove %n Constraint</numerusform>
+            <numerusform>Remove %n Constraints</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Set %n Target(s)</source>
+        <translation>
+            <numerusform>Set %n Target</numerusform>
+            <numerusform>Set %n Targets</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Show %n Part(s)</source>
+        <translation>
+            <numerusform>Show %n Part</numerusform>
+            <numerusform>Show %n Parts</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Split Stack into %n Partition(s)</source>
+        <translation>
+            <numerusform>Split Stack into %n Partition</numerusform>
+            <numerusform>Split Stack into %n Partitions</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

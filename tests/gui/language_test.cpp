@@ -4,6 +4,7 @@
 #include "gui_test_support.h"
 #include "language.h"
 #include "preferences_dialog.h"
+#include "unbolt/model/project_command.h"
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -118,6 +119,9 @@ private Q_SLOTS:
         QCOMPARE(stepsHeader(*window, 0), QStringLiteral("Schritt"));
         QCOMPARE(stepsHeader(*window, 2), QStringLiteral("Bewegung"));
         QCOMPARE(statisticsHeader(*window), QStringLiteral("Größe"));
+        // The undo history names its commands in the language too, with plural forms.
+        QCOMPARE(unbolt::model::undoText("Fuse %n Part(s)", 3), QStringLiteral("3 Bauteile verbinden"));
+        QCOMPARE(unbolt::model::undoText("Save View for Step"), QStringLiteral("Ansicht für Schritt speichern"));
         QVERIFY2(planStatus(*window).startsWith(QStringLiteral("Plan: 16 Schritte in ")),
                  qPrintable(planStatus(*window)));
         QVERIFY(window->findChild<QLabel*>(QStringLiteral("stepsSummary"))
@@ -126,6 +130,7 @@ private Q_SLOTS:
         unbolt::test::saveScreenshot(*window, QStringLiteral("main-window-german"));
 
         pickLanguage(*window, QStringLiteral("English"));
+        QCOMPARE(unbolt::model::undoText("Fuse %n Part(s)", 1), QStringLiteral("Fuse 1 Part"));
         QCOMPARE(menuTitles(*window),
                  (QStringList{QStringLiteral("&File"), QStringLiteral("&Edit"), QStringLiteral("&View"),
                               QStringLiteral("&Plan"), QStringLiteral("&Constraints"), QStringLiteral("&Help")}));
