@@ -83,6 +83,26 @@ QJsonArray toolsJson(const std::vector<ToolUse>& uses)
     return tools;
 }
 
+// The author's callouts of a step (step_authoring's view of it): each at the centre of its
+// part's bounds, with the label's offset in fractions of the picture's height, as on the pages.
+QJsonArray calloutsJson(const ProjectData& data, const StepKey& step)
+{
+    QJsonArray callouts;
+    const auto view = data.stepViews.find(step);
+    if (view == data.stepViews.end())
+        return callouts;
+    for (const Callout& callout : view->second.callouts) {
+        if (callout.part >= data.assembly.parts.size())
+            continue;
+        const gpu::BoundingBox box = worldBoundingBox(data.assembly, data.assembly.parts[callout.part]);
+        callouts.append(QJsonObject{{QStringLiteral("part"), qint64(callout.part)},
+                                    {QStringLiteral("text"), callout.text},
+                                    {QStringLiteral("anchor"), vectorJson(0.5 * (box.min + box.max))},
+                                    {QStringLiteral("offset"), QJsonArray{callout.offsetX, callout.offsetY}}});
+    }
+    return callouts;
+}
+
 // The steps of one order, as the printed manual numbers and titles them.
 QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, const std::vector<StepSheet>& sheets,
                      PresentationOrder order)
@@ -95,8 +115,10 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
         const std::optional<std::size_t> sheet = authored.stepOfPresented(presented.planStep);
         QString title, notes;
         std::vector<ToolUse> tools;
+        QJsonArray callouts;
         if (sheet && *sheet < sheets.size()) {
             const StepSheet& s = sheets[*sheet];
+            callouts = calloutsJson(data, s.parts);
             const auto annotation = data.annotations.find(s.parts);
             if (annotation != data.annotations.end() && !annotation->second.title.isEmpty())
                 title = s.title;
@@ -117,6 +139,7 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
             {QStringLiteral("title"), title},
             {QStringLiteral("notes"), notes},
             {QStringLiteral("tools"), toolsJson(tools)},
+            {QStringLiteral("callouts"), callouts},
             {QStringLiteral("parts"), moving},
             {QStringLiteral("partsList"), partsListJson(assembly, presented.parts)},
             {QStringLiteral("path"), path},

@@ -62,6 +62,7 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
     d.annotations[firstKey].title = QStringLiteral("Lift the <lid>");
     d.annotations[firstKey].notes = QStringLiteral("Mind the hinge.");
     d.stepTools[firstKey] = {{{StepTool::HexKey, QStringLiteral("4 mm")}}, {}};
+    d.stepViews[firstKey].callouts.push_back({firstKey.front(), QStringLiteral("Grip here"), 0.2, -0.1});
 
     const QJsonObject data = webManualData(d, {QStringLiteral("Container"), QStringLiteral("en")});
     EXPECT_EQ(data[QLatin1String("format")].toString(), QStringLiteral("unbolt-web-manual"));
@@ -81,6 +82,21 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
     ASSERT_EQ(tools.size(), 1);
     EXPECT_EQ(tools[0][QLatin1String("id")].toString(), QStringLiteral("hex_key"));
     EXPECT_EQ(tools[0][QLatin1String("label")].toString(), QStringLiteral("Hex key 4 mm"));
+    // The author's callout, anchored at the centre of its part's bounds as on the pages.
+    const QJsonArray callouts = first[QLatin1String("callouts")].toArray();
+    ASSERT_EQ(callouts.size(), 1);
+    EXPECT_EQ(callouts[0][QLatin1String("text")].toString(), QStringLiteral("Grip here"));
+    EXPECT_EQ(callouts[0][QLatin1String("part")].toInt(), int(firstKey.front()));
+    const gpu::BoundingBox box = worldBoundingBox(d.assembly, d.assembly.parts[firstKey.front()]);
+    const QJsonArray anchor = callouts[0][QLatin1String("anchor")].toArray();
+    ASSERT_EQ(anchor.size(), 3);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_DOUBLE_EQ(anchor[k].toDouble(), 0.5 * (box.min[k] + box.max[k]));
+    EXPECT_EQ(callouts[0][QLatin1String("offset")].toArray(), (QJsonArray{0.2, -0.1}));
+    EXPECT_TRUE(data[QLatin1String("orders")][QLatin1String("disassembly")][QLatin1String("steps")][1]
+                    [QLatin1String("callouts")]
+                        .toArray()
+                        .isEmpty());
     EXPECT_FALSE(first[QLatin1String("partsList")].toArray().isEmpty());
     EXPECT_GE(first[QLatin1String("path")].toArray().size(), 2);
     // Every part is present at the first step of a disassembly.

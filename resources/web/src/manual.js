@@ -221,6 +221,12 @@ class Manual {
     // Once the reader has turned the model, a resize keeps their view.
     this.controls.addEventListener('start', () => { this.userMoved = true; });
     this.guide = null;
+    // The author's callouts over the picture: leader lines in an SVG, labels as HTML.
+    this.calloutLines = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    this.calloutLines.setAttribute('class', 'callout-lines');
+    this.calloutLabels = element('div', 'callout-labels');
+    viewport.append(this.calloutLines, this.calloutLabels);
+    this.callouts = [];
     new ResizeObserver(() => this.resize()).observe(viewport);
   }
 
@@ -286,6 +292,44 @@ class Manual {
 
   render() {
     this.renderer.render(this.scene, this.camera);
+    this.placeCallouts();
+  }
+
+  // One leader, dot and label per callout of the step, built when the step is shown.
+  buildCallouts(step) {
+    this.calloutLines.replaceChildren();
+    this.calloutLabels.replaceChildren();
+    this.callouts = (step.callouts || []).map((callout) => {
+      const svg = 'http://www.w3.org/2000/svg';
+      const line = document.createElementNS(svg, 'line');
+      const dot = document.createElementNS(svg, 'circle');
+      dot.setAttribute('r', '3');
+      this.calloutLines.append(line, dot);
+      const label = element('div', 'callout', callout.text);
+      this.calloutLabels.append(label);
+      return { callout, line, dot, label };
+    });
+  }
+
+  // As on the printed pages: the anchor is the centre of the part's bounds (moved with the
+  // part), the label sits offset from it by fractions of the picture's height.
+  placeCallouts() {
+    const { clientWidth: width, clientHeight: height } = this.viewport;
+    for (const { callout, line, dot, label } of this.callouts) {
+      const anchor = vector(callout.anchor);
+      if (this.movingParts && this.movingParts.has(callout.part)) anchor.add(this.movingOffset);
+      const ndc = anchor.project(this.camera);
+      const visible = ndc.z < 1 && this.parts.present[callout.part] !== false;
+      for (const node of [line, dot, label]) node.style.display = visible ? '' : 'none';
+      if (!visible) continue;
+      const x = (ndc.x + 1) / 2 * width, y = (1 - ndc.y) / 2 * height;
+      const lx = x + callout.offset[0] * height, ly = y + callout.offset[1] * height;
+      line.setAttribute('x1', x); line.setAttribute('y1', y);
+      line.setAttribute('x2', lx); line.setAttribute('y2', ly);
+      dot.setAttribute('cx', x); dot.setAttribute('cy', y);
+      label.style.left = `${lx}px`;
+      label.style.top = `${ly}px`;
+    }
   }
 
   buildPage() {
@@ -348,6 +392,7 @@ class Manual {
     this.guide = guideFor(step, this.size);
     this.scene.add(this.guide);
     this.parts.emphasise(new Set(step.parts));
+    this.buildCallouts(step);
     this.animation = animate ? { step, start: performance.now() } : null;
     this.pose(step, animate ? 0 : 1);
     if (animate) requestAnimationFrame((now) => this.tick(now));
@@ -373,6 +418,8 @@ class Manual {
   pose(step, t) {
     const moving = new Set(step.parts);
     const offset = offsetAt(step.path, t);
+    this.movingParts = moving;
+    this.movingOffset = offset;
     const still = new THREE.Vector3();
     this.parts.slots.forEach((slot, part) => {
       if (moving.has(part)) this.parts.setPose(part, true, offset);
@@ -444,6 +491,8 @@ function testHook(manual) {
     step: (index) => manual.steps()[index],
     partState: (part) => ({ present: manual.parts.present[part], offset: manual.parts.offsets[part].toArray() }),
     instancedMeshes: () => manual.parts.meshes.length,
+    callouts: () => manual.callouts.filter(({ label }) => label.style.display !== 'none')
+      .map(({ label }) => ({ text: label.textContent, left: parseFloat(label.style.left), top: parseFloat(label.style.top) })),
     guidePieces: () => (manual.guide ? manual.guide.children.length : 0),
     modelDrawCalls: () => {
       const guide = manual.guide;
