@@ -103,6 +103,20 @@ QJsonArray calloutsJson(const ProjectData& data, const StepKey& step)
     return callouts;
 }
 
+// The author's saved camera of a step, if any (the page keeps its own view otherwise).
+QJsonValue cameraJson(const ProjectData& data, const StepKey& step)
+{
+    const auto view = data.stepViews.find(step);
+    if (view == data.stepViews.end() || !view->second.camera)
+        return QJsonValue::Null;
+    const StepCamera& c = *view->second.camera;
+    return QJsonObject{{QStringLiteral("pivot"), vectorJson(c.pivot)},
+                       {QStringLiteral("back"), vectorJson(c.back)},
+                       {QStringLiteral("up"), vectorJson(c.up)},
+                       {QStringLiteral("distance"), c.distance},
+                       {QStringLiteral("fov"), c.fieldOfView * 180.0 / M_PI}};
+}
+
 // The steps of one order, as the printed manual numbers and titles them.
 QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, const std::vector<StepSheet>& sheets,
                      PresentationOrder order)
@@ -116,9 +130,11 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
         QString title, notes;
         std::vector<ToolUse> tools;
         QJsonArray callouts;
+        QJsonValue camera = QJsonValue::Null;
         if (sheet && *sheet < sheets.size()) {
             const StepSheet& s = sheets[*sheet];
             callouts = calloutsJson(data, s.parts);
+            camera = cameraJson(data, s.parts);
             const auto annotation = data.annotations.find(s.parts);
             if (annotation != data.annotations.end() && !annotation->second.title.isEmpty())
                 title = s.title;
@@ -140,6 +156,7 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
             {QStringLiteral("notes"), notes},
             {QStringLiteral("tools"), toolsJson(tools)},
             {QStringLiteral("callouts"), callouts},
+            {QStringLiteral("camera"), camera},
             {QStringLiteral("parts"), moving},
             {QStringLiteral("partsList"), partsListJson(assembly, presented.parts)},
             {QStringLiteral("path"), path},

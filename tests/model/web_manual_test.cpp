@@ -63,6 +63,12 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
     d.annotations[firstKey].notes = QStringLiteral("Mind the hinge.");
     d.stepTools[firstKey] = {{{StepTool::HexKey, QStringLiteral("4 mm")}}, {}};
     d.stepViews[firstKey].callouts.push_back({firstKey.front(), QStringLiteral("Grip here"), 0.2, -0.1});
+    StepCamera camera;
+    camera.pivot = {0.1, 0.2, 0.3};
+    camera.back = Eigen::Vector3d(1, 1, 1).normalized();
+    camera.distance = 2.5;
+    camera.fieldOfView = M_PI / 6;
+    d.stepViews[firstKey].camera = camera;
 
     const QJsonObject data = webManualData(d, {QStringLiteral("Container"), QStringLiteral("en")});
     EXPECT_EQ(data[QLatin1String("format")].toString(), QStringLiteral("unbolt-web-manual"));
@@ -97,6 +103,14 @@ TEST(WebManual, DataHasEveryPresentedStepInBothOrders)
                     [QLatin1String("callouts")]
                         .toArray()
                         .isEmpty());
+    // Its saved camera (degrees for the page's three.js camera); other steps have none.
+    const QJsonObject view = first[QLatin1String("camera")].toObject();
+    EXPECT_EQ(view[QLatin1String("pivot")].toArray(), (QJsonArray{0.1, 0.2, 0.3}));
+    EXPECT_DOUBLE_EQ(view[QLatin1String("distance")].toDouble(), 2.5);
+    EXPECT_NEAR(view[QLatin1String("fov")].toDouble(), 30.0, 1e-12);
+    EXPECT_TRUE(
+        data[QLatin1String("orders")][QLatin1String("disassembly")][QLatin1String("steps")][1][QLatin1String("camera")]
+            .isNull());
     EXPECT_FALSE(first[QLatin1String("partsList")].toArray().isEmpty());
     EXPECT_GE(first[QLatin1String("path")].toArray().size(), 2);
     // Every part is present at the first step of a disassembly.

@@ -280,13 +280,36 @@ class Manual {
     this.light.target.position.copy(centre);
   }
 
+  // A step the author saved a view for is shown from it (as on its page); the next step
+  // without one goes back to the whole model.
+  viewStep(step) {
+    if (step.camera) {
+      const c = step.camera;
+      const pivot = vector(c.pivot);
+      this.camera.up.copy(vector(c.up));
+      this.camera.fov = c.fov;
+      this.camera.position.copy(pivot).addScaledVector(vector(c.back).normalize(), c.distance);
+      this.camera.near = c.distance / 100;
+      this.camera.far = c.distance * 10 + this.size;
+      this.camera.updateProjectionMatrix();
+      this.controls.target.copy(pivot);
+      this.controls.update();
+      this.stepCamera = true;
+    } else if (this.stepCamera) {
+      this.stepCamera = false;
+      this.camera.up.copy(vector(data.up));
+      this.camera.fov = 35;
+      this.fit();
+    }
+  }
+
   resize() {
     const { clientWidth: width, clientHeight: height } = this.viewport;
     if (width === 0 || height === 0) return;
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
-    if (this.box && !this.userMoved) this.fit();
+    if (this.box && !this.userMoved && !this.stepCamera) this.fit();
     this.render();
   }
 
@@ -393,6 +416,7 @@ class Manual {
     this.scene.add(this.guide);
     this.parts.emphasise(new Set(step.parts));
     this.buildCallouts(step);
+    this.viewStep(step);
     this.animation = animate ? { step, start: performance.now() } : null;
     this.pose(step, animate ? 0 : 1);
     if (animate) requestAnimationFrame((now) => this.tick(now));
@@ -491,6 +515,7 @@ function testHook(manual) {
     step: (index) => manual.steps()[index],
     partState: (part) => ({ present: manual.parts.present[part], offset: manual.parts.offsets[part].toArray() }),
     instancedMeshes: () => manual.parts.meshes.length,
+    cameraPosition: () => manual.camera.position.toArray(),
     callouts: () => manual.callouts.filter(({ label }) => label.style.display !== 'none')
       .map(({ label }) => ({ text: label.textContent, left: parseFloat(label.style.left), top: parseFloat(label.style.top) })),
     guidePieces: () => (manual.guide ? manual.guide.children.length : 0),
