@@ -20,28 +20,39 @@ namespace {
 constexpr char kMagic[8] = {'U', 'B', 'S', 'N', 'A', 'P', '0', '1'};
 constexpr char kSceneMagic[8] = {'U', 'B', 'S', 'C', 'E', 'N', '0', '1'};
 
+// Writes straight into the file (beside the target, renamed when whole): a store of many
+// gigabytes is not copied into memory again.
 class Writer {
 public:
+    explicit Writer(std::string path)
+        : m_path(std::move(path)), m_file(m_path + ".partial", std::ios::binary | std::ios::trunc)
+    {
+    }
     template <typename T>
     void put(T value)
     {
-        const auto* bytes = reinterpret_cast<const std::uint8_t*>(&value);
-        m_bytes.insert(m_bytes.end(), bytes, bytes + sizeof value);
+        raw(&value, sizeof value);
     }
     void putBlock(const std::vector<std::uint8_t>& block)
     {
         put(std::uint64_t(block.size()));
-        m_bytes.insert(m_bytes.end(), block.begin(), block.end());
+        raw(block.data(), block.size());
     }
     void raw(const void* data, std::size_t size)
     {
-        const auto* bytes = static_cast<const std::uint8_t*>(data);
-        m_bytes.insert(m_bytes.end(), bytes, bytes + size);
+        m_file.write(static_cast<const char*>(data), std::streamsize(size));
     }
-    const std::vector<std::uint8_t>& bytes() const { return m_bytes; }
+    void finish()
+    {
+        const std::string partial = m_path + ".partial";
+        m_file.close();
+        if (!m_file || std::rename(partial.c_str(), m_path.c_str()) != 0)
+            throw std::runtime_error("cannot write " + m_path);
+    }
 
 private:
-    std::vector<std::uint8_t> m_bytes;
+    std::string m_path;
+    std::ofstream m_file;
 };
 
 class Reader {
@@ -74,17 +85,6 @@ private:
     std::size_t m_at = 0;
 };
 
-// Written beside the target and renamed, so a file of that name is always whole.
-void writeFile(const std::string& path, const Writer& w)
-{
-    const std::string partial = path + ".partial";
-    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
-    file.write(reinterpret_cast<const char*>(w.bytes().data()), std::streamsize(w.bytes().size()));
-    file.close();
-    if (!file || std::rename(partial.c_str(), path.c_str()) != 0)
-        throw std::runtime_error("cannot write " + path);
-}
-
 Reader openFile(const std::string& path, const char (&magic)[8], const std::string& what)
 {
     std::ifstream file(path, std::ios::binary);
@@ -100,7 +100,7 @@ Reader openFile(const std::string& path, const char (&magic)[8], const std::stri
 
 void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& model)
 {
-    Writer w;
+    Writer w(path);
     w.raw(kMagic, sizeof kMagic);
     const gpu::BlockingSettings& s = model.settings;
     w.put(std::int32_t(s.broadResolution));
@@ -122,7 +122,7 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
     w.putBlock(gpu::serializeContacts(model.contacts));
     w.putBlock(model.store.serialize());
 
-    writeFile(path, w);
+    w.finish();
 }
 
 gpu::BlockingModel readBlockingSnapshot(const std::string& path)
@@ -158,7 +158,7 @@ gpu::BlockingModel readBlockingSnapshot(const std::string& path)
 
 void writeSceneFile(const std::string& path, const gpu::Scene& scene)
 {
-    Writer w;
+    Writer w(path);
     w.raw(kSceneMagic, sizeof kSceneMagic);
     w.put(std::uint64_t(scene.geometries.size()));
     for (const gpu::TriangleMesh& mesh : scene.geometries) {
@@ -175,7 +175,7 @@ void writeSceneFile(const std::string& path, const gpu::Scene& scene)
         w.raw(part.rotation.data(), 9 * sizeof(double));
         w.raw(part.translation.data(), 3 * sizeof(double));
     }
-    writeFile(path, w);
+    w.finish();
 }
 
 gpu::Scene readSceneFile(const std::string& path)
