@@ -49,6 +49,7 @@ add_library(unbolt_model STATIC
   src/official_order.cpp
   include/unbolt/model/official_order.h
   src/volumetric_repair.h
+  src/json_values.h
   src/part_commands.cpp
   src/parts_tree_model.cpp
   src/plan_job.cpp

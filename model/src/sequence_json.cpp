@@ -1,6 +1,8 @@
 // Sequence JSON writer (see sequence_json.h).
 #include "unbolt/model/sequence_json.h"
 
+#include "json_values.h"
+
 #include "unbolt/model/project_file.h"
 
 #include <QJsonArray>
@@ -12,18 +14,8 @@
 namespace unbolt::model {
 namespace {
 
-QJsonArray vectorJson(const Eigen::Vector3d& v)
-{
-    return {v.x(), v.y(), v.z()};
-}
-
-QJsonArray partsJson(const std::vector<std::uint32_t>& parts)
-{
-    QJsonArray list;
-    for (std::uint32_t p : parts)
-        list.append(qint64(p));
-    return list;
-}
+using detail::partsJson;
+using detail::vectorJson;
 
 QJsonObject motionJson(const Motion& motion)
 {

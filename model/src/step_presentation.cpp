@@ -80,6 +80,12 @@ double separationDistance(const gpu::BoundingBox& moving, const Eigen::Vector3d&
     return required;
 }
 
+Eigen::Vector3d calloutAnchor(const Assembly& assembly, std::uint32_t part)
+{
+    const gpu::BoundingBox box = partBounds(assembly, part);
+    return box.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.5 * (box.min + box.max));
+}
+
 double separationMargin(const Assembly& assembly)
 {
     return kMarginFraction * worldBoundingBox(assembly).diagonal();

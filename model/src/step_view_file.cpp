@@ -2,6 +2,8 @@
 // written shortest-exact, so a reopened project is the same to the bit.
 #include "step_view_file.h"
 
+#include "json_values.h"
+
 #include "project_file_sections.h"
 
 #include <QJsonArray>
@@ -13,10 +15,7 @@
 namespace unbolt::model::sections {
 namespace {
 
-QJsonArray vectorJson(const Eigen::Vector3d& v)
-{
-    return QJsonArray{v.x(), v.y(), v.z()};
-}
+using detail::vectorJson;
 
 Eigen::Vector3d vectorFrom(const QJsonValue& value, const DamagedSection& damaged)
 {

@@ -1,10 +1,13 @@
 // The web manual export (see web_manual.h).
 #include "unbolt/model/web_manual.h"
 
+#include "json_values.h"
+
 #include "unbolt/model/gltf_writer.h"
 #include "unbolt/model/project_file.h"
 #include "unbolt/model/sequence_json.h"
 #include "unbolt/model/step_authoring.h"
+#include "unbolt/model/step_presentation.h"
 #include "unbolt/model/step_tools.h"
 
 #include <QCoreApplication>
@@ -27,10 +30,8 @@ QString tr(const char* text)
 
 const QString kResources = QStringLiteral(":/unbolt/web/");
 
-QJsonArray vectorJson(const Eigen::Vector3d& v)
-{
-    return {v.x(), v.y(), v.z()};
-}
+using detail::partsJson;
+using detail::vectorJson;
 
 // The up axis the file's units imply (DESIGN.md §7): +Y for glTF, −Y for LDraw, +Z for STEP.
 Eigen::Vector3d upAxis(const Assembly& assembly)
@@ -94,10 +95,9 @@ QJsonArray calloutsJson(const ProjectData& data, const StepKey& step)
     for (const Callout& callout : view->second.callouts) {
         if (callout.part >= data.assembly.parts.size())
             continue;
-        const gpu::BoundingBox box = worldBoundingBox(data.assembly, data.assembly.parts[callout.part]);
         callouts.append(QJsonObject{{QStringLiteral("part"), qint64(callout.part)},
                                     {QStringLiteral("text"), callout.text},
-                                    {QStringLiteral("anchor"), vectorJson(0.5 * (box.min + box.max))},
+                                    {QStringLiteral("anchor"), vectorJson(calloutAnchor(data.assembly, callout.part))},
                                     {QStringLiteral("offset"), QJsonArray{callout.offsetX, callout.offsetY}}});
     }
     return callouts;
@@ -145,9 +145,7 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
             const QString parts = stepPartsLabel(assembly, presented.parts, 1);
             title = (order == PresentationOrder::Assembly ? tr("Attach %1") : tr("Remove %1")).arg(parts);
         }
-        QJsonArray moving, path;
-        for (std::uint32_t p : presented.parts)
-            moving.append(qint64(p));
+        QJsonArray path;
         for (const Eigen::Vector3d& offset : presented.path)
             path.append(vectorJson(offset));
         steps.append(QJsonObject{
@@ -157,7 +155,7 @@ QJsonArray stepsJson(const ProjectData& data, const AuthoredSequence& authored, 
             {QStringLiteral("tools"), toolsJson(tools)},
             {QStringLiteral("callouts"), callouts},
             {QStringLiteral("camera"), camera},
-            {QStringLiteral("parts"), moving},
+            {QStringLiteral("parts"), partsJson(presented.parts)},
             {QStringLiteral("partsList"), partsListJson(assembly, presented.parts)},
             {QStringLiteral("path"), path},
             {QStringLiteral("anchor"), vectorJson(presented.anchor)},

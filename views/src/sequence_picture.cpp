@@ -257,12 +257,9 @@ gpu::BoundingBox regionOfChange(const model::StepPresentation& presentation, std
 Eigen::Vector3d calloutAnchor(const model::Assembly& assembly, const SequencePicture& picture,
                               const model::Callout& callout)
 {
-    const gpu::BoundingBox box = partBounds(assembly, callout.part);
-    if (box.isEmpty())
-        return Eigen::Vector3d::Zero();
     const Eigen::Vector3d offset =
         callout.part < picture.poses.size() ? picture.poses[callout.part].offset : Eigen::Vector3d::Zero();
-    return 0.5 * (box.min + box.max) + offset;
+    return model::calloutAnchor(assembly, callout.part) + offset;
 }
 
 void drawPictureGuides(QPainter& painter, const Camera& camera, const model::Assembly& assembly,

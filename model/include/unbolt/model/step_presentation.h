@@ -30,6 +30,10 @@ double separationDistance(const gpu::BoundingBox& moving, const Eigen::Vector3d&
 // The margin of the separation rule for an assembly: a twentieth of its bounding box diagonal.
 double separationMargin(const Assembly& assembly);
 
+// Where a callout on `part` points with the part assembled: the centre of its world box (the
+// origin for a part without geometry). Pictures, pages and the web manual add the part's offset.
+Eigen::Vector3d calloutAnchor(const Assembly& assembly, std::uint32_t part);
+
 // One step as presented.
 struct PresentedStep {
     std::size_t planStep = 0;          // index into PlanResult::steps
