@@ -260,6 +260,19 @@ private:
 // otherwise the connected x + Q leaves P, so x ∈ ∂P − Q. Likewise for x ∈ C − Q with C
 // connected: either x − C ⊆ −Q, then x ∈ c − Q, or x − C crosses ∂(−Q). Each piece is a
 // genuine FV, VF or EE primitive, so the cover stays inside M.
+// The FV and VF primitives of the cover that keeps P whole: its triangles against one vertex of
+// Q, and one vertex per boundary component of P against Q's triangles.
+std::size_t tieCoverCostP(const PlanarFace& p, const PlanarFace& q)
+{
+    return p.triangles.size() + p.boundaryComponents.size() * q.triangles.size();
+}
+
+// At most the primitives emitTieCover() gives for P and Q (parallel boundary edges give none).
+std::size_t tieCoverBound(const PlanarFace& p, const PlanarFace& q)
+{
+    return p.boundary.size() * q.boundary.size() + std::min(tieCoverCostP(p, q), tieCoverCostP(q, p));
+}
+
 void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFace& q, const Eigen::Vector3d& normal,
                   EntryPrimitives& out)
 {
@@ -282,9 +295,7 @@ void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFac
         out.primitives.push_back(prim);
         ++out.kept.vertexFace;
     };
-    const std::size_t costP = p.triangles.size() + p.boundaryComponents.size() * q.triangles.size();
-    const std::size_t costQ = q.triangles.size() + q.boundaryComponents.size() * p.triangles.size();
-    if (costP <= costQ) {
+    if (tieCoverCostP(p, q) <= tieCoverCostP(q, p)) {
         for (std::uint32_t f : p.triangles)
             faceVertex(f, q.vertices.front());
         for (std::uint32_t c : p.boundaryComponents)
@@ -309,7 +320,7 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
 {
     const PairFilter filter(a, b, k, options);
     using Pair = std::array<std::uint32_t, 2>;
-    std::vector<Pair> keptFaceVertex, keptVertexFace, keptEdgeEdge;
+    LargeVector<Pair> keptFaceVertex, keptVertexFace, keptEdgeEdge;
     const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
     std::vector<std::uint32_t> candidates;
@@ -405,7 +416,12 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     out.candidates.vertexFace = a.mesh.triangles.size() * b.mesh.vertices.size();
     out.candidates.edgeEdge = b.edges.size() * a.edges.size() - parallelPairs;
     out.kept = {keptFaceVertex.size(), keptVertexFace.size(), keptEdgeEdge.size()};
-    out.primitives.reserve(out.kept.total());
+    // The exact size, up to the tie covers' parallel edges: growing a vector of a hundred
+    // million primitives would copy them and briefly hold one and a half times as many.
+    std::size_t coverBound = 0;
+    for (const auto& [p, q] : ties.pairs)
+        coverBound += tieCoverBound(b.planarFaces.faces[p], a.planarFaces.faces[q]);
+    out.primitives.reserve(out.kept.total() + coverBound);
     for (const auto& [f, v] : keptFaceVertex)
         out.primitives.push_back(filter.faceVertex(f, filter.faceNormalB(f), v));
     for (const auto& [f, w] : keptVertexFace)

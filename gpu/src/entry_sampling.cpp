@@ -168,6 +168,7 @@ public:
     void run(const PairList& pairs, const PairChunk& chunk)
     {
         const auto start = std::chrono::steady_clock::now();
+        m_pairCount = pairs.size();
         double generationSeconds = 0;
         for (std::size_t i = chunk.begin; i < chunk.end; ++i)
             if (samplePair(pairs[i].first, pairs[i].second, generationSeconds) &&
@@ -237,6 +238,19 @@ private:
         return true;
     }
 
+    // Morton order for an entry whose primitives outnumber kPrimitivesPerRay times the rays its
+    // pairs could cast at most (every broad sample, both orders' cones and dual midpoints): its
+    // tree costs more to build than its rays to answer.
+    BvhBuild treeFor(std::size_t primitives, std::size_t pairs) const
+    {
+        constexpr double kPrimitivesPerRay = 4;
+        const MotionLayout& layout = m_in.layout;
+        const double raysPerPair = double(m_stage.sampler.sampleCount()) +
+                                   2.0 * (6.0 * double(layout.cone.sampleCount()) + double(layout.dualSampleCount()));
+        return double(primitives) > kPrimitivesPerRay * raysPerPair * double(pairs) ? BvhBuild::Morton
+                                                                                    : BvhBuild::SurfaceArea;
+    }
+
     // The entry's BVH (built here if no chunk has yet) and an executor bound to it.
     void prepare(double& generationSeconds)
     {
@@ -251,7 +265,8 @@ private:
             EntryPrimitives primitives;
             try {
                 primitives = generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives);
-                work.bvh.emplace(std::move(primitives.primitives));
+                const BvhBuild build = treeFor(primitives.primitives.size(), m_pairCount);
+                work.bvh.emplace(std::move(primitives.primitives), build);
             } catch (...) {
                 if (work.huge)
                     m_stage.hugeEntries.give();
@@ -345,6 +360,7 @@ private:
     std::vector<MotionPair> m_motionPairs;
     std::vector<std::tuple<std::uint32_t, std::uint32_t, SampleMask>> m_broad;
     std::vector<std::pair<std::uint32_t, DirectedBlocking>> m_directed;
+    std::size_t m_pairCount = 0;  // of the whole entry
     std::size_t m_sampledPairs = 0, m_raysCast = 0, m_raysByCore = 0, m_raysByBounds = 0;
 };
 

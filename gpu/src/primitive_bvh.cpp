@@ -2,219 +2,341 @@
 #include "unbolt/gpu/primitive_bvh.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace unbolt::gpu {
 namespace {
 
 constexpr std::uint32_t kLeafSize = 4;
-
-struct BuildItem {
-    double lo[3], hi[3], centre[3];
-    std::uint32_t index;
-};
-
 constexpr int kBins = 16;
 
-double halfArea(const double lo[3], const double hi[3])
+// Single-precision bounds, rounded outward: the tree is built on boxes of a third the size, and a
+// box that only grows can never lose a hit. The tree's shape only changes how fast a ray is
+// answered, never the answer.
+float below(double x)
 {
-    const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
-    return x * y + y * z + z * x;
+    const float f = float(x);
+    return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float above(double x)
+{
+    const float f = float(x);
+    return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
-// The binned surface-area split of items [begin, end) (centres within [clo, chi]): partitions
-// them and returns the first item of the right side, or begin when no plane separates them.
-// The tree's shape only changes how fast a ray is answered, never the answer.
-std::uint32_t sahSplit(std::vector<BuildItem>& items, std::uint32_t begin, std::uint32_t end, const double clo[3],
-                       const double chi[3])
+struct Box {
+    float lo[3], hi[3];
+
+    static Box empty()
+    {
+        Box b;
+        for (int k = 0; k < 3; ++k) {
+            b.lo[k] = std::numeric_limits<float>::infinity();
+            b.hi[k] = -std::numeric_limits<float>::infinity();
+        }
+        return b;
+    }
+    void grow(const Box& o)
+    {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], o.lo[k]);
+            hi[k] = std::max(hi[k], o.hi[k]);
+        }
+    }
+    void grow(const float p[3])
+    {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], p[k]);
+            hi[k] = std::max(hi[k], p[k]);
+        }
+    }
+    double halfArea() const
+    {
+        const double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
+        return x * y + y * z + z * x;
+    }
+    int longestAxis() const
+    {
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (hi[k] - lo[k] > hi[axis] - lo[axis])
+                axis = k;
+        return axis;
+    }
+};
+
+struct BuildItem {
+    Box box;
+    std::uint32_t index;
+
+    // Twice the centre (only ever compared).
+    float centre(int axis) const { return box.lo[axis] + box.hi[axis]; }
+    void centre(float c[3]) const
+    {
+        for (int k = 0; k < 3; ++k)
+            c[k] = centre(k);
+    }
+};
+
+// Items [begin, end) of one node, the union of their boxes and the bounds of their centres.
+struct Range {
+    std::uint32_t begin, end;
+    Box box, centres;
+    std::uint32_t size() const { return end - begin; }
+};
+
+// The bounds of the items of [begin, end).
+Range measured(const LargeVector<BuildItem>& items, std::uint32_t begin, std::uint32_t end)
 {
-    struct Bin {
-        double lo[3], hi[3];
-        std::uint32_t count = 0;
-        void clear()
-        {
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::numeric_limits<double>::infinity();
-                hi[k] = -lo[k];
-            }
-            count = 0;
-        }
-        void add(const double l[3], const double h[3], std::uint32_t n)
-        {
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], l[k]);
-                hi[k] = std::max(hi[k], h[k]);
-            }
-            count += n;
-        }
+    Range r{begin, end, Box::empty(), Box::empty()};
+    for (std::uint32_t i = begin; i < end; ++i) {
+        float c[3];
+        items[i].centre(c);
+        r.box.grow(items[i].box);
+        r.centres.grow(c);
+    }
+    return r;
+}
+
+// Splits `range` in two by the binned surface-area heuristic along the longest axis of its
+// centres, or at the median of that axis when no plane separates them.
+std::pair<Range, Range> split(LargeVector<BuildItem>& items, const Range& range)
+{
+    const int axis = range.centres.longestAxis();
+    const float origin = range.centres.lo[axis];
+    const float extent = range.centres.hi[axis] - origin;
+    const float binsPerLength = float(kBins) / extent;
+    const auto binOf = [&](const BuildItem& item) {
+        const float t = (item.centre(axis) - origin) * binsPerLength;
+        return t >= float(kBins - 1) ? kBins - 1 : t > 0 ? int(t) : 0;  // NaN: bin 0
     };
-    const auto binOf = [&](const BuildItem& item, int axis) {
-        const double extent = chi[axis] - clo[axis];
-        const int b = int(double(kBins) * (item.centre[axis] - clo[axis]) / extent);
-        return std::clamp(b, 0, kBins - 1);
-    };
-    double bestCost = std::numeric_limits<double>::infinity();
-    int bestAxis = -1, bestPlane = 0;
-    Bin bins[kBins];
-    // Only along the longest axis of the centres: a third of the binning, nearly the same tree.
-    int longest = 0;
-    for (int k = 1; k < 3; ++k)
-        if (chi[k] - clo[k] > chi[longest] - clo[longest])
-            longest = k;
-    for (int axis = longest; axis == longest; ++axis) {
-        if (!(chi[axis] - clo[axis] > 0))
-            continue;
-        for (Bin& b : bins)
-            b.clear();
-        for (std::uint32_t i = begin; i < end; ++i)
-            bins[binOf(items[i], axis)].add(items[i].lo, items[i].hi, 1);
+    int bestPlane = -1;
+    if (extent > 0 && std::isfinite(binsPerLength)) {
+        Box bins[kBins];
+        std::uint32_t counts[kBins] = {};
+        for (Box& b : bins)
+            b = Box::empty();
+        for (std::uint32_t i = range.begin; i < range.end; ++i) {
+            const int b = binOf(items[i]);
+            bins[b].grow(items[i].box);
+            ++counts[b];
+        }
         // Costs of the planes after bins 0 … kBins − 2, from both sides.
         double rightCost[kBins];
-        Bin right;
-        right.clear();
+        Box right = Box::empty();
+        std::uint32_t rightCount = 0;
         for (int b = kBins - 1; b > 0; --b) {
-            right.add(bins[b].lo, bins[b].hi, bins[b].count);
-            rightCost[b - 1] = right.count ? double(right.count) * halfArea(right.lo, right.hi) : 0;
+            right.grow(bins[b]);
+            rightCount += counts[b];
+            rightCost[b - 1] = rightCount ? double(rightCount) * right.halfArea() : 0;
         }
-        Bin left;
-        left.clear();
+        Box left = Box::empty();
+        std::uint32_t leftCount = 0;
+        double bestCost = std::numeric_limits<double>::infinity();
         for (int b = 0; b + 1 < kBins; ++b) {
-            left.add(bins[b].lo, bins[b].hi, bins[b].count);
-            if (left.count == 0 || left.count == end - begin)
+            left.grow(bins[b]);
+            leftCount += counts[b];
+            if (leftCount == 0 || leftCount == range.size())
                 continue;
-            const double cost = double(left.count) * halfArea(left.lo, left.hi) + rightCost[b];
+            const double cost = double(leftCount) * left.halfArea() + rightCost[b];
             if (cost < bestCost) {
                 bestCost = cost;
-                bestAxis = axis;
                 bestPlane = b;
             }
         }
     }
-    if (bestAxis < 0)
-        return begin;
-    const auto split = std::partition(items.begin() + begin, items.begin() + end,
-                                      [&](const BuildItem& item) { return binOf(item, bestAxis) <= bestPlane; });
-    return std::uint32_t(split - items.begin());
+    std::uint32_t middle;
+    if (bestPlane >= 0) {
+        const auto firstRight = std::partition(items.begin() + range.begin, items.begin() + range.end,
+                                               [&](const BuildItem& item) { return binOf(item) <= bestPlane; });
+        middle = std::uint32_t(firstRight - items.begin());
+    } else {
+        // No useful plane (all centres in one bin): split at the median.
+        middle = range.begin + range.size() / 2;
+        std::nth_element(items.begin() + range.begin, items.begin() + middle, items.begin() + range.end,
+                         [axis](const BuildItem& x, const BuildItem& y) {
+                             return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis)
+                                                                     : x.index < y.index;
+                         });
+    }
+    return {measured(items, range.begin, middle), measured(items, middle, range.end)};
 }
 
-}  // namespace
-
-PrimitiveBvh::PrimitiveBvh(std::vector<CSpacePrimitive> primitives)
+PackedPrimitive packed(const CSpacePrimitive& source)
 {
-    const std::size_t n = primitives.size();
-    if (n == 0)
-        return;
-    // Packed first and the input freed, so that an entry of tens of millions of primitives
-    // never holds both forms while its tree is built (DESIGN.md §3: memory bounded).
-    m_primitives.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const CSpacePrimitive& source = primitives[i];
-        PackedPrimitive& p = m_primitives[i];
-        for (int c = 0; c < 4; ++c)
-            for (int k = 0; k < 3; ++k)
-                p.corners[c][k] = source.corners[std::size_t(c)][k];
+    PackedPrimitive p;
+    for (int c = 0; c < 4; ++c)
         for (int k = 0; k < 3; ++k)
-            p.normal[k] = source.normal[k];
-        p.cornerCount = std::uint8_t(source.cornerCount());
-        p.twoSided = source.twoSided ? 1 : 0;
-    }
-    primitives = {};
+            p.corners[c][k] = source.corners[std::size_t(c)][k];
+    for (int k = 0; k < 3; ++k)
+        p.normal[k] = source.normal[k];
+    p.cornerCount = std::uint8_t(source.cornerCount());
+    p.twoSided = source.twoSided ? 1 : 0;
+    return p;
+}
 
-    std::vector<BuildItem> items(n);
-    double scale = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        BuildItem& item = items[i];
-        item.index = std::uint32_t(i);
-        for (int k = 0; k < 3; ++k) {
-            item.lo[k] = std::numeric_limits<double>::infinity();
-            item.hi[k] = -item.lo[k];
-        }
-        const PackedPrimitive& p = m_primitives[i];
-        for (int c = 0; c < p.cornerCount; ++c)
-            for (int k = 0; k < 3; ++k) {
-                item.lo[k] = std::min(item.lo[k], p.corners[c][k]);
-                item.hi[k] = std::max(item.hi[k], p.corners[c][k]);
-                scale = std::max(scale, std::abs(p.corners[c][k]));
-            }
-        for (int k = 0; k < 3; ++k)
-            item.centre[k] = 0.5 * (item.lo[k] + item.hi[k]);
-    }
-    // Boxes grow by a hair so that rounding in the slab test can never lose a hit.
-    const double pad = 1e-12 * std::max(scale, 1e-300);
-
-    m_nodes.reserve(n + 2);  // surface-area splits leave about 0.65 nodes per primitive
+// The tree of binned surface-area splits, top down.
+void buildSurfaceAreaTree(LargeVector<BuildItem>& items, double pad, LargeVector<PrimitiveBvhNode>& nodes)
+{
     struct Task {
-        std::uint32_t node, begin, end;
+        std::uint32_t node;
+        Range range;
     };
-    std::vector<Task> tasks{{0, 0, std::uint32_t(n)}};
-    m_nodes.emplace_back();
+    std::vector<Task> tasks{{0, measured(items, 0, std::uint32_t(items.size()))}};
+    nodes.emplace_back();
     while (!tasks.empty()) {
         const Task task = tasks.back();
         tasks.pop_back();
         PrimitiveBvhNode node{};
-        double clo[3], chi[3];
         for (int k = 0; k < 3; ++k) {
-            node.lo[k] = clo[k] = std::numeric_limits<double>::infinity();
-            node.hi[k] = chi[k] = -std::numeric_limits<double>::infinity();
+            node.lo[k] = double(task.range.box.lo[k]) - pad;
+            node.hi[k] = double(task.range.box.hi[k]) + pad;
         }
-        for (std::uint32_t i = task.begin; i < task.end; ++i)
-            for (int k = 0; k < 3; ++k) {
-                node.lo[k] = std::min(node.lo[k], items[i].lo[k] - pad);
-                node.hi[k] = std::max(node.hi[k], items[i].hi[k] + pad);
-                clo[k] = std::min(clo[k], items[i].centre[k]);
-                chi[k] = std::max(chi[k], items[i].centre[k]);
-            }
+        if (task.range.size() <= kLeafSize) {
+            node.first = task.range.begin;
+            node.count = task.range.size();
+            nodes[task.node] = node;
+            continue;
+        }
+        const auto [left, right] = split(items, task.range);
+        node.first = std::uint32_t(nodes.size());
+        node.count = 0;
+        nodes[task.node] = node;
+        nodes.emplace_back();
+        nodes.emplace_back();
+        tasks.push_back({node.first, left});
+        tasks.push_back({node.first + 1, right});
+    }
+}
+
+// Bits 0, 3, 6, … of the result are those of x (21 bits).
+std::uint64_t spreadBits(std::uint64_t x)
+{
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+}
+
+// The tree of items sorted along a Morton curve through their centres: each node splits where
+// the highest bit of its codes changes (or at the middle where they are all equal), and boxes
+// are gathered bottom-up. Linear work after the sort, where surface-area splits take a pass
+// over the items per level.
+void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<PrimitiveBvhNode>& nodes)
+{
+    const std::uint32_t n = std::uint32_t(items.size());
+    const Range root = measured(items, 0, n);
+    LargeVector<std::pair<std::uint64_t, std::uint32_t>> keys(n);  // (code, item)
+    for (std::uint32_t i = 0; i < n; ++i) {
+        float c[3];
+        items[i].centre(c);
+        std::uint64_t code = 0;
+        for (int k = 0; k < 3; ++k) {
+            const float extent = root.centres.hi[k] - root.centres.lo[k];
+            const double unit = extent > 0 ? double(c[k] - root.centres.lo[k]) / double(extent) : 0.0;
+            const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
+            code |= spreadBits(std::uint64_t(cell)) << k;
+        }
+        keys[i] = {code, i};
+    }
+    std::sort(keys.begin(), keys.end());
+    {
+        LargeVector<BuildItem> sorted;
+        sorted.reserve(n);
+        for (const auto& key : keys)
+            sorted.push_back(items[key.second]);
+        items = std::move(sorted);
+    }
+    struct Task {
+        std::uint32_t node, begin, end;
+    };
+    std::vector<Task> tasks{{0, 0, n}};
+    nodes.emplace_back();
+    while (!tasks.empty()) {
+        const Task task = tasks.back();
+        tasks.pop_back();
+        PrimitiveBvhNode& node = nodes[task.node];
         if (task.end - task.begin <= kLeafSize) {
             node.first = task.begin;
             node.count = task.end - task.begin;
-            m_nodes[task.node] = node;
+            const Range leaf = measured(items, task.begin, task.end);
+            for (int k = 0; k < 3; ++k) {
+                node.lo[k] = double(leaf.box.lo[k]) - pad;
+                node.hi[k] = double(leaf.box.hi[k]) + pad;
+            }
             continue;
         }
-        std::uint32_t middle = sahSplit(items, task.begin, task.end, clo, chi);
-        if (middle == task.begin || middle == task.end) {
-            // No useful plane (all centres in one bin): split at the median of the longest axis.
-            int axis = 0;
-            for (int k = 1; k < 3; ++k)
-                if (chi[k] - clo[k] > chi[axis] - clo[axis])
-                    axis = k;
-            middle = task.begin + (task.end - task.begin) / 2;
-            std::nth_element(items.begin() + task.begin, items.begin() + middle, items.begin() + task.end,
-                             [axis](const BuildItem& x, const BuildItem& y) {
-                                 return x.centre[axis] != y.centre[axis] ? x.centre[axis] < y.centre[axis]
-                                                                         : x.index < y.index;
-                             });
+        const std::uint64_t first = keys[task.begin].first, last = keys[task.end - 1].first;
+        std::uint32_t middle = task.begin + (task.end - task.begin) / 2;
+        if (first != last) {
+            const std::uint64_t bit = std::uint64_t(1) << (63 - std::countl_zero(first ^ last));
+            middle = std::uint32_t(std::partition_point(keys.begin() + task.begin, keys.begin() + task.end,
+                                                        [bit](const auto& key) { return !(key.first & bit); }) -
+                                   keys.begin());
         }
-        node.first = std::uint32_t(m_nodes.size());
+        node.first = std::uint32_t(nodes.size());
         node.count = 0;
-        m_nodes[task.node] = node;
-        m_nodes.emplace_back();
-        m_nodes.emplace_back();
+        nodes.emplace_back();
+        nodes.emplace_back();
         tasks.push_back({node.first, task.begin, middle});
         tasks.push_back({node.first + 1, middle, task.end});
     }
-
-    // Into leaf order in place, cycle by cycle: slot i takes the primitive items[i] names.
-    std::vector<bool> placed(n, false);
-    for (std::size_t start = 0; start < n; ++start) {
-        if (placed[start])
+    // Children come after their parent: one sweep from the back fills every inner box.
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        PrimitiveBvhNode& node = nodes[i];
+        if (node.count > 0)
             continue;
-        const PackedPrimitive first = m_primitives[start];
-        std::size_t slot = start;
-        while (true) {
-            placed[slot] = true;
-            const std::size_t source = items[slot].index;
-            if (source == start) {
-                m_primitives[slot] = first;
-                break;
-            }
-            m_primitives[slot] = m_primitives[source];
-            slot = source;
+        const PrimitiveBvhNode &left = nodes[node.first], &right = nodes[node.first + 1];
+        for (int k = 0; k < 3; ++k) {
+            node.lo[k] = std::min(left.lo[k], right.lo[k]);
+            node.hi[k] = std::max(left.hi[k], right.hi[k]);
         }
     }
 }
 
+}  // namespace
+
+PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build)
+{
+    const std::size_t n = primitives.size();
+    if (n == 0)
+        return;
+    LargeVector<BuildItem> items(n);
+    double scale = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const CSpacePrimitive& p = primitives[i];
+        Eigen::Vector3d lo = p.corners[0], hi = p.corners[0];
+        for (int c = 1; c < p.cornerCount(); ++c) {
+            lo = lo.cwiseMin(p.corners[std::size_t(c)]);
+            hi = hi.cwiseMax(p.corners[std::size_t(c)]);
+        }
+        BuildItem& item = items[i];
+        item.index = std::uint32_t(i);
+        for (int k = 0; k < 3; ++k) {
+            item.box.lo[k] = below(lo[k]);
+            item.box.hi[k] = above(hi[k]);
+            scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
+        }
+    }
+    // Boxes grow by a hair more so that rounding in the slab test can never lose a hit.
+    const double pad = 1e-12 * std::max(scale, 1e-300);
+
+    m_nodes.reserve(n + 2);  // surface-area splits leave about 0.65 nodes per primitive
+    if (build == BvhBuild::Morton)
+        buildMortonTree(items, pad, m_nodes);
+    else
+        buildSurfaceAreaTree(items, pad, m_nodes);
+
+    // Packed in leaf order; the input goes when the constructor returns.
+    m_primitives.reserve(n);
+    for (const BuildItem& item : items)
+        m_primitives.push_back(packed(primitives[item.index]));
+}
 double PrimitiveBvh::traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT,
                               Culling culling, bool first) const
 {

@@ -24,3 +24,5 @@ target_sources(unbolt_blocking_tests PRIVATE gauss_map_index_test.cpp)
 target_sources(unbolt_blocking_tests PRIVATE coplanar_grouping_test.cpp)
 # Solid cores and the samples they settle without a cast, against the uncored store.
 target_sources(unbolt_blocking_tests PRIVATE solid_core_test.cpp)
+# Both ways of building the primitive BVH against a scan of every primitive.
+target_sources(unbolt_blocking_tests PRIVATE primitive_bvh_test.cpp)

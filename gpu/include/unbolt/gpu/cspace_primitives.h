@@ -3,6 +3,7 @@
 // that keeps every primitive that can touch the boundary of M = K·B ⊖ A.
 #pragma once
 
+#include "unbolt/gpu/large_buffer.h"
 #include "unbolt/gpu/prepared_geometry.h"
 
 #include <array>
@@ -42,7 +43,7 @@ struct PrimitiveOptions {
 };
 
 struct EntryPrimitives {
-    std::vector<CSpacePrimitive> primitives;
+    LargeVector<CSpacePrimitive> primitives;
     PrimitiveCounts candidates;  // all feature pairs (non-degenerate)
     PrimitiveCounts kept;        // what `primitives` holds, by kind
     // Coplanar grouping: the tied face pairs, and the cover primitives emitted for their feature

@@ -5,21 +5,27 @@
 
 #include "unbolt/gpu/bvh_traversal.h"
 #include "unbolt/gpu/cspace_primitives.h"
+#include "unbolt/gpu/large_buffer.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace unbolt::gpu {
 
+// How the tree is split. Either answers every ray the same; they differ in speed. Surface-area
+// splits answer rays about twice as fast, Morton order builds two to three times faster: the
+// better choice where an entry's rays are few for its primitives (one pair of big parts).
+enum class BvhBuild : std::uint8_t { SurfaceArea, Morton };
+
 class PrimitiveBvh {
 public:
     PrimitiveBvh() = default;
-    explicit PrimitiveBvh(std::vector<CSpacePrimitive> primitives);
+    explicit PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build = BvhBuild::SurfaceArea);
 
     bool empty() const { return m_primitives.empty(); }
     std::size_t size() const { return m_primitives.size(); }
-    const std::vector<PackedPrimitive>& primitives() const { return m_primitives; }
-    const std::vector<PrimitiveBvhNode>& nodes() const { return m_nodes; }
+    const LargeVector<PackedPrimitive>& primitives() const { return m_primitives; }
+    const LargeVector<PrimitiveBvhNode>& nodes() const { return m_nodes; }
 
     // True when the ray origin + t·direction (t > 0) hits a primitive that `culling` keeps.
     bool anyHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Culling culling) const;
@@ -34,8 +40,8 @@ private:
     double traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT, Culling culling,
                     bool first) const;
 
-    std::vector<PackedPrimitive> m_primitives;
-    std::vector<PrimitiveBvhNode> m_nodes;
+    LargeVector<PackedPrimitive> m_primitives;
+    LargeVector<PrimitiveBvhNode> m_nodes;
 };
 
 }  // namespace unbolt::gpu
