@@ -17,6 +17,10 @@
 #include <stdexcept>
 #include <tuple>
 
+#if __has_include(<unistd.h>)
+#include <unistd.h>
+#endif
+
 namespace unbolt::gpu {
 namespace {
 
@@ -63,9 +67,14 @@ SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
     return out;
 }
 
-// Entries with more feature-pair candidates than this are generated and held one at a time:
-// two such entries side by side are what exhausts memory, one alone fits.
+// Entries with more feature-pair candidates than this hold a share of a memory budget while
+// they are generated and sampled: two such entries side by side can exhaust a machine's memory,
+// while several fit where there is plenty.
 constexpr double kHugeEntryCandidates = 2e8;
+// What generating an entry may hold per candidate: about one in twenty kept (the engine's
+// entries keep 3 % on the whole, a few up to 11 %) at ≈ 330 bytes each in generation and
+// the tree build.
+constexpr double kBytesPerCandidate = 16;
 
 double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
 {
@@ -74,29 +83,44 @@ double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
            double(a.edges.size()) * double(b.edges.size());
 }
 
-// A single slot, taken by the thread that builds a huge entry and given back by whichever
-// thread finishes that entry's last chunk (so not a mutex). Once a chunk fails or is
-// cancelled the slot is abandoned: waiting threads stop waiting, and the stage ends with the
-// first error.
-class HugeEntryGate {
+// Half the machine's memory (16 GB where it cannot be told).
+double memoryBudget()
+{
+#ifdef _SC_PHYS_PAGES
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+    if (pages > 0 && pageSize > 0)
+        return 0.5 * double(pages) * double(pageSize);
+#endif
+    return 16e9;
+}
+
+// Shares of the memory budget, taken by the thread that builds a huge entry and given back by
+// whichever thread finishes that entry's last chunk (so not a mutex); an entry bigger than the
+// whole budget waits until it has it all. Once a chunk fails or is cancelled the gate is
+// abandoned: waiting threads stop waiting, and the stage ends with the first error.
+class MemoryGate {
 public:
-    // Waits for the slot; a cancelled run stops waiting (the chunks that would have given the
-    // slot back are then skipped).
-    void take(const TaskControl* control)
+    explicit MemoryGate(double budget) : m_budget(budget) {}
+
+    double share(double candidates) const { return std::min(m_budget, candidates * kBytesPerCandidate); }
+
+    // Waits for `bytes` of the budget; a cancelled run stops waiting (the chunks that would have
+    // given theirs back are then skipped).
+    void take(double bytes, const TaskControl* control)
     {
         std::unique_lock lock(m_mutex);
-        while (m_taken && !m_abandoned) {
+        while (m_taken + bytes > m_budget && m_taken > 0 && !m_abandoned) {
             m_free.wait_for(lock, std::chrono::milliseconds(50));
             if (control)
                 control->throwIfCancelled();
         }
         if (m_abandoned)
             throw std::runtime_error("sampling was abandoned");
-        m_taken = true;
+        m_taken += bytes;
     }
-    void give()
+    void give(double bytes)
     {
-        update([&] { m_taken = false; });
+        update([&] { m_taken -= bytes; });
     }
     void abandon()
     {
@@ -114,15 +138,17 @@ private:
         m_free.notify_all();
     }
 
+    const double m_budget;
     std::mutex m_mutex;
     std::condition_variable m_free;
-    bool m_taken = false, m_abandoned = false;
+    double m_taken = 0;
+    bool m_abandoned = false;
 };
 
 // One catalog entry while its chunks are sampled.
 struct EntryWork {
     std::once_flag built;
-    bool huge = false;  // holds the HugeEntryGate until its last chunk is done
+    double memoryShare = 0;  // of the MemoryGate, held until its last chunk is done
     std::optional<PrimitiveBvh> bvh;
     RayShortcuts shortcuts;
     std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
@@ -149,7 +175,7 @@ struct Stage {
     const CubeMapSampler& sampler;
     std::unique_ptr<EntryWork[]> entries;
     RayExecutorPool executors;
-    HugeEntryGate hugeEntries;
+    MemoryGate hugeEntries{memoryBudget()};
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
@@ -256,11 +282,13 @@ private:
     {
         EntryWork& work = m_work;
         std::call_once(work.built, [&] {
-            // Chunks are taken in entry order, so every chunk of the entry holding the gate is
-            // already on a worker that needs nothing more: the wait always ends.
-            work.huge = candidatePairs(m_ga, m_gb) > kHugeEntryCandidates;
-            if (work.huge)
-                m_stage.hugeEntries.take(m_stage.control);
+            // Chunks are taken in order, an entry's together, so every chunk of an entry holding
+            // a share is already on a worker that needs nothing more: the wait always ends.
+            const double candidates = candidatePairs(m_ga, m_gb);
+            if (candidates > kHugeEntryCandidates) {
+                m_stage.hugeEntries.take(m_stage.hugeEntries.share(candidates), m_stage.control);
+                work.memoryShare = m_stage.hugeEntries.share(candidates);
+            }
             const auto start = std::chrono::steady_clock::now();
             EntryPrimitives primitives;
             try {
@@ -268,8 +296,8 @@ private:
                 const BvhBuild build = treeFor(primitives.primitives.size(), m_pairCount);
                 work.bvh.emplace(std::move(primitives.primitives), build);
             } catch (...) {
-                if (work.huge)
-                    m_stage.hugeEntries.give();
+                if (work.memoryShare > 0)
+                    m_stage.hugeEntries.give(work.memoryShare);
                 throw;
             }
             work.counts = std::move(primitives);
@@ -338,8 +366,8 @@ private:
             stats.tiedFacePairs += counts.tiedFacePairs;
             stats.coverPrimitives += counts.coverPrimitives;
             m_work.bvh.reset();
-            if (m_work.huge)
-                m_stage.hugeEntries.give();
+            if (m_work.memoryShare > 0)
+                m_stage.hugeEntries.give(m_work.memoryShare);
         }
     }
 
@@ -371,8 +399,18 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
 {
     const std::vector<PairList> groups = inputs.catalog.pairsByEntry();
     Stage stage(inputs, control, groups.size(), backend, store, stats);
-    std::vector<PairChunk> chunks;
+    // The entries that take longest to generate first, so that they do not trail at the end.
+    std::vector<std::uint32_t> order(groups.size());
+    std::vector<double> candidates(groups.size());
     for (std::uint32_t e = 0; e < groups.size(); ++e) {
+        const CatalogEntry& entry = inputs.catalog.entries()[e];
+        order[e] = e;
+        candidates[e] = candidatePairs(inputs.geometries[entry.geometryA], inputs.geometries[entry.geometryB]);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t x, std::uint32_t y) { return candidates[x] > candidates[y]; });
+    std::vector<PairChunk> chunks;
+    for (const std::uint32_t e : order) {
         for (std::size_t begin = 0; begin < groups[e].size(); begin += kPairsPerChunk)
             chunks.push_back({e, begin, std::min(groups[e].size(), begin + kPairsPerChunk)});
         stage.entries[e].chunksLeft = (groups[e].size() + kPairsPerChunk - 1) / kPairsPerChunk;
