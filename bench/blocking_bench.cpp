@@ -197,7 +197,11 @@ int runBlocking(const std::vector<std::string>& arguments)
                       formatCount(double(s.raysCast)) + " / " + formatCount(double(s.raysByCore)) + " / " +
                           formatCount(double(s.raysByBounds)),
                       gpuSplit, without, ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
-        std::fprintf(stderr, "done: %s (%.2f s)\n", c.label.c_str(), s.secondsTotal);
+        const gpu::StoreSizes sizes = model.store.sizes();
+        std::fprintf(stderr, "done: %s (%.2f s; store: broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
+                     c.label.c_str(), s.secondsTotal, formatCount(double(sizes.broad)).c_str(),
+                     model.store.storedPairs(), formatCount(double(sizes.dense)).c_str(),
+                     formatCount(double(sizes.depth)).c_str(), formatCount(double(sizes.dual)).c_str());
     }
     std::printf("%s", table.toString().c_str());
     return 0;
