@@ -11,39 +11,56 @@ namespace {
 constexpr std::uint32_t kMagic = 0x4B4C4255;  // "UBLK"
 // 1: broad samples only; 2: directed records with a 5-byte header per mask (both still read);
 // 3: records grouped by moving part, the seven mask encodings packed in 14 bits and a word
-// count only for run lists (about 40% of version 2's bytes).
-constexpr std::uint32_t kVersion = 3;
+// count only for run lists (about 40% of version 2's bytes); 4: broad masks compact too, each
+// with its encoding and, for run lists, a word count (version 3 wrote 12,150 raw bits a pair).
+constexpr std::uint32_t kVersion = 4;
 
+// Collects bytes and hands them to the sink a piece at a time.
 class Writer {
 public:
+    static constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
+
+    explicit Writer(const BlockingStore::ByteSink& sink) : m_sink(sink) { m_bytes.reserve(kPieceBytes); }
     template <typename T>
     void put(const T& value)
     {
-        const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-        m_bytes.insert(m_bytes.end(), p, p + sizeof(T));
+        append(&value, sizeof(T));
     }
-    void putWords(std::span<const std::uint32_t> words)
+    void putWords(std::span<const std::uint32_t> words) { append(words.data(), words.size_bytes()); }
+    void flush()
     {
-        const auto* p = reinterpret_cast<const std::uint8_t*>(words.data());
-        m_bytes.insert(m_bytes.end(), p, p + words.size_bytes());
+        if (!m_bytes.empty())
+            m_sink(m_bytes);
+        m_bytes.clear();
     }
-    std::vector<std::uint8_t> take() { return std::move(m_bytes); }
 
 private:
+    void append(const void* data, std::size_t size)
+    {
+        const auto* p = static_cast<const std::uint8_t*>(data);
+        while (size > 0) {
+            const std::size_t n = std::min(size, kPieceBytes - m_bytes.size());
+            m_bytes.insert(m_bytes.end(), p, p + n);
+            p += n;
+            size -= n;
+            if (m_bytes.size() == kPieceBytes)
+                flush();
+        }
+    }
+
+    const BlockingStore::ByteSink& m_sink;
     std::vector<std::uint8_t> m_bytes;
 };
 
+// Reads `total` bytes from the source's pieces; values may straddle two pieces.
 class Reader {
 public:
-    explicit Reader(std::span<const std::uint8_t> bytes) : m_bytes(bytes) {}
+    Reader(std::uint64_t total, const BlockingStore::ByteSource& source) : m_source(source), m_remaining(total) {}
     template <typename T>
     T get()
     {
-        if (m_offset + sizeof(T) > m_bytes.size())
-            throw StoreFormatError("blocking data is truncated");
         T value;
-        std::memcpy(&value, m_bytes.data() + m_offset, sizeof(T));
-        m_offset += sizeof(T);
+        read(&value, sizeof(T));
         return value;
     }
     // Appends `count` 32-bit words to `out`.
@@ -53,14 +70,42 @@ public:
             throw StoreFormatError("blocking data is truncated");
         const std::size_t at = out.size();
         out.resize(at + count);
-        std::memcpy(out.data() + at, m_bytes.data() + m_offset, count * 4);
-        m_offset += count * 4;
+        read(out.data() + at, count * 4);
     }
-    std::size_t remaining() const { return m_bytes.size() - m_offset; }
+    std::uint64_t remaining() const { return m_remaining; }
+    // Throws unless every byte was read and the source holds no more.
+    void expectEnd()
+    {
+        if (m_remaining != 0 || m_offset < m_piece.size() || !m_source().empty())
+            throw StoreFormatError("blocking data has trailing bytes");
+    }
 
 private:
-    std::span<const std::uint8_t> m_bytes;
+    void read(void* out, std::size_t size)
+    {
+        if (size > m_remaining)
+            throw StoreFormatError("blocking data is truncated");
+        m_remaining -= size;
+        auto* p = static_cast<std::uint8_t*>(out);
+        while (size > 0) {
+            if (m_offset == m_piece.size()) {
+                m_piece = m_source();
+                m_offset = 0;
+                if (m_piece.empty())
+                    throw StoreFormatError("blocking data is truncated");
+            }
+            const std::size_t n = std::min(size, m_piece.size() - m_offset);
+            std::memcpy(p, m_piece.data() + m_offset, n);
+            p += n;
+            size -= n;
+            m_offset += n;
+        }
+    }
+
+    const BlockingStore::ByteSource& m_source;
+    std::span<const std::uint8_t> m_piece;
     std::size_t m_offset = 0;
+    std::uint64_t m_remaining;
 };
 
 // dst bits [to, to + length) |= src bits [from, from + length), a word at a time.
@@ -100,8 +145,39 @@ BlockingStore::BlockingStore(std::uint32_t partCount, int broadResolution)
 
 void BlockingStore::setBroad(std::uint32_t lower, std::uint32_t higher, SampleMask mask)
 {
-    if (mask.any())
-        m_pairs.push_back({lower, higher, std::move(mask)});
+    if (!mask.any())
+        return;
+    const CompactMask compact(mask);
+    appendBroad(lower, higher, compact.encoding(), compact.data());
+}
+
+void BlockingStore::appendBroad(std::uint32_t lower, std::uint32_t higher, MaskEncoding encoding,
+                                std::span<const std::uint32_t> words)
+{
+    m_pairs.push_back({lower, higher, m_broadWords.size(), std::uint32_t(words.size()), encoding});
+    m_broadWords.insert(m_broadWords.end(), words.begin(), words.end());
+}
+
+// Pairs set from several threads arrive in any order: their words follow the sorted pairs
+// afterwards, so that the buffer (and every query's memory traffic) is the same on every run.
+void BlockingStore::layOutBroadInPairOrder()
+{
+    std::uint64_t next = 0;
+    bool inOrder = true;
+    for (const PairEntry& p : m_pairs) {
+        inOrder = inOrder && p.words == next;
+        next += p.wordCount;
+    }
+    if (inOrder && next == m_broadWords.size())
+        return;
+    std::vector<std::uint32_t> words;
+    words.reserve(next);
+    for (PairEntry& p : m_pairs) {
+        const auto first = m_broadWords.begin() + std::ptrdiff_t(p.words);
+        p.words = words.size();
+        words.insert(words.end(), first, first + p.wordCount);
+    }
+    m_broadWords = std::move(words);
 }
 
 void BlockingStore::finish()
@@ -109,6 +185,7 @@ void BlockingStore::finish()
     std::sort(m_pairs.begin(), m_pairs.end(), [](const PairEntry& x, const PairEntry& y) {
         return std::tie(x.lower, x.higher) < std::tie(y.lower, y.higher);
     });
+    layOutBroadInPairOrder();
     m_neighbours.assign(m_partCount, {});
     for (std::uint32_t i = 0; i < m_pairs.size(); ++i) {
         m_neighbours[m_pairs[i].lower].push_back({m_pairs[i].higher, i});
@@ -118,7 +195,7 @@ void BlockingStore::finish()
     // the first neighbours (the antipodal remap keeps a mask's count).
     std::vector<std::uint32_t> blocked(m_pairs.size());
     for (std::uint32_t i = 0; i < m_pairs.size(); ++i)
-        blocked[i] = m_pairs[i].broad.count();
+        blocked[i] = broadView(m_pairs[i]).count();
     for (std::vector<Neighbour>& list : m_neighbours)
         std::sort(list.begin(), list.end(), [&](const Neighbour& x, const Neighbour& y) {
             return blocked[x.pair] != blocked[y.pair] ? blocked[x.pair] > blocked[y.pair] : x.other < y.other;
@@ -223,8 +300,7 @@ SampleMask BlockingStore::freeBroadSamples(std::span<const std::uint32_t> member
 StoreSizes BlockingStore::sizes() const
 {
     StoreSizes sizes;
-    for (const PairEntry& p : m_pairs)
-        sizes.broad += sizeof(PairEntry) + p.broad.words().size() * sizeof(std::uint64_t);
+    sizes.broad = m_pairs.size() * sizeof(PairEntry) + m_broadWords.size() * sizeof(std::uint32_t);
     // A record's entry counts as depth (blocker, flags, offsets); its words as dense or dual.
     for (const DirectedRecord r : m_records.range()) {
         for (int k = 0; k < 6; ++k)
@@ -253,7 +329,7 @@ bool BlockingStore::broadBlocked(std::uint32_t moving, std::uint32_t blocker, st
     const PairEntry* pair = findPair(moving, blocker);
     if (!pair)
         return false;
-    return pair->broad.test(moving == pair->lower ? sample : m_broad.antipode(sample));
+    return broadView(*pair).test(moving == pair->lower ? sample : m_broad.antipode(sample));
 }
 
 std::vector<std::uint32_t> BlockingStore::broadBlockers(std::uint32_t moving, std::uint32_t sample,
@@ -264,7 +340,7 @@ std::vector<std::uint32_t> BlockingStore::broadBlockers(std::uint32_t moving, st
         if (!present.empty() && !present[n.other])
             continue;
         const PairEntry& pair = m_pairs[n.pair];
-        if (pair.broad.test(moving == pair.lower ? sample : m_broad.antipode(sample)))
+        if (broadView(pair).test(moving == pair.lower ? sample : m_broad.antipode(sample)))
             blockers.push_back(n.other);
     }
     std::sort(blockers.begin(), blockers.end());
@@ -277,7 +353,7 @@ bool BlockingStore::anyBroadBlocker(std::uint32_t moving, std::uint32_t sample, 
         if (!present.empty() && !present[n.other])
             continue;
         const PairEntry& pair = m_pairs[n.pair];
-        if (pair.broad.test(moving == pair.lower ? sample : m_broad.antipode(sample)))
+        if (broadView(pair).test(moving == pair.lower ? sample : m_broad.antipode(sample)))
             return true;
     }
     return false;
@@ -289,9 +365,10 @@ SampleMask BlockingStore::broadMask(std::uint32_t moving, std::uint32_t blocker)
     const PairEntry* pair = findPair(moving, blocker);
     if (!pair)
         return mask;
+    const MaskView stored = broadView(*pair);
     if (moving == pair->lower)
-        return pair->broad;
-    orAntipodal(pair->broad, m_broad, mask);
+        return stored.expand();
+    orAntipodal(stored.expand(), m_broad, mask);
     return mask;
 }
 
@@ -317,7 +394,7 @@ SampleMask BlockingStore::freeBroadSamples(std::uint32_t moving, const std::vect
         if (!present.empty() && !present[n.other])
             continue;
         const PairEntry& pair = m_pairs[n.pair];
-        (moving == pair.lower ? blocked : reversed) |= pair.broad;
+        broadView(pair).orInto(moving == pair.lower ? blocked : reversed);
         if (++ored == nextCheck) {
             nextCheck *= 2;
             SampleMask both = blocked;
@@ -474,43 +551,108 @@ void readDirectedV3(Reader& in, std::uint32_t parts, DirectedRecords& flat, std:
         }
 }
 
+// Broad pairs as versions 1 to 3 wrote them: the pair, then its mask's raw 64-bit words.
+template <typename Append>
+void readBroadRaw(Reader& in, std::uint32_t samples, Append append)
+{
+    const std::uint64_t pairs = in.get<std::uint64_t>();
+    const std::size_t words = (samples + 63) / 64;
+    if (pairs > in.remaining() / (8 + 8 * words))
+        throw StoreFormatError("blocking data is truncated");
+    SampleMask mask(samples);
+    for (std::uint64_t i = 0; i < pairs; ++i) {
+        const std::uint32_t lower = in.get<std::uint32_t>(), higher = in.get<std::uint32_t>();
+        for (std::size_t w = 0; w < words; ++w)
+            mask.words()[w] = in.get<std::uint64_t>();
+        if (const std::uint32_t tail = samples & 63; tail != 0 && mask.words().back() >> tail != 0)
+            throw StoreFormatError("blocking data is corrupt (bits past the mask's end)");
+        const CompactMask compact(mask);
+        append(lower, higher, compact.encoding(), compact.data());
+    }
+}
+
+// Version 4: the pair, its mask's encoding, a word count for a run list, then the words.
+template <typename Append>
+void readBroadCompact(Reader& in, std::uint32_t samples, Append append)
+{
+    const std::uint64_t pairs = in.get<std::uint64_t>();
+    if (pairs > in.remaining() / 9)
+        throw StoreFormatError("blocking data is truncated");
+    const std::uint32_t bitWords = (samples + 31) / 32;
+    std::vector<std::uint32_t> words;
+    for (std::uint64_t i = 0; i < pairs; ++i) {
+        const std::uint32_t lower = in.get<std::uint32_t>(), higher = in.get<std::uint32_t>();
+        const std::uint8_t encoding = in.get<std::uint8_t>();
+        if (encoding > std::uint8_t(MaskEncoding::Runs))
+            throw StoreFormatError("blocking data is corrupt (unknown mask encoding)");
+        const MaskEncoding e = MaskEncoding(encoding);
+        const std::uint32_t count = e == MaskEncoding::Bits   ? bitWords
+                                    : e == MaskEncoding::Runs ? in.get<std::uint32_t>()
+                                                              : 0;
+        words.clear();
+        in.getWords(count, words);
+        MaskView::validate(e, samples, words);
+        append(lower, higher, e, words);
+    }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> BlockingStore::serialize() const
 {
-    Writer out;
+    std::vector<std::uint8_t> bytes;
+    serialize([&bytes](std::span<const std::uint8_t> piece) { bytes.insert(bytes.end(), piece.begin(), piece.end()); });
+    return bytes;
+}
+
+void BlockingStore::serialize(const ByteSink& sink) const
+{
+    Writer out(sink);
     out.put(kMagic);
     out.put(kVersion);
     out.put(m_partCount);
     out.put(std::int32_t(m_broad.resolution()));
     out.put(std::uint64_t(m_pairs.size()));
     for (const PairEntry& p : m_pairs) {
+        const MaskView mask = broadView(p);
         out.put(p.lower);
         out.put(p.higher);
-        for (std::uint64_t w : p.broad.words())
-            out.put(w);
+        out.put(std::uint8_t(mask.encoding()));
+        if (mask.encoding() == MaskEncoding::Runs)
+            out.put(std::uint32_t(mask.data().size()));
+        out.putWords(mask.data());
     }
     // Motion samples: the layout, the parts' axes, then the directed records.
     out.put(std::uint8_t(hasMotionSamples() ? 1 : 0));
-    if (!hasMotionSamples())
-        return out.take();
-    out.put(std::int32_t(m_layout.cone.resolution()));
-    out.put(m_layout.cone.halfAngle());
-    out.put(std::int32_t(m_layout.dualMidpoints));
-    out.put(m_layout.diameter);
-    for (const MotionAxes& a : m_axes) {
-        for (int i = 0; i < 9; ++i)
-            out.put(a.axes(i % 3, i / 3));
-        for (int i = 0; i < 3; ++i)
-            out.put(a.extent[i]);
+    if (hasMotionSamples()) {
+        out.put(std::int32_t(m_layout.cone.resolution()));
+        out.put(m_layout.cone.halfAngle());
+        out.put(std::int32_t(m_layout.dualMidpoints));
+        out.put(m_layout.diameter);
+        for (const MotionAxes& a : m_axes) {
+            for (int i = 0; i < 9; ++i)
+                out.put(a.axes(i % 3, i / 3));
+            for (int i = 0; i < 3; ++i)
+                out.put(a.extent[i]);
+        }
+        writeDirectedV3(out, m_partCount, m_firstRecord, m_records);
     }
-    writeDirectedV3(out, m_partCount, m_firstRecord, m_records);
-    return out.take();
+    out.flush();
 }
 
 BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
 {
-    Reader in(bytes);
+    bool handedOut = false;
+    return deserialize(bytes.size(), [&]() {
+        const bool first = !handedOut;
+        handedOut = true;
+        return first ? bytes : std::span<const std::uint8_t>();
+    });
+}
+
+BlockingStore BlockingStore::deserialize(std::uint64_t totalBytes, const ByteSource& source)
+{
+    Reader in(totalBytes, source);
     if (in.get<std::uint32_t>() != kMagic)
         throw StoreFormatError("blocking data has an unknown format");
     const std::uint32_t version = in.get<std::uint32_t>();
@@ -524,22 +666,20 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
     if (parts > (1u << 24))
         throw StoreFormatError("blocking data is corrupt (part count)");
     BlockingStore store(parts, resolution);
-    const std::uint64_t pairs = in.get<std::uint64_t>();
-    const std::size_t words = (store.m_broad.sampleCount() + 63) / 64;
-    if (pairs > in.remaining() / (8 + 8 * words))
-        throw StoreFormatError("blocking data is truncated");
+    // Untouched capacity costs address space only; finish() then need not copy the words.
+    store.m_broadWords.reserve(in.remaining() / 4);
     std::uint32_t previousLower = 0, previousHigher = 0;
-    for (std::uint64_t i = 0; i < pairs; ++i) {
-        PairEntry entry{in.get<std::uint32_t>(), in.get<std::uint32_t>(), SampleMask(store.m_broad.sampleCount())};
-        if (entry.lower >= entry.higher || entry.higher >= parts ||
-            (i > 0 && std::tie(entry.lower, entry.higher) <= std::tie(previousLower, previousHigher)))
+    const auto append = [&](std::uint32_t lower, std::uint32_t higher, MaskEncoding encoding,
+                            std::span<const std::uint32_t> words) {
+        if (lower >= higher || higher >= parts ||
+            (!store.m_pairs.empty() && std::tie(lower, higher) <= std::tie(previousLower, previousHigher)))
             throw StoreFormatError("blocking data is corrupt (pair out of order or range)");
-        previousLower = entry.lower;
-        previousHigher = entry.higher;
-        for (std::size_t w = 0; w < words; ++w)
-            entry.broad.words()[w] = in.get<std::uint64_t>();
-        store.m_pairs.push_back(std::move(entry));
-    }
+        previousLower = lower;
+        previousHigher = higher;
+        store.appendBroad(lower, higher, encoding, words);
+    };
+    (version < 4 ? readBroadRaw<decltype(append)> : readBroadCompact<decltype(append)>)(in, store.m_broad.sampleCount(),
+                                                                                        append);
     if (version >= 2 && in.get<std::uint8_t>() != 0) {
         const std::int32_t dense = in.get<std::int32_t>();
         const double angle = in.get<double>();
@@ -564,11 +704,28 @@ BlockingStore BlockingStore::deserialize(std::span<const std::uint8_t> bytes)
         // Straight into the flat layout: no allocation per record.
         (version == 2 ? readDirectedV2 : readDirectedV3)(in, parts, store.m_records, store.m_firstRecord);
     }
-    if (in.remaining() != 0)
-        throw StoreFormatError("blocking data has trailing bytes");
+    in.expectEnd();
     store.finish();
     return store;
 }
+
+namespace {
+
+// One encoding reads one way only (runs are disjoint and apart, bits past the end clear); masks
+// of a hand-built file may still choose another encoding for the same bits.
+bool sameBits(const MaskView& x, const MaskView& y)
+{
+    if (x.size() != y.size())
+        return false;
+    if (x.encoding() == y.encoding())
+        return std::equal(x.data().begin(), x.data().end(), y.data().begin(), y.data().end());
+    for (std::uint32_t w = 0; w < (x.size() + 63) / 64; ++w)
+        if (x.word(w) != y.word(w))
+            return false;
+    return true;
+}
+
+}  // namespace
 
 bool BlockingStore::operator==(const BlockingStore& other) const
 {
@@ -577,7 +734,7 @@ bool BlockingStore::operator==(const BlockingStore& other) const
         return false;
     for (std::size_t i = 0; i < m_pairs.size(); ++i)
         if (m_pairs[i].lower != other.m_pairs[i].lower || m_pairs[i].higher != other.m_pairs[i].higher ||
-            !(m_pairs[i].broad == other.m_pairs[i].broad))
+            !sameBits(broadView(m_pairs[i]), other.broadView(other.m_pairs[i])))
             return false;
     if (m_axes.size() != other.m_axes.size() || m_layout.cone.resolution() != other.m_layout.cone.resolution() ||
         m_layout.cone.halfAngle() != other.m_layout.cone.halfAngle() ||
@@ -614,15 +771,15 @@ void compareMasks(const SampleMask& x, const SampleMask& y, std::size_t& compare
 }
 
 // Walks two lists sorted by `key`, calling both(x, y), left(x) or right(y).
-template <typename List, typename Key, typename Both, typename One>
-void mergeWalk(const List& xs, const List& ys, Key key, Both both, One one)
+template <typename List, typename Key, typename Both, typename Left, typename Right>
+void mergeWalk(const List& xs, const List& ys, Key key, Both both, Left left, Right right)
 {
     std::size_t i = 0, j = 0;
     while (i < xs.size() || j < ys.size()) {
         if (j == ys.size() || (i < xs.size() && key(xs[i]) < key(ys[j])))
-            one(xs[i++]);
+            left(xs[i++]);
         else if (i == xs.size() || key(ys[j]) < key(xs[i]))
-            one(ys[j++]);
+            right(ys[j++]);
         else
             both(xs[i++], ys[j++]);
     }
@@ -636,8 +793,11 @@ StoreDifferences BlockingStore::differences(const BlockingStore& other) const
     const SampleMask noBroad(m_broad.sampleCount());
     mergeWalk(
         m_pairs, other.m_pairs, [](const PairEntry& p) { return std::make_pair(p.lower, p.higher); },
-        [&](const PairEntry& x, const PairEntry& y) { compareMasks(x.broad, y.broad, d.compared, d.broad); },
-        [&](const PairEntry& x) { compareMasks(x.broad, noBroad, d.compared, d.broad); });
+        [&](const PairEntry& x, const PairEntry& y) {
+            compareMasks(broadView(x).expand(), other.broadView(y).expand(), d.compared, d.broad);
+        },
+        [&](const PairEntry& x) { compareMasks(broadView(x).expand(), noBroad, d.compared, d.broad); },
+        [&](const PairEntry& y) { compareMasks(other.broadView(y).expand(), noBroad, d.compared, d.broad); });
     // A record missing on one side compares with one that blocks nothing.
     const SampleMask noCone(m_layout.cone.sampleCount()), noDual(m_layout.dualSampleCount());
     const auto expand = [](const DirectedRecord* r, const MaskView& m, const SampleMask& none) {
@@ -659,7 +819,8 @@ StoreDifferences BlockingStore::differences(const BlockingStore& other) const
         mergeWalk(
             partRecords(p), other.partRecords(p), [](const DirectedRecord& r) { return r.blocker(); },
             [&](const DirectedRecord& x, const DirectedRecord& y) { compareRecords(&x, &y); },
-            [&](const DirectedRecord& r) { compareRecords(&r, nullptr); });
+            [&](const DirectedRecord& x) { compareRecords(&x, nullptr); },
+            [&](const DirectedRecord& y) { compareRecords(nullptr, &y); });
     return d;
 }
 

@@ -94,6 +94,9 @@ void MaskView::validate(Encoding encoding, std::uint32_t size, std::span<const s
     case Encoding::Bits:
         if (data.size() != (std::size_t(size) + 31) / 32)
             throw StoreFormatError("blocking data is corrupt (bit mask of the wrong length)");
+        // Bits past the size stay clear: word() and orInto() hand the last word out whole.
+        if (size % 32 != 0 && data.back() >> (size % 32) != 0)
+            throw StoreFormatError("blocking data is corrupt (bits past the mask's end)");
         return;
     case Encoding::Runs: {
         if (data.size() % 2 != 0 || data.empty())
@@ -140,6 +143,29 @@ std::uint64_t bitRange(std::uint64_t base, std::uint64_t first, std::uint64_t en
 }
 
 }  // namespace
+
+std::uint32_t MaskView::count() const
+{
+    switch (m_encoding) {
+    case Encoding::Empty:
+        return 0;
+    case Encoding::Full:
+        return m_size;
+    case Encoding::Bits: {
+        std::uint32_t n = 0;
+        for (std::uint32_t w : m_data)
+            n += std::uint32_t(std::popcount(w));
+        return n;
+    }
+    case Encoding::Runs: {
+        std::uint32_t n = 0;
+        for (std::size_t r = 1; r < m_data.size(); r += 2)
+            n += m_data[r];
+        return n;
+    }
+    }
+    return 0;
+}
 
 bool MaskView::test(std::uint32_t i) const
 {

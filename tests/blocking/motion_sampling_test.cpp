@@ -303,6 +303,58 @@ TEST(MotionSampling, StoreSerializesAndRejectsDamage)
     EXPECT_EQ(sizes.total, model.store.byteSize());
 }
 
+// The bytes versions 2 and 3 of the store begin with: the header, every broad pair's raw
+// 64-bit words, then the motion layout and the parts' axes.
+std::vector<std::uint8_t> oldStorePrefix(const BlockingStore& store, std::uint32_t version)
+{
+    std::vector<std::uint8_t> bytes;
+    const auto put = [&bytes](const auto& value) {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
+        bytes.insert(bytes.end(), p, p + sizeof value);
+    };
+    put(std::uint32_t(0x4B4C4255));
+    put(version);
+    put(store.partCount());
+    put(std::int32_t(store.broadSampler().resolution()));
+    put(std::uint64_t(store.storedPairs()));
+    for (std::uint32_t lower = 0; lower < store.partCount(); ++lower)
+        for (std::uint32_t higher : store.broadPartners(lower))
+            if (higher > lower) {
+                put(lower);
+                put(higher);
+                const SampleMask mask = store.broadMask(lower, higher);
+                for (std::uint64_t w : mask.words())
+                    put(w);
+            }
+    put(std::uint8_t(1));
+    const MotionLayout& layout = store.motionLayout();
+    put(std::int32_t(layout.cone.resolution()));
+    put(layout.cone.halfAngle());
+    put(std::int32_t(layout.dualMidpoints));
+    put(layout.diameter);
+    for (std::uint32_t p = 0; p < store.partCount(); ++p) {
+        for (int i = 0; i < 9; ++i)
+            put(store.axes(p).axes(i % 3, i / 3));
+        for (int i = 0; i < 3; ++i)
+            put(store.axes(p).extent[i]);
+    }
+    return bytes;
+}
+
+// Version 4's bytes of the broad pairs (what follows the 24-byte header, which ends with their
+// count, up to the motion flag).
+std::size_t compactBroadBytes(const BlockingStore& store)
+{
+    std::size_t bytes = 0;
+    for (std::uint32_t lower = 0; lower < store.partCount(); ++lower)
+        for (std::uint32_t higher : store.broadPartners(lower))
+            if (higher > lower) {
+                const CompactMask mask(store.broadMask(lower, higher));
+                bytes += 9 + (mask.encoding() == MaskEncoding::Runs ? 4 : 0) + 4 * mask.data().size();
+            }
+    return bytes;
+}
+
 // Projects saved with version 2 of the store (a 5-byte header per mask) still open, to the same
 // store; their truncations are refused.
 TEST(MotionSampling, StoreReadsVersion2)
@@ -311,16 +363,11 @@ TEST(MotionSampling, StoreReadsVersion2)
     const BlockingModel model = preprocess(randomScene(random, 5), motionSettings());
     const BlockingStore& store = model.store;
     ASSERT_GT(store.storedDirectedPairs(), 0u);
-    std::vector<std::uint8_t> bytes = store.serialize();
+    std::vector<std::uint8_t> bytes = oldStorePrefix(store, 2);
     const auto put = [&bytes](const auto& value) {
         const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
         bytes.insert(bytes.end(), p, p + sizeof value);
     };
-    // Versions 2 and 3 agree up to the directed records.
-    const std::size_t broadWords = (store.broadSampler().sampleCount() + 63) / 64;
-    bytes.resize(24 + store.storedPairs() * (8 + 8 * broadWords) + 1 + 24 + store.partCount() * 96);
-    const std::uint32_t version = 2;
-    std::memcpy(bytes.data() + 4, &version, 4);
     put(std::uint64_t(store.storedDirectedPairs()));
     for (std::uint32_t moving = 0; moving < store.partCount(); ++moving)
         for (const DirectedRecord r : store.motions(moving).records()) {
@@ -345,9 +392,54 @@ TEST(MotionSampling, StoreReadsVersion2)
     EXPECT_GT(bytes.size(), store.serialize().size());
     for (std::size_t cut : {bytes.size() / 2, bytes.size() - 1})
         EXPECT_THROW(BlockingStore::deserialize(std::span(bytes.data(), cut)), StoreFormatError) << cut;
-    const std::uint32_t unknown = 4;
+    const std::uint32_t unknown = 99;
     std::memcpy(bytes.data() + 4, &unknown, 4);
     EXPECT_THROW(BlockingStore::deserialize(bytes), StoreFormatError);
+}
+
+// Version 3 (raw broad words, directed records as version 4 writes them) still opens, to the
+// same store; version 4 is smaller.
+TEST(MotionSampling, StoreReadsVersion3)
+{
+    std::mt19937 random(59);
+    const BlockingModel model = preprocess(randomScene(random, 5), motionSettings());
+    const BlockingStore& store = model.store;
+    ASSERT_GT(store.storedPairs(), 0u);
+    const std::vector<std::uint8_t> current = store.serialize();
+    std::vector<std::uint8_t> bytes = oldStorePrefix(store, 3);
+    const std::size_t directed = 24 + compactBroadBytes(store) + 1 + 24 + store.partCount() * 96;
+    ASSERT_LT(directed, current.size());
+    bytes.insert(bytes.end(), current.begin() + std::ptrdiff_t(directed), current.end());
+    EXPECT_EQ(BlockingStore::deserialize(bytes), store);
+    EXPECT_GT(bytes.size(), current.size());
+    for (std::size_t cut : {std::size_t(30), bytes.size() / 2, bytes.size() - 1})
+        EXPECT_THROW(BlockingStore::deserialize(std::span(bytes.data(), cut)), StoreFormatError) << cut;
+}
+
+// The pieces a sink receives are the bytes serialize() returns; a store read from pieces cut
+// anywhere (here a few bytes each, so values straddle them) is the same store.
+TEST(MotionSampling, StoreStreamsInPieces)
+{
+    std::mt19937 random(61);
+    const BlockingModel model = preprocess(randomScene(random, 5), motionSettings());
+    const std::vector<std::uint8_t> bytes = model.store.serialize();
+    std::vector<std::uint8_t> streamed;
+    model.store.serialize(
+        [&](std::span<const std::uint8_t> piece) { streamed.insert(streamed.end(), piece.begin(), piece.end()); });
+    EXPECT_EQ(streamed, bytes);
+    const auto readInPieces = [&](std::size_t pieceBytes, std::size_t available, std::uint64_t total) {
+        std::size_t at = 0;
+        return BlockingStore::deserialize(total, [&]() {
+            const std::size_t n = std::min(pieceBytes, available - at);
+            at += n;
+            return std::span<const std::uint8_t>(bytes.data() + at - n, n);
+        });
+    };
+    for (std::size_t pieceBytes : {std::size_t(1), std::size_t(3), std::size_t(1000)})
+        EXPECT_EQ(readInPieces(pieceBytes, bytes.size(), bytes.size()), model.store) << pieceBytes;
+    // Fewer bytes than announced, or more, are refused.
+    EXPECT_THROW(readInPieces(7, bytes.size() - 5, bytes.size()), StoreFormatError);
+    EXPECT_THROW(readInPieces(7, bytes.size(), bytes.size() - 5), StoreFormatError);
 }
 
 TEST(CompactMask, EncodingsRoundTrip)

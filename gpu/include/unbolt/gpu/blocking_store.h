@@ -1,6 +1,7 @@
 // The compact blocking store: per pair of parts, which sampled motions of one are blocked by
 // the other. Only pairs that block something are kept. Broad samples are stored for the lower
-// part index moving; the other order is the antipodal remap (C_BA = −C_AB). Dense cones, depths
+// part index moving, each pair's mask compact (empty, full, bits or runs) in one flat buffer;
+// the other order is the antipodal remap (C_BA = −C_AB). Dense cones, depths
 // and dual midpoints depend on the moving part's own principal frame, so they are stored per
 // ordered pair (flat DirectedRecords, by moving part, then blocker) and answered through
 // MotionQueries.
@@ -11,6 +12,7 @@
 #include "unbolt/gpu/sample_mask.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -81,6 +83,14 @@ public:
 
     std::vector<std::uint8_t> serialize() const;
     static BlockingStore deserialize(std::span<const std::uint8_t> bytes);
+    // The same bytes handed to `sink` a piece at a time (about a megabyte each), so that a
+    // store of gigabytes is never held twice in memory.
+    using ByteSink = std::function<void(std::span<const std::uint8_t>)>;
+    void serialize(const ByteSink& sink) const;
+    // Reads `totalBytes` bytes from `source`, which returns the next piece on each call (valid
+    // until the next call; empty once there is no more). Pieces may split values anywhere.
+    using ByteSource = std::function<std::span<const std::uint8_t>()>;
+    static BlockingStore deserialize(std::uint64_t totalBytes, const ByteSource& source);
 
     bool operator==(const BlockingStore& other) const;
     // Equal up to depths within `depthTolerance` (relative to the assembly diameter): stores
@@ -92,17 +102,29 @@ public:
 private:
     struct PairEntry {
         std::uint32_t lower, higher;
-        SampleMask broad;
+        std::uint64_t words;  // first word of the compact mask in m_broadWords
+        std::uint32_t wordCount;
+        MaskEncoding encoding;
     };
     struct Neighbour {
         std::uint32_t other;
         std::uint32_t pair;  // index into m_pairs
     };
     const PairEntry* findPair(std::uint32_t a, std::uint32_t b) const;
+    MaskView broadView(const PairEntry& pair) const
+    {
+        return {pair.encoding, m_broad.sampleCount(),
+                std::span<const std::uint32_t>(m_broadWords.data() + pair.words, pair.wordCount)};
+    }
+    // Appends a pair as setBroad does, an empty mask included (old files may hold them).
+    void appendBroad(std::uint32_t lower, std::uint32_t higher, MaskEncoding encoding,
+                     std::span<const std::uint32_t> words);
+    void layOutBroadInPairOrder();
 
     std::uint32_t m_partCount = 0;
     CubeMapSampler m_broad{0};
     std::vector<PairEntry> m_pairs;                    // sorted by (lower, higher) after finish()
+    std::vector<std::uint32_t> m_broadWords;           // the pairs' mask words, in pair order after finish()
     std::vector<std::vector<Neighbour>> m_neighbours;  // per part, the pairs that block most first
     DirectedRecordRange partRecords(std::uint32_t moving) const;
 

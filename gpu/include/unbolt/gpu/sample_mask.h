@@ -59,6 +59,7 @@ public:
     std::uint32_t size() const { return m_size; }
     std::span<const std::uint32_t> data() const { return m_data; }
     bool any() const { return m_encoding != Encoding::Empty; }
+    std::uint32_t count() const;  // set bits
     bool test(std::uint32_t i) const;
     // Bits 64·w … 64·w + 63 (those past size() clear), as SampleMask::words() holds them.
     std::uint64_t word(std::uint32_t w) const;
