@@ -97,12 +97,12 @@ void checkVersion(Database& db, const QString& path)
                                    .arg(version)
                                    .arg(kProjectSchemaVersion)
                                    .toStdString());
-    if (version < kProjectSchemaVersion)
+    if (version < kOldestReadableSchemaVersion)
         throw ProjectFileError(tr("%1: made by an older Unbolt (schema version %2; this version reads %3): "
                                   "preprocess the model again")
                                    .arg(path)
                                    .arg(version)
-                                   .arg(kProjectSchemaVersion)
+                                   .arg(kOldestReadableSchemaVersion)
                                    .toStdString());
 }
 
@@ -145,7 +145,7 @@ enum class Rewrite { Changed, All };
 
 // Writes `data` into the open database: the document always, the model and the blocking data
 // when `rewrite` is All or their revision in the file differs.
-void saveInto(Database& db, const ProjectData& data, Rewrite rewrite)
+void saveInto(Database& db, const ProjectData& data, Rewrite rewrite, std::size_t storeChunkBytes = kStoreChunkBytes)
 {
     inTransaction(db, [&] {
         sections::writeMeta(db);
@@ -154,7 +154,7 @@ void saveInto(Database& db, const ProjectData& data, Rewrite rewrite)
             sections::writeModel(db, data);
         const QString blockingRevision = data.blocking ? data.blockingRevision : QString();
         if (all || sections::sectionRevision(db, "blocking") != blockingRevision)
-            sections::writeBlocking(db, data);
+            sections::writeBlocking(db, data, storeChunkBytes);
         sections::writeDocument(db, data);
     });
 }
@@ -247,9 +247,9 @@ ProjectData readProjectFile(const QString& path)
     }
 }
 
-void writeProjectFile(const QString& path, const ProjectData& data)
+void writeProjectFile(const QString& path, const ProjectData& data, std::size_t storeChunkBytes)
 {
-    writeBeside(path, wantsBigPages(data), [&](Database& db) { saveInto(db, data, Rewrite::All); });
+    writeBeside(path, wantsBigPages(data), [&](Database& db) { saveInto(db, data, Rewrite::All, storeChunkBytes); });
 }
 
 void saveProjectFile(const QString& path, const ProjectData& data)

@@ -34,6 +34,8 @@ const char* const kSchema[] = {
     // blocking data
     "CREATE TABLE IF NOT EXISTS blocking (id INTEGER PRIMARY KEY CHECK (id = 1), settings TEXT NOT NULL, "
     "statistics TEXT NOT NULL, reports TEXT NOT NULL, store BLOB NOT NULL, contacts BLOB NOT NULL)",
+    // a store bigger than one chunk, in order (blocking.store is then empty); schema version 3
+    "CREATE TABLE IF NOT EXISTS blocking_chunks (id INTEGER PRIMARY KEY, bytes BLOB NOT NULL)",
     // document
     "CREATE TABLE IF NOT EXISTS parts (id INTEGER PRIMARY KEY REFERENCES placements(id), name TEXT NOT NULL, "
     "colour BLOB NOT NULL, visible INTEGER NOT NULL)",
@@ -333,9 +335,80 @@ void writeModel(Database& db, const ProjectData& data)
     storeSection(db, "model", data.modelRevision, hash);
 }
 
-void writeBlocking(Database& db, const ProjectData& data)
+namespace {
+
+// Streams the store into rows of blocking_chunks of `chunkBytes` each (the last shorter), fed
+// to `hash` in order. A store that fits in one chunk never reaches the table: one() hands it
+// to the blocking row, as files have held it since schema version 1.
+class StoreChunks {
+public:
+    StoreChunks(Database& db, std::size_t chunkBytes, ContentHash& hash)
+        : m_insert(db, "INSERT INTO blocking_chunks (id, bytes) VALUES (?, ?)"), m_chunkBytes(chunkBytes)
+    {
+        m_insert.hashInto(&hash);
+        m_chunk.reserve(chunkBytes);
+    }
+    void add(std::span<const std::uint8_t> piece)
+    {
+        while (!piece.empty()) {
+            if (m_chunk.size() == m_chunkBytes)
+                insertChunk();
+            const std::size_t n = std::min(piece.size(), m_chunkBytes - m_chunk.size());
+            m_chunk.insert(m_chunk.end(), piece.begin(), piece.begin() + std::ptrdiff_t(n));
+            piece = piece.subspan(n);
+        }
+    }
+    // The whole store when it took one chunk; otherwise writes the last chunk and returns none.
+    std::span<const std::uint8_t> one()
+    {
+        if (m_rows == 0)
+            return m_chunk;
+        insertChunk();
+        return {};
+    }
+
+private:
+    void insertChunk()
+    {
+        m_insert.bind(1, m_rows++).bind(2, std::span<const std::uint8_t>(m_chunk)).run();
+        m_chunk.clear();
+    }
+
+    Statement m_insert;
+    std::size_t m_chunkBytes;
+    std::vector<std::uint8_t> m_chunk;
+    std::int64_t m_rows = 0;
+};
+
+// Hashes every chunk of the store into `hash`; returns their total size.
+std::uint64_t hashStoreChunks(Database& db, ContentHash& hash)
 {
-    clear(db, {"blocking"});
+    Statement table(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'blocking_chunks'");
+    if (!table.next())
+        throw DamagedSection{tr("a part of the blocking data is missing")};
+    Statement chunks(db, "SELECT id, bytes FROM blocking_chunks ORDER BY id");
+    chunks.hashInto(&hash);
+    std::uint64_t total = 0;
+    for (std::int64_t expected = 0; chunks.next(); ++expected) {
+        if (chunks.integer(0) != expected)
+            throw DamagedSection{tr("a part of the blocking data is missing")};
+        total += chunks.blob(1).size();
+    }
+    return total;
+}
+
+gpu::BlockingStore readStoreChunks(Database& db, std::uint64_t totalBytes)
+{
+    Statement chunks(db, "SELECT bytes FROM blocking_chunks ORDER BY id");
+    return gpu::BlockingStore::deserialize(
+        totalBytes, [&chunks]() { return chunks.next() ? chunks.blob(0) : std::span<const std::uint8_t>(); });
+}
+
+}  // namespace
+
+void writeBlocking(Database& db, const ProjectData& data, std::size_t storeChunkBytes)
+{
+    clear(db, {"blocking", "blocking_chunks"});
     ContentHash hash;
     if (data.blocking) {
         const BlockingData& b = *data.blocking;
@@ -357,16 +430,22 @@ void writeBlocking(Database& db, const ProjectData& data)
         QJsonArray overlaps;
         for (const gpu::OverlapReport& o : b.overlaps)
             overlaps.append(QJsonArray{qint64(o.a), qint64(o.b), number(o.depth)});
-        const std::vector<std::uint8_t> store = b.store.serialize();
+        // The chunks' hash joins the row's after it, as the reader can only check it then.
+        ContentHash chunkHash;
+        StoreChunks chunks(db, storeChunkBytes, chunkHash);
+        b.store.serialize([&chunks](std::span<const std::uint8_t> piece) { chunks.add(piece); });
+        const std::span<const std::uint8_t> store = chunks.one();
         const std::vector<std::uint8_t> contacts = gpu::serializeContacts(b.contacts);
         Statement s(db, "INSERT INTO blocking VALUES (1, ?, ?, ?, ?, ?)");
         s.hashInto(&hash)
             .bind(1, json(settings))
             .bind(2, json(statisticsJson(b.statistics)))
             .bind(3, json({{QStringLiteral("geometries"), reports}, {QStringLiteral("overlaps"), overlaps}}))
-            .bind(4, std::span<const std::uint8_t>(store))
+            .bind(4, store)
             .bind(5, std::span<const std::uint8_t>(contacts))
             .run();
+        if (store.empty())
+            hash.add(chunkHash.value());
     }
     storeSection(db, "blocking", data.blocking ? data.blockingRevision : QString(), hash);
 }
@@ -706,6 +785,13 @@ void readBlocking(Database& db, ProjectData& data)
     b.statistics = statisticsFromJson(parseJson(s.text(1)));
     const QJsonObject reports = parseJson(s.text(2));
     const std::span<const std::uint8_t> store = s.blob(3), contacts = s.blob(4);
+    // An empty store: it is in blocking_chunks (a table files before schema version 3 lack).
+    std::uint64_t chunkedBytes = 0;
+    if (store.empty()) {
+        ContentHash chunkHash;
+        chunkedBytes = hashStoreChunks(db, chunkHash);
+        hash.add(chunkHash.value());
+    }
     // The checksum first: the decoders below then only ever see the bytes that were written.
     checkHash(db, "blocking", hash);
     for (const QJsonValue& v : reports[QStringLiteral("geometries")].toArray()) {
@@ -722,7 +808,7 @@ void readBlocking(Database& db, ProjectData& data)
             {std::uint32_t(o[0].toInteger()), std::uint32_t(o[1].toInteger()), o[2].toString().toDouble()});
     }
     try {
-        b.store = gpu::BlockingStore::deserialize(store);
+        b.store = store.empty() ? readStoreChunks(db, chunkedBytes) : gpu::BlockingStore::deserialize(store);
         b.contacts = gpu::deserializeContacts(contacts);
     } catch (const gpu::StoreFormatError& error) {
         throw DamagedSection{QString::fromUtf8(error.what())};

@@ -34,7 +34,8 @@ std::optional<QString> metaValue(sqlite::Database& db, const QString& key);
 std::optional<QString> sectionRevision(sqlite::Database& db, const char* section);
 
 void writeModel(sqlite::Database& db, const ProjectData& data);
-void writeBlocking(sqlite::Database& db, const ProjectData& data);
+// The store goes into rows of at most `storeChunkBytes` (one blob when it fits in one).
+void writeBlocking(sqlite::Database& db, const ProjectData& data, std::size_t storeChunkBytes);
 void writeDocument(sqlite::Database& db, const ProjectData& data);
 
 // Readers throw DamagedSection (or SqliteFailure). readDocument needs the model read first.

@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 namespace unbolt::model {
@@ -91,8 +92,33 @@ TEST(ProjectFileCorruption, FlippedBytesInAFileSavedInPlace)
     EXPECT_GT(flipTrials(path, dir.filePath(QStringLiteral("flipped.unbolt")), data, 150), 50);
 }
 
+TEST(ProjectFileCorruption, FlippedBytesInAChunkedStore)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("chunked.unbolt"));
+    const ProjectData original = test::richContainer();
+    writeProjectFile(path, original, 512);
+    EXPECT_GT(flipTrials(path, dir.filePath(QStringLiteral("flipped.unbolt")), original, 200), 50);
+}
+
+// The store read from pieces of five bytes (values straddle them); nullopt when refused.
+std::optional<gpu::BlockingStore> storeFromPieces(std::span<const std::uint8_t> bytes)
+{
+    std::size_t at = 0;
+    try {
+        return gpu::BlockingStore::deserialize(bytes.size(), [&]() {
+            const std::size_t n = std::min<std::size_t>(5, bytes.size() - at);
+            at += n;
+            return bytes.subspan(at - n, n);
+        });
+    } catch (const gpu::StoreFormatError&) {
+        return std::nullopt;
+    }
+}
+
 // The store and contact decoders behind the checksums, fed damaged bytes directly: each
-// either decodes or throws StoreFormatError, and never reads out of bounds.
+// either decodes or throws StoreFormatError, and never reads out of bounds. The store read
+// in pieces decides as it does read whole.
 TEST(ProjectFileCorruption, BlockingDecodersRefuseDamagedBytes)
 {
     const BlockingData& blocking = *test::preprocessedContainer().blocking;
@@ -102,13 +128,21 @@ TEST(ProjectFileCorruption, BlockingDecodersRefuseDamagedBytes)
     int refused = 0;
     for (const std::vector<std::uint8_t>* bytes : {&store, &contacts}) {
         auto decode = [&](std::span<const std::uint8_t> damaged) {
+            std::optional<gpu::BlockingStore> whole;
             try {
                 if (bytes == &store)
-                    (void)gpu::BlockingStore::deserialize(damaged);
+                    whole = gpu::BlockingStore::deserialize(damaged);
                 else
                     (void)gpu::deserializeContacts(damaged);
             } catch (const gpu::StoreFormatError&) {
                 ++refused;
+            }
+            if (bytes == &store) {
+                const std::optional<gpu::BlockingStore> pieced = storeFromPieces(damaged);
+                ASSERT_EQ(pieced.has_value(), whole.has_value());
+                if (whole) {
+                    EXPECT_TRUE(*pieced == *whole);
+                }
             }
         };
         for (std::size_t cut = 0; cut < bytes->size(); cut += 1 + bytes->size() / 200)

@@ -177,6 +177,66 @@ TEST(ProjectFile, NewerAndOlderSchemaVersionsAreRefused)
     EXPECT_TRUE(contains(failure, "older")) << failure;
 }
 
+// A store bigger than one chunk is saved in rows of its own and reopens exactly; an ordinary
+// save keeps them; a store that fits in one chunk stays one blob in the blocking row.
+TEST(ProjectFile, AStoreBiggerThanOneChunkSavesInRowsAndReopensExactly)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("chunked.unbolt"));
+    const ProjectData original = test::richContainer();
+    writeProjectFile(path, original, 256);
+    EXPECT_GT(rowCount(path, "blocking_chunks"), 2);
+    ProjectData reopened = readProjectFile(path);
+    EXPECT_TRUE(sameProject(original, reopened));
+    EXPECT_TRUE(reopened.blocking->store == original.blocking->store);
+    reopened.assembly.parts[1].name = QStringLiteral("edited");
+    saveProjectFile(path, reopened);
+    const ProjectData saved = readProjectFile(path);
+    EXPECT_TRUE(sameProject(reopened, saved));
+    EXPECT_TRUE(saved.blocking->store == original.blocking->store);
+    writeProjectFile(path, original);
+    EXPECT_EQ(rowCount(path, "blocking_chunks"), 0);
+    EXPECT_TRUE(sameProject(original, readProjectFile(path)));
+}
+
+// A missing, cut or overwritten chunk, or a missing chunk table, is a damaged section.
+TEST(ProjectFile, DamagedChunksAreReportedAsADamagedProject)
+{
+    QTemporaryDir dir;
+    const QString good = dir.filePath(QStringLiteral("good.unbolt"));
+    writeProjectFile(good, test::richContainer(), 256);
+    const QByteArray bytes = fileBytes(good);
+    const QString path = dir.filePath(QStringLiteral("damaged.unbolt"));
+    for (const char* damage :
+         {"DELETE FROM blocking_chunks WHERE id = 1",
+          "DELETE FROM blocking_chunks WHERE id = (SELECT max(id) FROM blocking_chunks)",
+          "UPDATE blocking_chunks SET bytes = substr(bytes, 1, 100) WHERE id = 1",
+          "UPDATE blocking_chunks SET bytes = zeroblob(length(bytes)) WHERE id = 2",
+          "UPDATE blocking_chunks SET bytes = zeroblob(0) WHERE id = 0", "DROP TABLE blocking_chunks"}) {
+        test::writeBytes(path, bytes);
+        execute(path, damage);
+        const std::string failure = failureOf([&] { readProjectFile(path); });
+        EXPECT_TRUE(contains(failure, "damaged project")) << damage << ": " << failure;
+    }
+}
+
+// Files of schema version 2 (the store always one blob, no chunk table) still open; saving
+// over one writes the current version.
+TEST(ProjectFile, SchemaVersion2FilesStillOpen)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("v2.unbolt"));
+    ProjectData original = test::richContainer();
+    writeProjectFile(path, original);
+    execute(path, "DROP TABLE blocking_chunks");
+    execute(path, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    EXPECT_TRUE(sameProject(original, readProjectFile(path)));
+    original.assembly.parts[0].name = QStringLiteral("saved by this version");
+    saveProjectFile(path, original);
+    EXPECT_TRUE(sameProject(original, readProjectFile(path)));
+    EXPECT_EQ(rowCount(path, "blocking_chunks"), 0);
+}
+
 TEST(ProjectFile, MissingAndForeignFiles)
 {
     EXPECT_TRUE(contains(failureOf([] { readProjectFile(QStringLiteral("/no/such/file.unbolt")); }), "no such file"));

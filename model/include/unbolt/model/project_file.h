@@ -10,12 +10,19 @@
 
 #include <QString>
 
+#include <cstddef>
 #include <stdexcept>
 
 namespace unbolt::model {
 
-// 1: issue 7 (assembly and blocking data only); 2: sections, the document and recovery files.
-inline constexpr int kProjectSchemaVersion = 2;
+// 1: issue 7 (assembly and blocking data only); 2: sections, the document and recovery files;
+// 3: a blocking store bigger than one chunk in rows of its own (version 2 files still open).
+inline constexpr int kProjectSchemaVersion = 3;
+inline constexpr int kOldestReadableSchemaVersion = 2;
+
+// The most bytes of the blocking store in one row: SQLite refuses blobs over 1 GB, and a row is
+// held in memory while it is written.
+inline constexpr std::size_t kStoreChunkBytes = std::size_t(64) << 20;
 
 // A file that cannot be read or written; what() is one sentence naming the file and the problem.
 class ProjectFileError : public std::runtime_error {
@@ -37,7 +44,8 @@ void saveProjectFile(const QString& path, const ProjectData& data);
 void saveProjectFileAs(const QString& source, const QString& target, const ProjectData& data);
 
 // Always writes a complete new file (a temporary beside `path`, renamed over it).
-void writeProjectFile(const QString& path, const ProjectData& data);
+// `storeChunkBytes` is for tests (a small store in many rows).
+void writeProjectFile(const QString& path, const ProjectData& data, std::size_t storeChunkBytes = kStoreChunkBytes);
 
 // The recovery database of a project file: "<dir>/.<name>.recovery".
 QString recoveryPathFor(const QString& projectPath);
