@@ -1,15 +1,16 @@
 // The benchmarks' preprocessing snapshots (see blocking_snapshot.h). Layout, little-endian:
 // the magic, the settings and ε, the geometry reports, then the contacts and the store as
-// length-prefixed byte blocks in their own serialized forms.
+// length-prefixed byte blocks in their own serialized forms. Both directions stream the store
+// in pieces: a store of gigabytes is never held in memory a second time.
 #include "blocking_snapshot.h"
 
 #include "unbolt/gpu/contact_serialization.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -20,8 +21,7 @@ namespace {
 constexpr char kMagic[8] = {'U', 'B', 'S', 'N', 'A', 'P', '0', '1'};
 constexpr char kSceneMagic[8] = {'U', 'B', 'S', 'C', 'E', 'N', '0', '1'};
 
-// Writes straight into the file (beside the target, renamed when whole): a store of many
-// gigabytes is not copied into memory again.
+// Writes straight into the file (beside the target, renamed when whole).
 class Writer {
 public:
     explicit Writer(std::string path)
@@ -37,6 +37,21 @@ public:
     {
         put(std::uint64_t(block.size()));
         raw(block.data(), block.size());
+    }
+    // The store as a block whose length is filled in once it is written.
+    void putStore(const gpu::BlockingStore& store)
+    {
+        const std::streampos lengthAt = m_file.tellp();
+        std::uint64_t length = 0;
+        put(length);
+        store.serialize([&](std::span<const std::uint8_t> piece) {
+            raw(piece.data(), piece.size());
+            length += piece.size();
+        });
+        const std::streampos end = m_file.tellp();
+        m_file.seekp(lengthAt);
+        put(length);
+        m_file.seekp(end);
     }
     void raw(const void* data, std::size_t size)
     {
@@ -55,45 +70,70 @@ private:
     std::ofstream m_file;
 };
 
+// Reads from the file as it goes.
 class Reader {
 public:
-    explicit Reader(std::vector<std::uint8_t> bytes) : m_bytes(std::move(bytes)) {}
+    explicit Reader(const std::string& path) : m_file(path, std::ios::binary | std::ios::ate)
+    {
+        if (!m_file)
+            throw std::runtime_error("cannot open " + path);
+        m_left = std::uint64_t(m_file.tellg());
+        m_file.seekg(0);
+    }
     template <typename T>
     T get()
     {
         T value;
-        std::memcpy(&value, take(sizeof value), sizeof value);
+        read(&value, sizeof value);
         return value;
     }
-    std::span<const std::uint8_t> getBlock()
+    std::vector<std::uint8_t> getBlock()
     {
-        const auto size = get<std::uint64_t>();
-        if (size > m_bytes.size())
-            throw std::runtime_error("snapshot truncated");
-        return {take(std::size_t(size)), std::size_t(size)};
+        std::vector<std::uint8_t> block(blockLength());
+        read(block.data(), block.size());
+        return block;
     }
-    const std::uint8_t* take(std::size_t size)
+    gpu::BlockingStore getStore()
     {
-        if (m_bytes.size() - m_at < size)
+        const std::size_t length = blockLength();
+        std::vector<std::uint8_t> piece(std::min<std::size_t>(length, std::size_t(1) << 20));
+        std::size_t left = length;
+        return gpu::BlockingStore::deserialize(length, [&]() {
+            const std::size_t n = std::min(left, piece.size());
+            read(piece.data(), n);
+            left -= n;
+            return std::span<const std::uint8_t>(piece.data(), n);
+        });
+    }
+    void read(void* out, std::size_t size)
+    {
+        if (m_left < size)
             throw std::runtime_error("snapshot truncated");
-        m_at += size;
-        return m_bytes.data() + m_at - size;
+        m_file.read(static_cast<char*>(out), std::streamsize(size));
+        if (!m_file)
+            throw std::runtime_error("snapshot truncated");
+        m_left -= size;
     }
 
 private:
-    std::vector<std::uint8_t> m_bytes;
-    std::size_t m_at = 0;
+    std::size_t blockLength()
+    {
+        const auto size = get<std::uint64_t>();
+        if (size > m_left)
+            throw std::runtime_error("snapshot truncated");
+        return std::size_t(size);
+    }
+
+    std::ifstream m_file;
+    std::uint64_t m_left = 0;
 };
 
-Reader openFile(const std::string& path, const char (&magic)[8], const std::string& what)
+void expectMagic(Reader& r, const std::string& path, const char (&magic)[8], const std::string& what)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file)
-        throw std::runtime_error("cannot open " + path);
-    Reader r(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(file), {}));
-    if (std::memcmp(r.take(sizeof magic), magic, sizeof magic) != 0)
+    char found[8];
+    r.read(found, sizeof found);
+    if (std::memcmp(found, magic, sizeof magic) != 0)
         throw std::runtime_error(path + " is not " + what);
-    return r;
 }
 
 }  // namespace
@@ -120,14 +160,15 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
         w.put(std::uint8_t(r.thin));
     }
     w.putBlock(gpu::serializeContacts(model.contacts));
-    w.putBlock(model.store.serialize());
+    w.putStore(model.store);
 
     w.finish();
 }
 
 gpu::BlockingModel readBlockingSnapshot(const std::string& path)
 {
-    Reader r = openFile(path, kMagic, "a blocking snapshot");
+    Reader r(path);
+    expectMagic(r, path, kMagic, "a blocking snapshot");
     gpu::BlockingModel model;
     gpu::BlockingSettings& s = model.settings;
     s.broadResolution = r.get<std::int32_t>();
@@ -152,7 +193,7 @@ gpu::BlockingModel readBlockingSnapshot(const std::string& path)
         model.geometryReports.push_back(report);
     }
     model.contacts = gpu::deserializeContacts(r.getBlock());
-    model.store = gpu::BlockingStore::deserialize(r.getBlock());
+    model.store = r.getStore();
     return model;
 }
 
@@ -180,16 +221,17 @@ void writeSceneFile(const std::string& path, const gpu::Scene& scene)
 
 gpu::Scene readSceneFile(const std::string& path)
 {
-    Reader r = openFile(path, kSceneMagic, "a scene file");
+    Reader r(path);
+    expectMagic(r, path, kSceneMagic, "a scene file");
     gpu::Scene scene;
     scene.geometries.resize(r.get<std::uint64_t>());
     for (gpu::TriangleMesh& mesh : scene.geometries) {
         mesh.vertices.resize(r.get<std::uint64_t>());
         mesh.triangles.resize(r.get<std::uint64_t>());
         for (Eigen::Vector3d& v : mesh.vertices)
-            std::memcpy(v.data(), r.take(3 * sizeof(double)), 3 * sizeof(double));
+            r.read(v.data(), 3 * sizeof(double));
         for (gpu::Triangle& t : mesh.triangles) {
-            std::memcpy(t.data(), r.take(sizeof t), sizeof t);
+            r.read(t.data(), sizeof t);
             for (std::uint32_t corner : t)
                 if (corner >= mesh.vertices.size())
                     throw std::runtime_error(path + ": a triangle names a vertex it does not have");
@@ -200,8 +242,8 @@ gpu::Scene readSceneFile(const std::string& path)
         part.geometry = r.get<std::uint32_t>();
         if (part.geometry >= scene.geometries.size())
             throw std::runtime_error(path + ": a part names a geometry it does not have");
-        std::memcpy(part.rotation.data(), r.take(9 * sizeof(double)), 9 * sizeof(double));
-        std::memcpy(part.translation.data(), r.take(3 * sizeof(double)), 3 * sizeof(double));
+        r.read(part.rotation.data(), 9 * sizeof(double));
+        r.read(part.translation.data(), 3 * sizeof(double));
     }
     return scene;
 }

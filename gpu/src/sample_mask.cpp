@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 namespace unbolt::gpu {
 
@@ -167,21 +168,10 @@ std::uint32_t MaskView::count() const
     return 0;
 }
 
-bool MaskView::test(std::uint32_t i) const
+bool MaskView::testRuns(std::uint32_t i) const
 {
-    switch (m_encoding) {
-    case Encoding::Empty:
-        return false;
-    case Encoding::Full:
-        return i < m_size;
-    case Encoding::Bits:
-        return (m_data[i >> 5] >> (i & 31)) & 1u;
-    case Encoding::Runs: {
-        const std::size_t after = runsStartingBy(m_data, i);  // the run that may hold i is the one before
-        return after > 0 && i - m_data[2 * (after - 1)] < m_data[2 * (after - 1) + 1];
-    }
-    }
-    return false;
+    const std::size_t after = runsStartingBy(m_data, i);  // the run that may hold i is the one before
+    return after > 0 && i - m_data[2 * (after - 1)] < m_data[2 * (after - 1) + 1];
 }
 
 std::uint64_t MaskView::word(std::uint32_t w) const
@@ -215,12 +205,20 @@ void MaskView::orInto(SampleMask& mask) const
     switch (m_encoding) {
     case Encoding::Empty:
         return;
-    case Encoding::Bits:
-        for (std::size_t w = 0; w < m_data.size(); ++w) {
-            const std::uint64_t bits = m_data[w];
-            mask.words()[w >> 1] |= (w & 1) ? bits << 32 : bits;
+    case Encoding::Bits: {
+        // Two 32-bit words, low first, are one little-endian 64-bit word: eight bytes at a time.
+        static_assert(std::endian::native == std::endian::little);
+        std::vector<std::uint64_t>& words = mask.words();
+        const std::size_t whole = m_data.size() / 2;
+        for (std::size_t w = 0; w < whole; ++w) {
+            std::uint64_t bits;
+            std::memcpy(&bits, m_data.data() + 2 * w, sizeof bits);
+            words[w] |= bits;
         }
+        if (m_data.size() % 2 != 0)
+            words[whole] |= m_data.back();
         return;
+    }
     case Encoding::Full:
         for (std::uint32_t w = 0; w < mask.words().size(); ++w)
             mask.words()[w] |= word(w);

@@ -60,7 +60,21 @@ public:
     std::span<const std::uint32_t> data() const { return m_data; }
     bool any() const { return m_encoding != Encoding::Empty; }
     std::uint32_t count() const;  // set bits
-    bool test(std::uint32_t i) const;
+    // Inline but for run lists: the planner asks it of every neighbour of a part.
+    bool test(std::uint32_t i) const
+    {
+        switch (m_encoding) {
+        case Encoding::Empty:
+            return false;
+        case Encoding::Full:
+            return i < m_size;
+        case Encoding::Bits:
+            return (m_data[i >> 5] >> (i & 31)) & 1u;
+        case Encoding::Runs:
+            break;
+        }
+        return testRuns(i);
+    }
     // Bits 64·w … 64·w + 63 (those past size() clear), as SampleMask::words() holds them.
     std::uint64_t word(std::uint32_t w) const;
     // mask |= this (mask.size() == size()).
@@ -68,6 +82,8 @@ public:
     SampleMask expand() const;
 
 private:
+    bool testRuns(std::uint32_t i) const;
+
     Encoding m_encoding = Encoding::Empty;
     std::uint32_t m_size = 0;
     std::span<const std::uint32_t> m_data;
