@@ -666,8 +666,10 @@ BlockingStore BlockingStore::deserialize(std::uint64_t totalBytes, const ByteSou
     if (parts > (1u << 24))
         throw StoreFormatError("blocking data is corrupt (part count)");
     BlockingStore store(parts, resolution);
-    // Untouched capacity costs address space only; finish() then need not copy the words.
-    store.m_broadWords.reserve(in.remaining() / 4);
+    // Compact words take at most what is left to read (older versions' raw words far more):
+    // untouched capacity costs address space only, and finish() then need not copy the words.
+    if (version >= 4)
+        store.m_broadWords.reserve(in.remaining() / 4);
     std::uint32_t previousLower = 0, previousHigher = 0;
     const auto append = [&](std::uint32_t lower, std::uint32_t higher, MaskEncoding encoding,
                             std::span<const std::uint32_t> words) {
