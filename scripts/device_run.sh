@@ -7,6 +7,8 @@
 # the card, times the planner on one host core, and returns the paper tower's blocking
 # snapshot compressed ($OUT/snapshots/) when it fits, for planning it on a small CPU.
 #   scripts/device_run.sh plan
+# With SURVEY=1, `plan` instead times the engine's preprocessing, the defaults tower's plan and
+# each xz-compressed scene file named in SCENES (written by `unbolt-bench blocking --write-scenes`).
 set -uo pipefail
 mode="${1:-all}"
 out="${OUT:-/tmp/out}"
@@ -32,6 +34,20 @@ if [[ "$mode" == plan ]]; then
     echo "== plan $* (budget ${budget} s)" | tee -a "$log"
     timeout "$budget" "$build/bench/unbolt-bench" plan --backend cuda --cache "$cache" "$@" 2>&1 | tee -a "$log"
   }
+  if [[ -n "${SURVEY:-}" ]]; then  # the engine, the defaults tower's plan, then scene files
+    echo "== engine, defaults (budget ${ENGINE_S:-150} s)" | tee -a "$log"
+    timeout "${ENGINE_S:-150}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --case engine 2>&1 |
+      tee -a "$log"
+    plan "${DEFAULTS_S:-300}" --settings default --case tower --repeat 5
+    for scene in ${SCENES:-}; do
+      echo "== $scene (budget ${SCENE_S:-60} s)" | tee -a "$log"
+      plain="/tmp/$(basename "${scene%.xz}")"
+      xz -dc "$scene" >"$plain"
+      timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --scene "$plain" 2>&1 |
+        tee -a "$log"
+    done
+    exit 0
+  fi
   plan "${TOWER_S:-200}" --settings paper --case tower --repeat 5
   plan "${DEFAULTS_S:-120}" --settings default --case tower --repeat 5
   for example in container press valve wall radial interlock studs; do
