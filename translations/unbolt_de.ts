@@ -2336,6 +2336,10 @@ Verarbeiten Sie das Modell vor, um √úberlappungen und blockierte Bauteile zu pr√
         <source>the views of the steps</source>
         <translation>die Ansichten der Schritte</translation>
     </message>
+    <message>
+        <source>a part of the blocking data is missing</source>
+        <translation>ein Teil der Blockierdaten fehlt</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::model::WebManual</name>
