@@ -71,10 +71,10 @@ SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
 // they are generated and sampled: two such entries side by side can exhaust a machine's memory,
 // while several fit where there is plenty.
 constexpr double kHugeEntryCandidates = 2e8;
-// What generating an entry may hold per candidate: about one in twenty kept (the engine's
-// entries keep 3 % on the whole, a few up to 11 %) at ≈ 330 bytes each in generation and
-// the tree build.
-constexpr double kBytesPerCandidate = 16;
+// What generating an entry may hold per candidate: up to a tenth of them kept (the engine's
+// block against its heads keeps 11 %) at ≈ 330 bytes each in generation and the tree build.
+// At 16 bytes the engine peaked at 23.3 GB on a 24 GB machine.
+constexpr double kBytesPerCandidate = 33;
 
 double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
 {
