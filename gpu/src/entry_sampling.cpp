@@ -286,8 +286,9 @@ private:
             // a share is already on a worker that needs nothing more: the wait always ends.
             const double candidates = candidatePairs(m_ga, m_gb);
             if (candidates > kHugeEntryCandidates) {
-                m_stage.hugeEntries.take(m_stage.hugeEntries.share(candidates), m_stage.control);
-                work.memoryShare = m_stage.hugeEntries.share(candidates);
+                const double share = m_stage.hugeEntries.share(candidates);
+                m_stage.hugeEntries.take(share, m_stage.control);
+                work.memoryShare = share;
             }
             const auto start = std::chrono::steady_clock::now();
             EntryPrimitives primitives;

@@ -177,6 +177,15 @@ PackedPrimitive packed(const CSpacePrimitive& source)
     return p;
 }
 
+// A node's box: the items' single-precision bounds grown by `pad` in double precision.
+void setNodeBox(PrimitiveBvhNode& node, const Box& box, double pad)
+{
+    for (int k = 0; k < 3; ++k) {
+        node.lo[k] = double(box.lo[k]) - pad;
+        node.hi[k] = double(box.hi[k]) + pad;
+    }
+}
+
 // The tree of binned surface-area splits, top down.
 void buildSurfaceAreaTree(LargeVector<BuildItem>& items, double pad, LargeVector<PrimitiveBvhNode>& nodes)
 {
@@ -190,10 +199,7 @@ void buildSurfaceAreaTree(LargeVector<BuildItem>& items, double pad, LargeVector
         const Task task = tasks.back();
         tasks.pop_back();
         PrimitiveBvhNode node{};
-        for (int k = 0; k < 3; ++k) {
-            node.lo[k] = double(task.range.box.lo[k]) - pad;
-            node.hi[k] = double(task.range.box.hi[k]) + pad;
-        }
+        setNodeBox(node, task.range.box, pad);
         if (task.range.size() <= kLeafSize) {
             node.first = task.range.begin;
             node.count = task.range.size();
@@ -264,11 +270,7 @@ void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<Prim
         if (task.end - task.begin <= kLeafSize) {
             node.first = task.begin;
             node.count = task.end - task.begin;
-            const Range leaf = measured(items, task.begin, task.end);
-            for (int k = 0; k < 3; ++k) {
-                node.lo[k] = double(leaf.box.lo[k]) - pad;
-                node.hi[k] = double(leaf.box.hi[k]) + pad;
-            }
+            setNodeBox(node, measured(items, task.begin, task.end).box, pad);
             continue;
         }
         const std::uint64_t first = keys[task.begin].first, last = keys[task.end - 1].first;
