@@ -8,7 +8,8 @@
 # snapshot compressed ($OUT/snapshots/) when it fits, for planning it on a small CPU.
 #   scripts/device_run.sh plan
 # With SURVEY=1, `plan` instead times the engine's preprocessing, the defaults tower's plan and
-# each xz-compressed scene file named in SCENES (written by `unbolt-bench blocking --write-scenes`).
+# each xz-compressed scene file named in SCENES (written by `unbolt-bench blocking --write-scenes`),
+# and those in CPU_SCENES on the host's cores; DEFAULTS_S=0 skips the tower.
 set -uo pipefail
 mode="${1:-all}"
 out="${OUT:-/tmp/out}"
@@ -38,14 +39,16 @@ if [[ "$mode" == plan ]]; then
     echo "== engine, defaults (budget ${ENGINE_S:-150} s)" | tee -a "$log"
     timeout "${ENGINE_S:-150}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --case engine 2>&1 |
       tee -a "$log"
-    plan "${DEFAULTS_S:-300}" --settings default --case tower --repeat 5
-    for scene in ${SCENES:-}; do
-      echo "== $scene (budget ${SCENE_S:-60} s)" | tee -a "$log"
-      plain="/tmp/$(basename "${scene%.xz}")"
-      xz -dc "$scene" >"$plain"
-      timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --scene "$plain" 2>&1 |
+    [[ "${DEFAULTS_S:-300}" != 0 ]] && plan "${DEFAULTS_S:-300}" --settings default --case tower --repeat 5
+    scene_run() {  # backend scene-file
+      echo "== $2, $1 (budget ${SCENE_S:-60} s)" | tee -a "$log"
+      local plain="/tmp/$(basename "${2%.xz}")"
+      [[ -f "$plain" ]] || xz -dc "$2" >"$plain"
+      timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend "$1" --catalog-only --scene "$plain" 2>&1 |
         tee -a "$log"
-    done
+    }
+    for scene in ${SCENES:-}; do scene_run cuda "$scene"; done
+    for scene in ${CPU_SCENES:-}; do scene_run cpu "$scene"; done  # the same scenes on the host's cores
     exit 0
   fi
   plan "${TOWER_S:-200}" --settings paper --case tower --repeat 5
