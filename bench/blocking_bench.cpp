@@ -35,6 +35,7 @@ struct Options {
     bool withoutCatalog = true;
     double withoutCatalogPartLimit = 1200;  // the uncatalogued run of bigger cases takes too long
     std::string sceneFolder;                // --write-scenes: write each case's scene there instead
+    std::string snapshotFolder;             // --write-snapshots: also write each case's preprocessing there
 };
 
 void usage()
@@ -44,6 +45,7 @@ void usage()
                  "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
                  "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
                  "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
+                 "                      [--write-snapshots DIR]  (and their preprocessing, for planning elsewhere)\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
 
@@ -125,6 +127,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.cases.push_back({file.substr(file.find_last_of('/') + 1), [file] { return readSceneFile(file); }});
         } else if (a == "--write-scenes") {
             options.sceneFolder = value();
+        } else if (a == "--write-snapshots") {
+            options.snapshotFolder = value();
 #endif
 #ifdef UNBOLT_BENCH_MODEL
         } else if (a == "--model") {
@@ -168,6 +172,12 @@ int runBlocking(const std::vector<std::string>& arguments)
         const double peak = peakMemoryMiB();
         if (!model.backendNotice.empty())
             std::fprintf(stderr, "%s\n", model.backendNotice.c_str());
+#ifdef UNBOLT_BENCH_SCENE_FILES
+        if (!options.snapshotFolder.empty()) {  // named as `unbolt-bench ldraw --snapshots` looks for it
+            const std::string name = c.label.ends_with(".scene") ? c.label.substr(0, c.label.size() - 6) : c.label;
+            writeBlockingSnapshot(options.snapshotFolder + "/" + name + ".snapshot", model);
+        }
+#endif
         const gpu::PreprocessStatistics& s = model.statistics;
         std::string without = "-", ratio = "-";
         if (options.withoutCatalog && double(s.parts) <= options.withoutCatalogPartLimit) {

@@ -5,6 +5,7 @@
 #include "blocking_snapshot.h"
 
 #include "unbolt/gpu/contact_serialization.h"
+#include "unbolt/gpu/mesh_preparation.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -246,6 +247,31 @@ gpu::Scene readSceneFile(const std::string& path)
         r.read(part.translation.data(), 3 * sizeof(double));
     }
     return scene;
+}
+
+std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
+                                                      const std::vector<gpu::GeometryReport>& reports)
+{
+    if (reports.size() != scene.geometries.size())
+        throw std::runtime_error("the snapshot's geometry reports are not those of this scene");
+    std::vector<gpu::PreparedGeometry> geometries(scene.geometries.size());
+    for (std::size_t g = 0; g < geometries.size(); ++g) {
+        // What preprocessing kept of its erosion attempts (blocking_engine.cpp, erodeGeometry).
+        const gpu::TriangleMesh& mesh = scene.geometries[g];
+        switch (reports[g].status) {
+        case gpu::ErosionStatus::Eroded:
+            geometries[g] = gpu::prepareGeometry(mesh, gpu::isClosedManifold(mesh), reports[g].epsilon);
+            break;
+        case gpu::ErosionStatus::NeedsVolumetricRepair:
+            geometries[g] = gpu::prepareGeometry(mesh, false, 0);
+            break;
+        case gpu::ErosionStatus::Failed:
+            geometries[g] = gpu::prepareGeometry(mesh, true, 0);
+            break;
+        }
+        geometries[g].erosion.status = reports[g].status;
+    }
+    return geometries;
 }
 
 }  // namespace unbolt::bench

@@ -7,6 +7,7 @@
 #include "unbolt/gpu/blocking_engine.h"
 
 #include <string>
+#include <vector>
 
 namespace unbolt::bench {
 
@@ -15,6 +16,11 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
 // Reads them back into an otherwise empty model (no geometries, catalog or statistics but the
 // preprocessing time); throws std::runtime_error (or gpu::StoreFormatError) on a bad file.
 gpu::BlockingModel readBlockingSnapshot(const std::string& path);
+
+// The prepared (eroded) geometries of `scene` as preprocessing left them, from a snapshot's
+// geometry reports: what the validator and on-demand sampling need besides the store.
+std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
+                                                      const std::vector<gpu::GeometryReport>& reports);
 
 // A scene (geometries and placed parts) in a file of the benchmarks' own, so that models only
 // the full build can import (LDraw, glTF) can be preprocessed on the GPU machine.

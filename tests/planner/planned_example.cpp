@@ -29,13 +29,10 @@ int PlannedExample::partNamed(const std::string& name) const
 
 namespace {
 
-// Preprocesses planned->scene and builds the motion queries, planners and validator over it.
-std::unique_ptr<PlannedExample> preprocessAndPlan(std::unique_ptr<PlannedExample> planned, const Eigen::Vector3d& up,
-                                                  const gpu::BlockingSettings& settings)
+// Builds the motion queries, planners and validator over planned->scene and planned->model.
+std::unique_ptr<PlannedExample> buildPlanners(std::unique_ptr<PlannedExample> planned, const Eigen::Vector3d& up)
 {
-    const auto t0 = std::chrono::steady_clock::now();
-    planned->model = gpu::preprocess(planned->scene, settings);
-    const auto t1 = std::chrono::steady_clock::now();
+    const gpu::BlockingSettings& settings = planned->model.settings;
     planned->global = std::make_unique<model::StoreUnitMotions>(
         planned->model.store, up,
         model::OnDemandGeometry{&planned->scene, &planned->model.geometries, settings.primitives});
@@ -48,6 +45,17 @@ std::unique_ptr<PlannedExample> preprocessAndPlan(std::unique_ptr<PlannedExample
     planned->planner = std::make_unique<model::Planner>(*planned->global, planned->model.contacts, masses);
     planned->localPlanner = std::make_unique<model::Planner>(*planned->local, planned->model.contacts, masses);
     planned->validator = std::make_unique<SequenceValidator>(planned->scene, planned->model);
+    return planned;
+}
+
+// Preprocesses planned->scene and builds the motion queries, planners and validator over it.
+std::unique_ptr<PlannedExample> preprocessAndPlan(std::unique_ptr<PlannedExample> planned, const Eigen::Vector3d& up,
+                                                  const gpu::BlockingSettings& settings)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    planned->model = gpu::preprocess(planned->scene, settings);
+    const auto t1 = std::chrono::steady_clock::now();
+    planned = buildPlanners(std::move(planned), up);
     const auto t2 = std::chrono::steady_clock::now();
     if (std::getenv("UNBOLT_PLANNER_TIMING"))
         std::fprintf(stderr, "preprocess %.2f s (sampling %.2f), validator setup %.2f s\n",
@@ -73,6 +81,14 @@ std::unique_ptr<PlannedExample> planScene(gpu::Scene scene, const Eigen::Vector3
     auto planned = std::make_unique<PlannedExample>();
     planned->scene = std::move(scene);
     return preprocessAndPlan(std::move(planned), up, settings);
+}
+
+std::unique_ptr<PlannedExample> planPreprocessed(gpu::Scene scene, gpu::BlockingModel model, const Eigen::Vector3d& up)
+{
+    auto planned = std::make_unique<PlannedExample>();
+    planned->scene = std::move(scene);
+    planned->model = std::move(model);
+    return buildPlanners(std::move(planned), up);
 }
 
 std::string partList(const std::vector<std::uint32_t>& parts)

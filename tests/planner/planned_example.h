@@ -41,6 +41,10 @@ std::unique_ptr<PlannedExample> planExample(examples::Assembly example,
 std::unique_ptr<PlannedExample> planScene(gpu::Scene scene, const Eigen::Vector3d& up,
                                           const gpu::BlockingSettings& settings = coarseSettings());
 
+// The same for a scene preprocessed elsewhere: `model` holds its store, contacts and prepared
+// geometries (a blocking snapshot with its geometries prepared again).
+std::unique_ptr<PlannedExample> planPreprocessed(gpu::Scene scene, gpu::BlockingModel model, const Eigen::Vector3d& up);
+
 // " 3 5 7": part indices, each after a space.
 std::string partList(const std::vector<std::uint32_t>& parts);
 
