@@ -44,11 +44,19 @@ if [[ "$mode" == plan ]]; then
       echo "== $2, $1 (budget ${SCENE_S:-60} s)" | tee -a "$log"
       local plain="/tmp/$(basename "${2%.xz}")"
       [[ -f "$plain" ]] || xz -dc "$2" >"$plain"
-      timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend "$1" --catalog-only --scene "$plain" 2>&1 |
-        tee -a "$log"
+      mkdir -p /tmp/scene-snapshots
+      timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend "$1" --catalog-only --scene "$plain" \
+        --write-snapshots /tmp/scene-snapshots 2>&1 | tee -a "$log"
     }
     for scene in ${SCENES:-}; do scene_run cuda "$scene"; done
     for scene in ${CPU_SCENES:-}; do scene_run cpu "$scene"; done  # the same scenes on the host's cores
+    # The scenes' preprocessing comes back for `unbolt-bench ldraw --snapshots` (at most 15 MiB each).
+    mkdir -p "$out/scene-snapshots"
+    for snapshot in /tmp/scene-snapshots/*.snapshot; do
+      [[ -f "$snapshot" ]] || continue
+      xz -T16 -6 -c "$snapshot" >"$out/scene-snapshots/$(basename "$snapshot").xz"
+    done
+    ls -l "$out/scene-snapshots" | tee -a "$log"
     exit 0
   fi
   plan "${TOWER_S:-200}" --settings paper --case tower --repeat 5
