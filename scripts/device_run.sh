@@ -44,16 +44,22 @@ if [[ "$mode" == plan ]]; then
       echo "== $2, $1 (budget ${SCENE_S:-60} s)" | tee -a "$log"
       local plain="/tmp/$(basename "${2%.xz}")"
       [[ -f "$plain" ]] || xz -dc "$2" >"$plain"
-      mkdir -p /tmp/scene-snapshots
+      mkdir -p "/tmp/scene-snapshots-$1"
       timeout "${SCENE_S:-60}" "$build/bench/unbolt-bench" blocking --backend "$1" --catalog-only --scene "$plain" \
-        --write-snapshots /tmp/scene-snapshots 2>&1 | tee -a "$log"
+        --write-snapshots "/tmp/scene-snapshots-$1" 2>&1 | tee -a "$log"
     }
     for scene in ${SCENES:-}; do scene_run cuda "$scene"; done
     for scene in ${CPU_SCENES:-}; do scene_run cpu "$scene"; done  # the same scenes on the host's cores
     # The scenes' preprocessing comes back for `unbolt-bench ldraw --snapshots` (at most 15 MiB each).
     mkdir -p "$out/scene-snapshots"
-    for snapshot in /tmp/scene-snapshots/*.snapshot; do
+    for snapshot in /tmp/scene-snapshots-cuda/*.snapshot; do
       [[ -f "$snapshot" ]] || continue
+      cpu="/tmp/scene-snapshots-cpu/$(basename "$snapshot")"  # the whole store, both backends
+      if [[ -f "$cpu" ]]; then  # bytes 47–54 (cmp counts from 1) hold the preprocessing time
+        differing=$(cmp -l "$snapshot" "$cpu" 2>&1 | awk '!($1 >= 47 && $1 <= 54)' | wc -l)
+        echo "== $(basename "$snapshot"): CUDA and CPU snapshots differ in $differing bytes besides the time" |
+          tee -a "$log"
+      fi
       xz -T16 -6 -c "$snapshot" >"$out/scene-snapshots/$(basename "$snapshot").xz"
     done
     ls -l "$out/scene-snapshots" | tee -a "$log"
