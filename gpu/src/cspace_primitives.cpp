@@ -316,7 +316,7 @@ void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFac
 // growth of the output vector costs more than the filter.
 EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIndex& indexA, const PreparedGeometry& b,
                                      const GaussMapIndex& indexB, const Eigen::Matrix3d& k,
-                                     const PrimitiveOptions& options)
+                                     const PrimitiveOptions& options, const PrimitiveBoundCallback& beforeBuilding)
 {
     const PairFilter filter(a, b, k, options);
     using Pair = std::array<std::uint32_t, 2>;
@@ -421,6 +421,8 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     std::size_t coverBound = 0;
     for (const auto& [p, q] : ties.pairs)
         coverBound += tieCoverBound(b.planarFaces.faces[p], a.planarFaces.faces[q]);
+    if (beforeBuilding)
+        beforeBuilding(out.kept.total() + coverBound);
     out.primitives.reserve(out.kept.total() + coverBound);
     for (const auto& [f, v] : keptFaceVertex)
         out.primitives.push_back(filter.faceVertex(f, filter.faceNormalB(f), v));
@@ -485,15 +487,19 @@ EntryPrimitives generatePrimitivesBruteForce(const PreparedGeometry& a, const Pr
 }
 
 EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
-                                   const PrimitiveOptions& options)
+                                   const PrimitiveOptions& options, const PrimitiveBoundCallback& beforeBuilding)
 {
-    if (!options.filter || !(options.tolerance <= GaussMapIndex::kTolerance) || !nearlyOrthogonal(k))
+    if (!options.filter || !(options.tolerance <= GaussMapIndex::kTolerance) || !nearlyOrthogonal(k)) {
+        if (beforeBuilding)  // the loops keep at most every candidate
+            beforeBuilding(b.mesh.triangles.size() * a.mesh.vertices.size() +
+                           a.mesh.triangles.size() * b.mesh.vertices.size() + a.edges.size() * b.edges.size());
         return generatePrimitivesBruteForce(a, b, k, options);
+    }
     // Indexes are built by prepareGeometry(); a geometry assembled otherwise gets a temporary one.
     std::optional<GaussMapIndex> ownA, ownB;
     const GaussMapIndex* indexA = a.gaussMap && a.gaussMap->matches(a) ? a.gaussMap.get() : &ownA.emplace(a);
     const GaussMapIndex* indexB = b.gaussMap && b.gaussMap->matches(b) ? b.gaussMap.get() : &ownB.emplace(b);
-    return generateThroughIndex(a, *indexA, b, *indexB, k, options);
+    return generateThroughIndex(a, *indexA, b, *indexB, k, options, beforeBuilding);
 }
 
 }  // namespace unbolt::gpu

@@ -67,15 +67,17 @@ SampleMask antipodalRemap(const SampleMask& mask, const CubeMapSampler& sampler)
     return out;
 }
 
-// Entries with more feature-pair candidates than this hold a share of a memory budget while
-// they are generated and sampled: two such entries side by side can exhaust a machine's memory,
-// while several fit where there is plenty.
-constexpr double kHugeEntryCandidates = 2e8;
-// What generating an entry may hold per candidate: up to a tenth of them kept (the engine's
-// block against its heads keeps 11 %) at ≈ 330 bytes each in generation and the tree build.
-// At 16 bytes the engine peaked at 23.3 GB on a 24 GB machine.
-constexpr double kBytesPerCandidate = 33;
+// Entries whose primitives need more memory than this hold a share of a memory budget while
+// they are built and sampled: two such entries side by side can exhaust a machine's memory,
+// while several fit where there is plenty. Smaller entries are not counted (one per worker
+// thread at most is built at a time).
+constexpr double kLargeEntryBytes = 512e6;
+// What building an entry holds per primitive at its peak: the primitive (128 bytes), its build
+// item, Morton key and sorted copy (72), its share of the reserved nodes (56), the packed copy
+// the tree keeps (128) and the kept feature pair it came from (8).
+constexpr double kBytesPerPrimitive = 400;
 
+// All feature pairs of an entry: how long its generation takes, roughly.
 double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
 {
     return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
@@ -94,7 +96,7 @@ double memoryBudget()
     return 16e9;
 }
 
-// Shares of the memory budget, taken by the thread that builds a huge entry and given back by
+// Shares of the memory budget, taken by the thread that builds a large entry and given back by
 // whichever thread finishes that entry's last chunk (so not a mutex); an entry bigger than the
 // whole budget waits until it has it all. Once a chunk fails or is cancelled the gate is
 // abandoned: waiting threads stop waiting, and the stage ends with the first error.
@@ -102,7 +104,12 @@ class MemoryGate {
 public:
     explicit MemoryGate(double budget) : m_budget(budget) {}
 
-    double share(double candidates) const { return std::min(m_budget, candidates * kBytesPerCandidate); }
+    // The budget held while `primitives` are built and sampled (none for a small entry).
+    double share(std::size_t primitives) const
+    {
+        const double bytes = double(primitives) * kBytesPerPrimitive;
+        return bytes > kLargeEntryBytes ? std::min(m_budget, bytes) : 0.0;
+    }
 
     // Waits for `bytes` of the budget; a cancelled run stops waiting (the chunks that would have
     // given theirs back are then skipped).
@@ -175,7 +182,7 @@ struct Stage {
     const CubeMapSampler& sampler;
     std::unique_ptr<EntryWork[]> entries;
     RayExecutorPool executors;
-    MemoryGate hugeEntries{memoryBudget()};
+    MemoryGate largeEntries{memoryBudget()};
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
@@ -284,21 +291,24 @@ private:
         std::call_once(work.built, [&] {
             // Chunks are taken in order, an entry's together, so every chunk of an entry holding
             // a share is already on a worker that needs nothing more: the wait always ends.
-            const double candidates = candidatePairs(m_ga, m_gb);
-            if (candidates > kHugeEntryCandidates) {
-                const double share = m_stage.hugeEntries.share(candidates);
-                m_stage.hugeEntries.take(share, m_stage.control);
-                work.memoryShare = share;
-            }
+            // The share is taken once generation knows how many primitives it will build.
+            const auto takeShare = [&](std::size_t bound) {
+                const double share = m_stage.largeEntries.share(bound);
+                if (share > 0) {
+                    m_stage.largeEntries.take(share, m_stage.control);
+                    work.memoryShare = share;
+                }
+            };
             const auto start = std::chrono::steady_clock::now();
             EntryPrimitives primitives;
             try {
-                primitives = generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives);
+                primitives =
+                    generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives, takeShare);
                 const BvhBuild build = treeFor(primitives.primitives.size(), m_pairCount);
                 work.bvh.emplace(std::move(primitives.primitives), build);
             } catch (...) {
                 if (work.memoryShare > 0)
-                    m_stage.hugeEntries.give(work.memoryShare);
+                    m_stage.largeEntries.give(work.memoryShare);
                 throw;
             }
             work.counts = std::move(primitives);
@@ -368,7 +378,7 @@ private:
             stats.coverPrimitives += counts.coverPrimitives;
             m_work.bvh.reset();
             if (m_work.memoryShare > 0)
-                m_stage.hugeEntries.give(m_work.memoryShare);
+                m_stage.largeEntries.give(m_work.memoryShare);
         }
     }
 
@@ -424,7 +434,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
                 try {
                     ChunkSampler(stage, chunks[c]).run(groups[chunks[c].entry], chunks[c]);
                 } catch (...) {
-                    stage.hugeEntries.abandon();  // an entry this chunk held may never finish now
+                    stage.largeEntries.abandon();  // an entry this chunk held may never finish now
                     throw;
                 }
                 const std::size_t finished = ++done;

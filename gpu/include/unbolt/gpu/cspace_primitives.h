@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace unbolt::gpu {
@@ -52,8 +53,13 @@ struct EntryPrimitives {
     std::size_t coverPrimitives = 0;
 };
 
+// Told how many primitives generation will build at most, once the kept feature pairs are
+// known and before the primitives are stored: a caller may wait there for the memory they need.
+using PrimitiveBoundCallback = std::function<void(std::size_t primitives)>;
+
 // The primitives of C_K = K·G_B ⊖ G_A (A moving, B static) in A's local frame.
 EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
-                                   const PrimitiveOptions& options = {});
+                                   const PrimitiveOptions& options = {},
+                                   const PrimitiveBoundCallback& beforeBuilding = {});
 
 }  // namespace unbolt::gpu
