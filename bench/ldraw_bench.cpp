@@ -10,6 +10,9 @@
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/official_order.h"
 
+#include "unbolt/gpu/mesh_preparation.h"
+#include "unbolt/gpu/triangle_bvh.h"
+
 #include <QString>
 
 #include <memory>
@@ -52,8 +55,8 @@ int runLDraw(const std::vector<std::string>& arguments)
             const model::Assembly assembly = model::importAssembly(path);
             const double importSeconds = watch.seconds();
             std::fprintf(stderr, "%s: imported in %.1f s, preprocessing…\n", file.c_str(), importSeconds);
-            const std::unique_ptr<planner_tests::PlannedExample> planned =
-                planner_tests::planScene(model::blockingScene(assembly), assembly.up, settings);
+            const std::unique_ptr<planner_tests::PlannedExample> planned = planner_tests::planScene(
+                model::blockingScene(assembly), assembly.up, model::blockingSettings(assembly, settings));
             Stopwatch planWatch;
             const model::PlanResult result = planned->plan();
             const double planSeconds = planWatch.seconds();
@@ -87,9 +90,156 @@ int runLDraw(const std::vector<std::string>& arguments)
     return 0;
 }
 
+// A part's closed geometry placed in the world, with a tree over it.
+struct PlacedClosed {
+    gpu::TriangleMesh mesh;
+    gpu::TriangleBvh tree;
+};
+
+std::vector<std::unique_ptr<PlacedClosed>> placeAll(const model::Assembly& assembly)
+{
+    std::vector<std::unique_ptr<PlacedClosed>> placed;
+    for (const model::Part& part : assembly.parts) {
+        auto p = std::make_unique<PlacedClosed>();
+        p->mesh = assembly.geometries[std::size_t(part.geometry)].mesh;
+        for (Eigen::Vector3d& v : p->mesh.vertices)
+            v = part.transform.apply(v);
+        p->tree = gpu::TriangleBvh(p->mesh);
+        placed.push_back(std::move(p));
+    }
+    return placed;
+}
+
+// The deepest vertex of `moving` inside the closed `fixed`: its depth (0 for none) and position.
+std::pair<double, Eigen::Vector3d> deepestInside(const PlacedClosed& moving, const PlacedClosed& fixed)
+{
+    std::pair<double, Eigen::Vector3d> deepest{0.0, Eigen::Vector3d::Zero()};
+    const gpu::BoundingBox box = fixed.tree.bounds();
+    for (const Eigen::Vector3d& v : moving.mesh.vertices) {
+        if ((v.array() < box.min.array()).any() || (v.array() > box.max.array()).any())
+            continue;
+        if (!gpu::isInsideClosedMesh(fixed.tree, v))
+            continue;
+        const double depth = fixed.tree.distanceTo(v);
+        if (depth > deepest.first)
+            deepest = {depth, v};
+    }
+    return deepest;
+}
+
+// The winding number of the soup around p (about 1 inside a closed, consistently oriented
+// surface, 0 outside; LDraw's gaps and T-junctions only blur it near the surface).
+double windingNumber(const gpu::TriangleMesh& soup, const Eigen::Vector3d& p)
+{
+    double solidAngle = 0;
+    for (const gpu::Triangle& t : soup.triangles) {
+        const Eigen::Vector3d a = soup.vertices[t[0]] - p, b = soup.vertices[t[1]] - p, c = soup.vertices[t[2]] - p;
+        const double la = a.norm(), lb = b.norm(), lc = c.norm();
+        const double numerator = a.dot(b.cross(c));
+        const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+        solidAngle += 2 * std::atan2(numerator, denominator);
+    }
+    return solidAngle / (4 * M_PI);
+}
+
+// Per geometry: the closed surface's vertices that lie outside the part's own faces, and how far.
+void printOutwardDeviation(const model::Assembly& soup, const model::Assembly& closed)
+{
+    Table table({"geometry", "soup tris", "closed tris", "shells", "volume", "vertices outside", "max outside", "at"});
+    for (std::size_t g = 0; g < closed.geometries.size(); ++g) {
+        const gpu::TriangleMesh& faces = soup.geometries[g].mesh;
+        const gpu::TriangleMesh& shell = closed.geometries[g].mesh;
+        const gpu::TriangleBvh tree(faces);
+        int outside = 0;
+        double farthest = 0;
+        Eigen::Vector3d at = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector3d& v : shell.vertices) {
+            if (std::abs(windingNumber(faces, v)) > 0.5)
+                continue;
+            ++outside;
+            const double d = tree.distanceTo(v);
+            if (d > farthest) {
+                farthest = d;
+                at = v;
+            }
+        }
+        char text[3][64];
+        std::snprintf(text[2], sizeof text[2], "%.0f", gpu::signedVolume(shell));
+        std::snprintf(text[0], sizeof text[0], "%.3f", farthest);
+        std::snprintf(text[1], sizeof text[1], "%.2f %.2f %.2f", at.x(), at.y(), at.z());
+        table.addRow({closed.geometries[g].name.toStdString(), std::to_string(faces.triangles.size()),
+                      std::to_string(shell.triangles.size()), std::to_string(closed.geometries[g].preparation.shells),
+                      text[2], std::to_string(outside), text[0], text[1]});
+    }
+    std::printf("%s", table.toString().c_str());
+}
+
+// unbolt-bench ldraw-fit [--voxel V] [--erosion E] [--adaptivity A] FILE: how the closed parts
+// fit together before the engine's erosion: every pair whose closed surfaces interpenetrate,
+// by how much, and how far the deepest point lies from either part's own faces (a point far
+// from the receiving part's faces means its closing filled or moved out there).
+int runLDrawFit(const std::vector<std::string>& arguments)
+{
+    model::ImportOptions options;
+    std::vector<std::string> files;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        if (arguments[i] == "--voxel" && i + 1 < arguments.size())
+            options.repairVoxelSize = std::atof(arguments[++i].c_str());
+        else if (arguments[i] == "--erosion" && i + 1 < arguments.size())
+            options.repairErosion = std::atof(arguments[++i].c_str());
+        else if (arguments[i] == "--adaptivity" && i + 1 < arguments.size())
+            options.repairAdaptivity = std::atof(arguments[++i].c_str());
+        else
+            files.push_back(arguments[i]);
+    }
+    for (const std::string& file : files) {
+        const QString path = QString::fromStdString(file);
+        model::ImportOptions soupOptions = options;
+        soupOptions.volumetricRepair = false;
+        const model::Assembly soup = model::importAssembly(path, soupOptions);
+        const model::Assembly closed = model::importAssembly(path, options);
+        if (soup.parts.size() != closed.parts.size()) {
+            std::fprintf(stderr, "%s: the closing dropped parts\n", file.c_str());
+            continue;
+        }
+        const auto soups = placeAll(soup);
+        const auto shells = placeAll(closed);
+        Table table({"moving", "fixed", "depth", "from own faces", "from fixed's faces", "at (fixed's frame)"});
+        int pairs = 0;
+        for (std::size_t a = 0; a < shells.size(); ++a)
+            for (std::size_t b = 0; b < shells.size(); ++b) {
+                if (a == b || !gpu::TriangleBvh::overlaps(shells[a]->tree.bounds(), shells[b]->tree.bounds()))
+                    continue;
+                const auto [depth, at] = deepestInside(*shells[a], *shells[b]);
+                if (depth <= 0)
+                    continue;
+                ++pairs;
+                char d[3][32];
+                std::snprintf(d[0], sizeof d[0], "%.3f", depth);
+                std::snprintf(d[1], sizeof d[1], "%.3f", soups[a]->tree.distanceTo(at));
+                std::snprintf(d[2], sizeof d[2], "%.3f", soups[b]->tree.distanceTo(at));
+                const model::RigidTransform& tb = closed.parts[b].transform;
+                const Eigen::Vector3d local = tb.rotation.transpose() * (at - tb.translation);
+                char where[64];
+                std::snprintf(where, sizeof where, "%.2f %.2f %.2f", local.x(), local.y(), local.z());
+                table.addRow({closed.parts[a].name.toStdString().substr(0, 24) + " #" + std::to_string(a),
+                              closed.parts[b].name.toStdString().substr(0, 24) + " #" + std::to_string(b), d[0], d[1],
+                              d[2], where});
+            }
+        std::printf("%s: %zu closed triangles, %d interpenetrating ordered pairs\n%s", file.c_str(),
+                    model::placedTriangleCount(closed), pairs, table.toString().c_str());
+        printOutwardDeviation(soup, closed);
+    }
+    return 0;
+}
+
 const bool registered = [] {
     benchmarks().push_back(
         {"ldraw", "[--broad R] [--dense R] [--no-validate] FILE...  LDraw models end to end", &runLDraw});
+    benchmarks().push_back({"ldraw-fit",
+                            "[--voxel V] [--erosion E] [--adaptivity A] FILE...  closed LDraw parts that "
+                            "interpenetrate, before the engine's erosion",
+                            &runLDrawFit});
     return true;
 }();
 

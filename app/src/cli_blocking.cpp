@@ -151,7 +151,8 @@ model::ProjectData preprocessModel(const QString& path, const PreprocessOptions&
     const gpu::BlockingSettings& s = options.settings;
     contents.preprocessing = {s.epsilon,       s.broadResolution, s.denseResolution,   s.coneAngle,
                               s.dualMidpoints, s.catalog,         s.primitives.filter, s.contactDelta};
-    const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly), options.settings);
+    const gpu::BlockingModel blocking = gpu::preprocess(model::blockingScene(contents.assembly),
+                                                        model::blockingSettings(contents.assembly, options.settings));
     if (!blocking.backendNotice.empty())
         QTextStream(stderr) << "unbolt-cli: " << QString::fromStdString(blocking.backendNotice) << '\n';
     contents.blocking = model::blockingData(blocking);

@@ -76,7 +76,7 @@ PreprocessDialog::PreprocessDialog(const model::Assembly& assembly, const model:
         work->fraction = fraction;
         work->stage = QString::fromUtf8(stage.data(), qsizetype(stage.size()));
     });
-    gpu::BlockingSettings blockingSettings = settings.blockingSettings();
+    gpu::BlockingSettings blockingSettings = model::blockingSettings(assembly, settings.blockingSettings());
     m_clock.start();
     m_watcher->setFuture(QtConcurrent::run([work, scene = model::blockingScene(assembly), blockingSettings]() mutable {
         try {

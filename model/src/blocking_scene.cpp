@@ -16,18 +16,31 @@ gpu::Scene blockingScene(const Assembly& assembly)
     return scene;
 }
 
-gpu::ContactGraph contactGraph(const Assembly& assembly, std::optional<double> epsilon,
-                               std::optional<double> contactDelta)
+double contactDelta(const Assembly& assembly, std::optional<double> epsilon, const gpu::ErosionDefaults& erosion)
 {
     const gpu::Scene scene = blockingScene(assembly);
     const double diagonal = gpu::worldBoundingBox(scene).diagonal();
-    if (!contactDelta) {
+    if (!epsilon) {
         std::vector<const gpu::TriangleMesh*> meshes;
         for (const gpu::TriangleMesh& mesh : scene.geometries)
             meshes.push_back(&mesh);
-        contactDelta = gpu::defaultContactDelta(epsilon ? *epsilon : gpu::defaultEpsilon(diagonal, meshes), diagonal);
+        epsilon = gpu::defaultEpsilon(diagonal, meshes, erosion);
     }
-    return gpu::buildContactGraph(scene, {*contactDelta});
+    return gpu::defaultContactDelta(*epsilon, diagonal) + 2 * assembly.importErosion;
+}
+
+gpu::BlockingSettings blockingSettings(const Assembly& assembly, gpu::BlockingSettings settings)
+{
+    if (!settings.contactDelta && assembly.importErosion > 0)
+        settings.contactDelta = contactDelta(assembly, settings.epsilon, settings.erosion);
+    return settings;
+}
+
+gpu::ContactGraph contactGraph(const Assembly& assembly, std::optional<double> epsilon,
+                               std::optional<double> contactDelta)
+{
+    const double delta = contactDelta ? *contactDelta : model::contactDelta(assembly, epsilon);
+    return gpu::buildContactGraph(blockingScene(assembly), {delta});
 }
 
 }  // namespace unbolt::model

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace unbolt::model {
 
@@ -112,7 +113,39 @@ private:
 struct ClosingCounts {
     int repaired = 0;
     QStringList skinned;
+    double largestErosion = 0;
 };
+
+// One volumetric closing of `mesh` at `voxel`, prepared; nothing where the repair gave nothing.
+struct Closing {
+    gpu::PreparedMesh closed;
+    VolumetricRepair repair;
+};
+
+std::optional<Closing> closeAtVoxel(const gpu::TriangleMesh& mesh, double voxel, const ImportOptions& options)
+{
+    VolumetricRepairOptions repair;
+    repair.voxelSize = voxel;
+    repair.adaptivity = options.repairAdaptivity;
+    repair.erosion = options.repairErosion;
+    repair.erosionPerVoxel = kMeshingDeviationVoxels;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        VolumetricRepair repaired = repairVolumetrically(mesh, repair);
+        if (repaired.mesh.triangles.empty())
+            return std::nullopt;
+        gpu::PreparedMesh closed = gpu::prepareMesh(repaired.mesh);
+        // Adaptive meshing can leave a crack where thin walls meet: one voxel per quad instead.
+        if (!closed.report.closed && attempt == 0 && repair.adaptivity > 0) {
+            repair.adaptivity = 0;
+            continue;
+        }
+        if (closed.mesh.triangles.empty())
+            return std::nullopt;
+        repaired.mesh = {};
+        return Closing{std::move(closed), std::move(repaired)};
+    }
+    return std::nullopt;
+}
 
 // Weld; where that does not give one closed shell (LDraw parts are separate surface pieces that
 // meet in T-junctions or overlap), the volumetric repair. Returns why the part has no geometry,
@@ -128,29 +161,23 @@ QString closeGeometry(const gpu::TriangleMesh& soup, Geometry& geometry, const I
     // keep their shape; at most the chosen voxel, which keeps bricks' triangle counts low.
     const gpu::BoundingBox box = gpu::boundingBox(geometry.mesh);
     const double thinnest = (box.max - box.min).minCoeff();
-    VolumetricRepairOptions repair;
-    repair.voxelSize = std::clamp(thinnest / 8, options.repairVoxelSize / 4, options.repairVoxelSize);
-    repair.adaptivity = options.repairAdaptivity;
-    repair.erosion = options.repairErosion;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-        const VolumetricRepair repaired = repairVolumetrically(geometry.mesh, repair);
-        if (repaired.mesh.triangles.empty())
-            break;
-        gpu::PreparedMesh closed = gpu::prepareMesh(repaired.mesh);
-        // Adaptive meshing can leave a crack where thin walls meet: one voxel per quad instead.
-        if (!closed.report.closed && attempt == 0 && repair.adaptivity > 0) {
-            repair.adaptivity = 0;
-            continue;
-        }
-        if (closed.mesh.triangles.empty())
-            break;
-        geometry.mesh = std::move(closed.mesh);
-        geometry.preparation = closed.report;
-        ++counts.repaired;
-        if (repaired.skinned)
-            counts.skinned << geometry.name;
-        break;
-    }
+    const double finest = options.repairVoxelSize / 4;
+    double voxel = std::clamp(thinnest / 8, finest, options.repairVoxelSize);
+    std::optional<Closing> closing = closeAtVoxel(geometry.mesh, voxel, options);
+    // The erosion grows with the voxel: walls thinner than twice it break into pieces, which a
+    // finer voxel (and so a smaller erosion) keeps whole.
+    if (closing && closing->closed.report.shells > 1 && voxel / 2 >= finest)
+        if (std::optional<Closing> finer = closeAtVoxel(geometry.mesh, voxel / 2, options);
+            finer && finer->closed.report.shells < closing->closed.report.shells)
+            closing = std::move(finer);
+    if (!closing)
+        return {};
+    geometry.mesh = std::move(closing->closed.mesh);
+    geometry.preparation = closing->closed.report;
+    ++counts.repaired;
+    counts.largestErosion = std::max(counts.largestErosion, closing->repair.erosion);
+    if (closing->repair.skinned)
+        counts.skinned << geometry.name;
     return {};
 }
 
@@ -196,6 +223,7 @@ public:
             parts.push_back(std::move(part));
         }
         m_assembly.parts = std::move(parts);
+        m_assembly.importErosion = counts.largestErosion;
         reportProblems(options, counts);
     }
 

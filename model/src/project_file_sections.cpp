@@ -294,7 +294,8 @@ void writeModel(Database& db, const ProjectData& data)
          {QStringLiteral("up"), QStringLiteral("%1 %2 %3").arg(number(a.up.x()), number(a.up.y()), number(a.up.z()))},
          {QStringLiteral("file_instances"), QString::number(a.instancing.fileInstances)},
          {QStringLiteral("detected_instances"), QString::number(a.instancing.detectedInstances)},
-         {QStringLiteral("official_steps"), officialSteps(a)}},
+         {QStringLiteral("official_steps"), officialSteps(a)},
+         {QStringLiteral("import_erosion"), number(a.importErosion)}},
         &hash);
     Statement geometries(db, "INSERT INTO geometries VALUES (?, ?, ?, ?, ?)");
     geometries.hashInto(&hash);
@@ -689,6 +690,7 @@ void readModel(Database& db, ProjectData& data)
         a.up = Eigen::Vector3d(xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble());
     a.instancing.fileInstances = info[QStringLiteral("file_instances")].toInt();
     a.instancing.detectedInstances = info[QStringLiteral("detected_instances")].toInt();
+    a.importErosion = info[QStringLiteral("import_erosion")].toDouble();  // absent (0) in older files
 
     Statement geometries(db, "SELECT id, name, vertices, triangles, preparation FROM geometries ORDER BY id");
     geometries.hashInto(&hash);

@@ -1,10 +1,12 @@
 // The volumetric repair of open part meshes through OpenVDB (volumetric_repair.h): mesh → level
 // set (the sign from OpenVDB's exterior flood fill, which tolerates T-junctions, overlapping
-// pieces and gaps narrower than the band), then volumeToMesh with adaptivity. All OpenVDB code of
+// pieces and gaps narrower than the band), distances measured again from the surface that sign
+// gives, then volumeToMesh with adaptivity. All OpenVDB code of
 // the model lives in this one translation unit.
 #include "volumetric_repair.h"
 
 #include <openvdb/openvdb.h>
+#include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
@@ -62,15 +64,19 @@ VolumetricRepair repairVolumetrically(const gpu::TriangleMesh& soup, const Volum
     std::vector<openvdb::Vec3s> outPoints;
     std::vector<openvdb::Vec3I> outTriangles;
     std::vector<openvdb::Vec4I> outQuads;
-    const openvdb::FloatGrid::Ptr levelSet =
-        openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, points, triangles, noQuads, halfWidth);
-    openvdb::tools::volumeToMesh(*levelSet, outPoints, outTriangles, outQuads, -options.erosion, options.adaptivity);
+    // meshToLevelSet measures the distance to every triangle, also to the faces inside the part
+    // where its pieces overlap (a stud standing on a face): eroding that field would crack the
+    // part along them. The Eikonal solve measures from the sign change, the real surface, only.
+    const openvdb::FloatGrid::Ptr levelSet = openvdb::tools::sdfToSdf(
+        *openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, points, triangles, noQuads, halfWidth));
+    result.erosion = options.erosion + options.erosionPerVoxel * result.voxelSize;
+    openvdb::tools::volumeToMesh(*levelSet, outPoints, outTriangles, outQuads, -result.erosion, options.adaptivity);
     if (outQuads.empty() && outTriangles.empty()) {
         // No inside found: close a skin around the surface instead.
         const openvdb::FloatGrid::Ptr distance = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
             *transform, points, triangles, noQuads, halfWidth);
         openvdb::tools::volumeToMesh(*distance, outPoints, outTriangles, outQuads,
-                                     std::max(0.5 * result.voxelSize, options.erosion), options.adaptivity);
+                                     std::max(0.5 * result.voxelSize, result.erosion), options.adaptivity);
         result.skinned = true;
     }
     result.mesh = toMesh(outPoints, outTriangles, outQuads);

@@ -217,14 +217,26 @@ TEST(LDrawImport, APartOfSeparatePiecesIsClosedIntoOneShell)
     EXPECT_TRUE(brick.preparation.closed);
     EXPECT_EQ(brick.preparation.shells, 1u);
     EXPECT_LT(brick.mesh.triangles.size(), 20000u) << "adaptive remeshing keeps the count sensible";
+    // The erosion in the volume: the option's 0.1 LDU beyond the remeshing's error (one voxel of
+    // 0.5 LDU), recorded so that contacts can allow for it.
+    const double erosion = assembly.importErosion;
+    EXPECT_NEAR(erosion, 0.1 + 0.5, 1e-9);
     // The body's volume (40·40·24 − 32·32·20 = 17,920) and the studs' (4 · 16-gon · 4 ≈ 1,763),
-    // less the erosion in the volume (0.1 LDU over the surface) and the voxel-sized chamfers of edges.
+    // less the erosion over the surface and the voxel-sized chamfers of edges.
     const double area = gpu::surfaceArea(brick.mesh);
-    EXPECT_NEAR(gpu::signedVolume(brick.mesh), 17920 + 1763 - 0.1 * area, 700) << "edges are chamfered by a voxel";
+    EXPECT_NEAR(gpu::signedVolume(brick.mesh), 17920 + 1763 - erosion * area, 350) << "edges are chamfered by a voxel";
     const gpu::BoundingBox box = worldBoundingBox(assembly);
-    EXPECT_NEAR(box.min.y(), -4 + 0.1, 0.05);
-    EXPECT_NEAR(box.max.y(), 24 - 0.1, 0.05);
-    EXPECT_NEAR(box.max.x(), 20 - 0.1, 0.05);
+    EXPECT_NEAR(box.min.y(), -4 + erosion, 0.05);
+    EXPECT_NEAR(box.max.y(), 24 - erosion, 0.05);
+    EXPECT_NEAR(box.max.x(), 20 - erosion, 0.05);
+
+    // Saved and reopened, the project keeps the erosion its contacts allow for.
+    ProjectData data;
+    data.assembly = assembly;
+    data.modelRevision = newRevision();
+    const QString projectPath = dir.filePath(QStringLiteral("brick.unbolt"));
+    writeProjectFile(projectPath, data);
+    EXPECT_DOUBLE_EQ(readProjectFile(projectPath).assembly.importErosion, erosion);
 }
 
 TEST(LDrawImport, ASubModelThatContainsItselfIsCutOffWithAWarning)

@@ -103,6 +103,56 @@ inline QString ldrawBrick2x2()
     return text + QStringLiteral("0 NOFILE\n");
 }
 
+// A point of the 16-gon of radius r around (centre.x, centre.z) at height y (stud.dat's vertices).
+inline Eigen::Vector3d ldrawCirclePoint(const Eigen::Vector2d& centre, double r, int i, double y)
+{
+    const double a = 2 * M_PI * i / 16;
+    return {centre.x() + r * std::cos(a), y, centre.y() + r * std::sin(a)};
+}
+
+// "knob.dat": a 20 × 16 × 20 LDU block (box.dat, top at y = 0) with one stud of radius 6 and
+// height 4 standing on its top at `stud`, off the voxel grid, like a minifigure head's stud.
+inline QString ldrawKnob(const Eigen::Vector2d& stud)
+{
+    QString text = ldrawHeader(QStringLiteral("knob.dat"), QStringLiteral("Part"));
+    text += ldrawReference(16, {0, 8, 0}, ldrawScale(10, 8, 10), QStringLiteral("box.dat"));
+    text += ldrawReference(16, {stud.x(), 0, stud.y()}, ldrawScale(6, 4, 6), QStringLiteral("stud.dat"));
+    return text + QStringLiteral("0 NOFILE\n");
+}
+
+// "cap.dat": a 20 × 12 × 20 LDU block (bottom at y = 0) around `socket`, off the voxel grid, with
+// a round socket of radius 6 and depth 4 in its underside: it fits on knob.dat's stud as a
+// minifigure cap on a head. The bottom meets the sides in T-junctions, so the import repairs it.
+inline QString ldrawCap(const Eigen::Vector2d& socket)
+{
+    QString text = ldrawHeader(QStringLiteral("cap.dat"), QStringLiteral("Part"));
+    const Eigen::Vector3d down(0, 1, 0), centre(socket.x(), 0, socket.y());
+    const double half = 10, height = 12, depth = 4;
+    for (int axis : {0, 2})
+        for (double sign : {-1.0, 1.0}) {
+            const Eigen::Vector3d n = sign * Eigen::Vector3d::Unit(axis);
+            const Eigen::Vector3d t = Eigen::Vector3d::Unit(2 - axis) * half, c = centre + n * half;
+            text += ldrawFace({c - t, c + t, c + t - height * down, c - t - height * down}, n);
+        }
+    const Eigen::Vector3d top = centre - height * down, x(half, 0, 0), z(0, 0, half);
+    text += ldrawFace({top - x - z, top + x - z, top + x + z, top - x + z}, -down);
+    // Where the ray from the socket's axis through rim point k leaves the block's bottom square.
+    auto onEdge = [&](int k) {
+        const double a = 2 * M_PI * k / 16, c = std::cos(a), s = std::sin(a);
+        const double t = half / std::max(std::abs(c), std::abs(s));
+        return Eigen::Vector3d(centre.x() + t * c, 0, centre.z() + t * s);
+    };
+    for (int i = 0; i < 16; ++i) {
+        const Eigen::Vector3d p0 = ldrawCirclePoint(socket, 6, i, 0), p1 = ldrawCirclePoint(socket, 6, i + 1, 0);
+        const Eigen::Vector3d q0 = ldrawCirclePoint(socket, 6, i, -depth),
+                              q1 = ldrawCirclePoint(socket, 6, i + 1, -depth);
+        text += ldrawFace({p0, p1, onEdge(i + 1), onEdge(i)}, down);
+        text += ldrawFace({p0, p1, q1, q0}, centre - 0.5 * (p0 + p1));
+        text += ldrawFace({centre - depth * down, q0, q1}, down);
+    }
+    return text + QStringLiteral("0 NOFILE\n");
+}
+
 inline void writeLDraw(const QString& path, const QString& text)
 {
     QFile out(path);

@@ -1,7 +1,8 @@
 // LDraw bricks through the whole pipeline (issue 18): imported from a file the test writes,
 // closed by the importer, eroded and sampled by the engine, and checked with the exact oracle:
 // a brick may slide along the side it shares with its neighbour, a brick locked on studs comes
-// out only upward, and the planned sequence passes the validator.
+// out only upward, a cap pressed on a stud does not overlap it and comes off only upward, and
+// the planned sequence passes the validator.
 #include "agreement.h"
 #include "ldraw_test_models.h"
 #include "planned_example.h"
@@ -18,58 +19,72 @@ namespace {
 
 using model::test::ldrawReference;
 
+const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+
+// A model file written, imported with its parts closed, preprocessed and planned, with the
+// oracle's solids of the parts as the engine eroded them.
+struct ImportedLDraw {
+    model::Assembly assembly;
+    std::unique_ptr<PlannedExample> planned;
+    std::vector<oracle::OracleSolid> solids;
+
+    explicit ImportedLDraw(const QString& text)
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("model.mpd"));
+        model::test::writeLDraw(path, text);
+        assembly = model::importAssembly(path);
+        planned =
+            planScene(model::blockingScene(assembly), assembly.up, model::blockingSettings(assembly, coarseSettings()));
+        solids = oracle::placedSolids(planned->scene, planned->model);
+    }
+    bool isFree(std::uint32_t moving, std::uint32_t fixed, const Eigen::Vector3d& d) const
+    {
+        return !oracle::translationCollision(solids[moving], solids[fixed], d.normalized());
+    }
+};
+
 // A (0) and C (1) side by side on the same level, touching on the plane x = 20; B (2) on top
 // of A, its hollow underside over A's studs. Official steps: A and C, then B.
-model::Assembly bricks(QTemporaryDir& dir)
+QString bricks()
 {
-    const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
     QString text = QStringLiteral("0 FILE bricks.ldr\n0 Bricks\n0 !LDRAW_ORG Model\n");
     text += ldrawReference(4, {0, 0, 0}, I, QStringLiteral("brick2x2.dat"));
     text += ldrawReference(1, {40, 0, 0}, I, QStringLiteral("brick2x2.dat"));
     text += QStringLiteral("0 STEP\n");
     text += ldrawReference(14, {0, -24, 0}, I, QStringLiteral("brick2x2.dat"));
     text += QStringLiteral("0 STEP\n0 NOFILE\n");
-    text += model::test::ldrawBrick2x2() + model::test::ldrawBoxPrimitive() + model::test::ldrawStudPrimitive();
-    const QString path = dir.filePath(QStringLiteral("bricks.mpd"));
-    model::test::writeLDraw(path, text);
-    return model::importAssembly(path);
+    return text + model::test::ldrawBrick2x2() + model::test::ldrawBoxPrimitive() + model::test::ldrawStudPrimitive();
 }
 
 class LDrawBricks : public ::testing::Test {
 protected:
     static void SetUpTestSuite()
     {
-        if (!model::volumetricRepairAvailable())
-            return;
-        QTemporaryDir dir;
-        s_assembly = new model::Assembly(bricks(dir));
-        s_planned = planScene(model::blockingScene(*s_assembly), s_assembly->up).release();
-        s_solids = new std::vector<oracle::OracleSolid>(oracle::placedSolids(s_planned->scene, s_planned->model));
+        if (model::volumetricRepairAvailable())
+            s_bricks = new ImportedLDraw(bricks());
     }
-    static void TearDownTestSuite()
-    {
-        delete s_solids;
-        delete s_planned;
-        delete s_assembly;
-    }
+    static void TearDownTestSuite() { delete s_bricks; }
     void SetUp() override
     {
         if (!model::volumetricRepairAvailable())
             GTEST_SKIP() << "built without OpenVDB: LDraw parts stay open";
+        s_assembly = &s_bricks->assembly;
+        s_planned = s_bricks->planned.get();
     }
     static bool isFree(std::uint32_t moving, std::uint32_t fixed, const Eigen::Vector3d& d)
     {
-        return !oracle::translationCollision((*s_solids)[moving], (*s_solids)[fixed], d.normalized());
+        return s_bricks->isFree(moving, fixed, d);
     }
 
-    static model::Assembly* s_assembly;
-    static PlannedExample* s_planned;
-    static std::vector<oracle::OracleSolid>* s_solids;
+    static ImportedLDraw* s_bricks;
+    static const model::Assembly* s_assembly;
+    static const PlannedExample* s_planned;
 };
 
-model::Assembly* LDrawBricks::s_assembly = nullptr;
-PlannedExample* LDrawBricks::s_planned = nullptr;
-std::vector<oracle::OracleSolid>* LDrawBricks::s_solids = nullptr;
+ImportedLDraw* LDrawBricks::s_bricks = nullptr;
+const model::Assembly* LDrawBricks::s_assembly = nullptr;
+const PlannedExample* LDrawBricks::s_planned = nullptr;
 
 constexpr std::uint32_t A = 0, C = 1, B = 2;
 const Eigen::Vector3d up(0, -1, 0);
@@ -79,8 +94,11 @@ TEST_F(LDrawBricks, TheImportedBricksAreClosedAndEroded)
     ASSERT_EQ(s_assembly->parts.size(), 3u);
     ASSERT_EQ(s_assembly->geometries.size(), 1u);
     EXPECT_TRUE(s_assembly->geometries[0].preparation.closed);
-    for (const gpu::PreparedGeometry& g : s_planned->model.geometries)
-        EXPECT_EQ(g.erosion.status, gpu::ErosionStatus::Eroded) << g.erosion.problem;
+    // Eroded by the engine, or where its per-vertex offset fails on the remeshed surface, by the
+    // closing's erosion in the volume, which is more than the engine's ε.
+    EXPECT_GT(s_assembly->importErosion, s_planned->model.epsilon);
+    for (const gpu::GeometryReport& g : s_planned->model.geometryReports)
+        EXPECT_NE(g.status, gpu::ErosionStatus::NeedsVolumetricRepair) << g.problem;
     EXPECT_TRUE(s_planned->model.overlaps.empty()) << "touching bricks must not overlap after erosion";
 }
 
@@ -122,6 +140,92 @@ TEST_F(LDrawBricks, ThePlanLiftsTheLockedBrickUpAndPassesTheValidator)
     EXPECT_EQ(order->steps, 2u);
     EXPECT_EQ(order->pairs(), 2u);
     EXPECT_GE(order->agreeing, 1u);
+}
+
+TEST_F(LDrawBricks, TouchingRepairedBricksStayInContact)
+{
+    // The closing erodes each brick by Assembly::importErosion, so A and C are twice that apart;
+    // the contact tolerance allows for it, and the stability check finds B resting on A.
+    ASSERT_GT(s_assembly->importErosion, 0);
+    EXPECT_GE(s_planned->model.contactDelta, 2 * s_assembly->importErosion);
+    auto touching = [&](std::uint32_t a, std::uint32_t b) {
+        for (const gpu::Contact& c : s_planned->model.contacts.contacts)
+            if ((c.a == a && c.b == b) || (c.a == b && c.b == a))
+                return true;
+        return false;
+    };
+    EXPECT_TRUE(touching(A, C));
+    EXPECT_TRUE(touching(A, B));
+}
+
+// A cap (1) pressed on the stud of a knob (0), as a minifigure's cap on its head: both parts
+// are open and closed by the volumetric repair, stud and socket of equal radius, off the voxel
+// grid. Official steps: the knob, then the cap.
+QString capOnKnob()
+{
+    const Eigen::Vector2d stud(1.3, 0.7);
+    QString text = QStringLiteral("0 FILE head.ldr\n0 Cap on head\n0 !LDRAW_ORG Model\n");
+    text += ldrawReference(14, {0, 0, 0}, I, QStringLiteral("knob.dat"));
+    text += QStringLiteral("0 STEP\n");
+    text += ldrawReference(4, {0, 0, 0}, I, QStringLiteral("cap.dat"));
+    text += QStringLiteral("0 STEP\n0 NOFILE\n");
+    return text + model::test::ldrawKnob(stud) + model::test::ldrawCap(stud) + model::test::ldrawBoxPrimitive() +
+           model::test::ldrawStudPrimitive();
+}
+
+class LDrawPressFit : public ::testing::Test {
+protected:
+    static void SetUpTestSuite()
+    {
+        if (model::volumetricRepairAvailable())
+            s_fit = new ImportedLDraw(capOnKnob());
+    }
+    static void TearDownTestSuite() { delete s_fit; }
+    void SetUp() override
+    {
+        if (!model::volumetricRepairAvailable())
+            GTEST_SKIP() << "built without OpenVDB: LDraw parts stay open";
+    }
+
+    static ImportedLDraw* s_fit;
+};
+
+ImportedLDraw* LDrawPressFit::s_fit = nullptr;
+
+constexpr std::uint32_t knob = 0, cap = 1;
+
+TEST_F(LDrawPressFit, BothPartsAreRepairedAndDoNotOverlap)
+{
+    ASSERT_EQ(s_fit->assembly.parts.size(), 2u);
+    ASSERT_EQ(s_fit->assembly.geometries.size(), 2u);
+    EXPECT_TRUE(s_fit->assembly.warnings.join(QLatin1Char('\n')).contains(QStringLiteral("2 open part(s) closed")))
+        << s_fit->assembly.warnings.join(QLatin1Char('\n')).toStdString();
+    for (const model::Geometry& g : s_fit->assembly.geometries) {
+        EXPECT_TRUE(g.preparation.closed) << g.name.toStdString();
+        EXPECT_EQ(g.preparation.shells, 1u) << g.name.toStdString();
+    }
+    EXPECT_TRUE(s_fit->planned->model.overlaps.empty()) << "the stud's base must not fill the socket's mouth";
+    EXPECT_FALSE(s_fit->planned->model.contacts.contacts.empty()) << "the cap rests on the knob";
+}
+
+TEST_F(LDrawPressFit, TheCapComesOffOnlyUpward)
+{
+    EXPECT_TRUE(s_fit->isFree(cap, knob, up));
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 0, 1),
+                                     Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, -1),
+                                     Eigen::Vector3d(1, -0.2, 0), Eigen::Vector3d(0, -0.3, 1)})
+        EXPECT_FALSE(s_fit->isFree(cap, knob, d)) << "cap along " << d.transpose();
+}
+
+TEST_F(LDrawPressFit, ThePlanLiftsTheCapOffAndPassesTheValidator)
+{
+    const model::PlanResult result = s_fit->planned->plan();
+    ASSERT_EQ(result.steps.size(), 1u) << describe(result);
+    ASSERT_EQ(result.steps[0].parts, std::vector<std::uint32_t>{cap}) << describe(result);
+    EXPECT_GT(result.steps[0].motion.segments.front().direction.dot(up), 0.95) << describe(result);
+    EXPECT_TRUE(result.stuck.empty()) << describe(result);
+    const ValidationReport report = s_fit->planned->validator->validate(result);
+    EXPECT_TRUE(report.ok()) << report.summary() << describe(result);
 }
 
 }  // namespace

@@ -63,6 +63,9 @@ struct Assembly {
     std::vector<DroppedPart> dropped;
     QStringList warnings;
     InstancingStatistics instancing;
+    // The largest erosion the import applied to geometries it closed (LDraw's volumetric repair),
+    // in model units: parts that touch may be twice this apart, so contacts allow for it.
+    double importErosion = 0;
 };
 
 gpu::BoundingBox worldBoundingBox(const Assembly& assembly, const Part& part);

@@ -36,11 +36,12 @@ struct ImportOptions {
     // are looked up; empty: only the model's own and neighbouring files.
     QString ldrawLibrary;
     // LDraw parts that welding does not close are repaired volumetrically (OpenVDB builds): voxel
-    // edge in LDU, the remeshing's adaptivity in [0, 1], and the erosion done in the volume (LDU):
-    // the engine's per-vertex offset folds on remeshed surfaces, so these parts come eroded
-    // (touching repaired parts are 2 × repairErosion apart, within the contact tolerance).
+    // edge in LDU, the remeshing's adaptivity in [0, 1], and the erosion done in the volume (LDU)
+    // beyond the remeshing's error (a voxel, which the closing adds so that a stud and the
+    // socket it fits in do not overlap): the engine's per-vertex offset folds on remeshed surfaces,
+    // so these parts come eroded. Assembly::importErosion records the total; contacts allow for it.
     bool volumetricRepair = true;
-    double repairVoxelSize = 1.0;
+    double repairVoxelSize = 0.5;
     double repairAdaptivity = 0.5;
     double repairErosion = 0.1;
     // Progress in [0, 1]; returning false cancels the import (ImportError "cancelled").

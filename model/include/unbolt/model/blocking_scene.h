@@ -1,6 +1,7 @@
 // The blocking engine's view of an assembly: geometries and rigid placements.
 #pragma once
 
+#include "unbolt/gpu/blocking_engine.h"
 #include "unbolt/gpu/contact_graph.h"
 #include "unbolt/gpu/scene.h"
 #include "unbolt/model/assembly.h"
@@ -10,6 +11,16 @@
 namespace unbolt::model {
 
 gpu::Scene blockingScene(const Assembly& assembly);
+
+// The contact tolerance δ preprocessing uses for `assembly`: the engine's default for the ε
+// (given or its default), widened by twice the erosion the import already applied
+// (Assembly::importErosion), so that closed parts which touch still read as in contact.
+double contactDelta(const Assembly& assembly, std::optional<double> epsilon = std::nullopt,
+                    const gpu::ErosionDefaults& erosion = {});
+
+// `settings` for preprocessing `assembly`: with contactDelta() where they leave δ to the engine
+// and the import eroded some geometries.
+gpu::BlockingSettings blockingSettings(const Assembly& assembly, gpu::BlockingSettings settings);
 
 // The contact graph alone, with the ε and δ preprocessing would use (DESIGN.md §4): what the
 // recurrence search and split stack need before a project has blocking data. Much cheaper
