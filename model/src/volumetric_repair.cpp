@@ -1,8 +1,8 @@
 // The volumetric repair of open part meshes through OpenVDB (volumetric_repair.h): mesh → level
 // set (the sign from OpenVDB's exterior flood fill, which tolerates T-junctions, overlapping
 // pieces and gaps narrower than the band), distances measured again from the surface that sign
-// gives, then volumeToMesh with adaptivity. All OpenVDB code of
-// the model lives in this one translation unit.
+// gives, then volumeToMesh with adaptivity. All OpenVDB code of the model lives in this one
+// translation unit.
 #include "volumetric_repair.h"
 
 #include <openvdb/openvdb.h>
@@ -75,9 +75,11 @@ VolumetricRepair repairVolumetrically(const gpu::TriangleMesh& soup, const Volum
         // No inside found: close a skin around the surface instead.
         const openvdb::FloatGrid::Ptr distance = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
             *transform, points, triangles, noQuads, halfWidth);
+        // The skin lies outside the faces, so it is not eroded at all.
         openvdb::tools::volumeToMesh(*distance, outPoints, outTriangles, outQuads,
-                                     std::max(0.5 * result.voxelSize, result.erosion), options.adaptivity);
+                                     std::max(0.5 * result.voxelSize, options.erosion), options.adaptivity);
         result.skinned = true;
+        result.erosion = 0;
     }
     result.mesh = toMesh(outPoints, outTriangles, outQuads);
     return result;

@@ -34,7 +34,7 @@ constexpr double kMeshingDeviationVoxels = 1.0;
 struct VolumetricRepair {
     gpu::TriangleMesh mesh;  // empty when the repair gave nothing
     double voxelSize = 0;    // the voxel edge actually used
-    double erosion = 0;      // the erosion actually used
+    double erosion = 0;      // the erosion actually used (0 for a skin)
     // The soup had holes wider than the narrow band, so inside and outside could not be told
     // apart: the result is a closed skin of half a voxel around the surface instead.
     bool skinned = false;
