@@ -47,6 +47,8 @@ add_library(unbolt_model STATIC
   src/ldraw_library.cpp
   src/ldraw_library.h
   src/official_order.cpp
+  src/open_part_closing.cpp
+  src/open_part_closing.h
   include/unbolt/model/official_order.h
   src/volumetric_repair.h
   src/json_values.h

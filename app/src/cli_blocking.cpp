@@ -2,6 +2,7 @@
 #include "cli_command.h"
 
 #include "unbolt/model/assembly_import.h"
+#include "unbolt/model/assembly_info.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
 #include "unbolt/model/project_file.h"
@@ -433,6 +434,17 @@ int runBlockersCommand(const QStringList& arguments)
     return ExitSuccess;
 }
 
+namespace {
+
+// The stats line on open parts closed for blocking (none without open parts).
+QString closingLine(const model::Assembly& assembly)
+{
+    const QString summary = model::closingSummary(model::describeAssembly(assembly));
+    return summary.isEmpty() ? QString() : tr("Open parts:             %1\n").arg(summary);
+}
+
+}  // namespace
+
 int runStatsCommand(const QStringList& arguments)
 {
     PreprocessOptions options;
@@ -490,6 +502,7 @@ int runStatsCommand(const QStringList& arguments)
         << tr("Contacts:               %1\n").arg(b.contacts.contacts.size())
         << tr("Overlapping pairs:      %1\n").arg(b.overlaps.size())
         << tr("Thin or un-eroded geometries: %1 / %2\n").arg(problems.thin).arg(problems.unEroded)
+        << closingLine(contents.assembly)
         << tr("Store:                  %1 pairs, %2 directed pairs, %3 bytes "
               "(broad %4, dense %5, depth %6, dual %7)\n")
                .arg(b.store.storedPairs())

@@ -3,6 +3,11 @@
 
 namespace unbolt::model {
 
+const gpu::TriangleMesh& blockingMesh(const Geometry& geometry)
+{
+    return geometry.blockingMesh.triangles.empty() ? geometry.mesh : geometry.blockingMesh;
+}
+
 gpu::BoundingBox worldBoundingBox(const Assembly& assembly, const Part& part)
 {
     gpu::BoundingBox box;

@@ -5,6 +5,8 @@
 #include <QJsonArray>
 #include <QTextStream>
 
+#include <algorithm>
+
 namespace unbolt::model {
 namespace {
 
@@ -50,12 +52,16 @@ AssemblyInfo describeAssembly(const Assembly& assembly)
         const Geometry& geometry = assembly.geometries[std::size_t(part.geometry)];
         info.placedTriangles += geometry.mesh.triangles.size();
         (geometry.preparation.closed ? info.closedParts : info.openParts) += 1;
+        info.closedForBlockingParts += geometry.blockingMesh.triangles.empty() ? 0 : 1;
     }
     for (const Part& part : assembly.parts)
         info.instancedParts += uses[std::size_t(part.geometry)] > 1 ? 1 : 0;
     for (const Geometry& geometry : assembly.geometries) {
         info.uniqueTriangles += geometry.mesh.triangles.size();
         (geometry.preparation.closed ? info.closedGeometries : info.openGeometries) += 1;
+        info.worstClosingDeviation = std::max(info.worstClosingDeviation, geometry.closingDeviation);
+        if (!geometry.preparation.closed && geometry.blockingMesh.triangles.empty())
+            info.openForBlocking << geometry.name;
     }
     info.bounds = worldBoundingBox(assembly);
     return info;
@@ -84,6 +90,9 @@ QJsonObject toJson(const AssemblyInfo& info)
         {QStringLiteral("open_parts"), info.openParts},
         {QStringLiteral("closed_geometries"), info.closedGeometries},
         {QStringLiteral("open_geometries"), info.openGeometries},
+        {QStringLiteral("closed_for_blocking_parts"), info.closedForBlockingParts},
+        {QStringLiteral("worst_closing_deviation"), info.worstClosingDeviation},
+        {QStringLiteral("open_for_blocking"), QJsonArray::fromStringList(info.openForBlocking)},
         {QStringLiteral("warnings"), QJsonArray::fromStringList(info.warnings)},
         {QStringLiteral("dropped"), dropped},
     };
@@ -111,12 +120,29 @@ QString toText(const AssemblyInfo& info)
                .arg(info.closedGeometries)
                .arg(info.openGeometries)
         << '\n';
+    if (const QString closing = closingSummary(info); !closing.isEmpty())
+        out << tr("Blocking geometry: %1").arg(closing) << '\n';
     out << tr("Warnings:          %1").arg(info.warnings.size()) << '\n';
     for (const QString& w : info.warnings)
         out << "  " << w << '\n';
     out << tr("Dropped parts:     %1").arg(info.dropped.size()) << '\n';
     for (const DroppedPart& d : info.dropped)
         out << "  " << d.nodePath << ": " << d.reason << '\n';
+    return text;
+}
+
+QString closingSummary(const AssemblyInfo& info)
+{
+    auto tr = [](const char* text, int n = -1) {
+        return QCoreApplication::translate("unbolt::model::AssemblyInfo", text, nullptr, n);
+    };
+    if (info.openParts == 0)
+        return {};
+    QString text = tr("%n open part(s) closed volumetrically (deviation at most %1 %2)", info.closedForBlockingParts)
+                       .arg(info.worstClosingDeviation, 0, 'g', 3)
+                       .arg(info.units);
+    if (!info.openForBlocking.isEmpty())
+        text += tr("; still open: %1").arg(info.openForBlocking.join(QStringLiteral(", ")));
     return text;
 }
 

@@ -10,7 +10,7 @@ gpu::Scene blockingScene(const Assembly& assembly)
     gpu::Scene scene;
     scene.geometries.reserve(assembly.geometries.size());
     for (const Geometry& geometry : assembly.geometries)
-        scene.geometries.push_back(geometry.mesh);
+        scene.geometries.push_back(blockingMesh(geometry));
     for (const Part& part : assembly.parts)
         scene.parts.push_back({std::uint32_t(part.geometry), part.transform.rotation, part.transform.translation});
     return scene;

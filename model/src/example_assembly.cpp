@@ -17,7 +17,10 @@ Assembly assemblyFromExample(const examples::Assembly& example)
         input.vertices = mesh.vertices;
         input.triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
         gpu::PreparedMesh prepared = gpu::prepareMesh(input);
-        assembly.geometries.push_back({QString::fromStdString(mesh.name), std::move(prepared.mesh), prepared.report});
+        Geometry& geometry = assembly.geometries.emplace_back();
+        geometry.name = QString::fromStdString(mesh.name);
+        geometry.mesh = std::move(prepared.mesh);
+        geometry.preparation = prepared.report;
     }
     for (const examples::Part& source : example.parts) {
         Part part;

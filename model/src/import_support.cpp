@@ -1,6 +1,9 @@
 // What the mesh and B-rep importers share (import_support.h).
 #include "import_support.h"
 
+#include "ldraw_import.h"
+#include "open_part_closing.h"
+
 #include "unbolt/model/geometry_identity.h"
 
 #include <Eigen/LU>
@@ -98,8 +101,11 @@ void finishImport(Assembly& assembly, const QString& path, const ImportOptions& 
     assignUniqueNames(assembly.parts);
     if (options.detectIdenticalGeometries)
         assembly.instancing.detectedInstances = mergeIdenticalGeometries(assembly);
+    // LDraw closes its parts itself, the shown mesh included (ldraw_import.cpp).
+    if (!ldrawSuffixes().contains(assembly.format))
+        closeOpenGeometries(assembly, options);
     for (const Geometry& geometry : assembly.geometries)
-        if (!geometry.preparation.closed)
+        if (!geometry.preparation.closed && geometry.blockingMesh.triangles.empty())
             assembly.warnings << importTr("geometry \"%1\" is open (%2 boundary, %3 non-manifold edges)")
                                      .arg(geometry.name)
                                      .arg(geometry.preparation.boundaryEdges)

@@ -98,7 +98,10 @@ bool sameAssembly(const Assembly& a, const Assembly& b)
         if (x.name != y.name || x.mesh.vertices != y.mesh.vertices || x.mesh.triangles != y.mesh.triangles ||
             x.preparation.closed != y.preparation.closed || x.preparation.shells != y.preparation.shells ||
             x.preparation.boundaryEdges != y.preparation.boundaryEdges ||
-            x.preparation.nonManifoldEdges != y.preparation.nonManifoldEdges)
+            x.preparation.nonManifoldEdges != y.preparation.nonManifoldEdges ||
+            x.blockingMesh.vertices != y.blockingMesh.vertices ||
+            x.blockingMesh.triangles != y.blockingMesh.triangles || x.closingVoxel != y.closingVoxel ||
+            x.closingDeviation != y.closingDeviation)
             return false;
     }
     for (std::size_t p = 0; p < a.parts.size(); ++p) {

@@ -29,6 +29,9 @@ const char* const kSchema[] = {
     "triangles BLOB NOT NULL, preparation TEXT NOT NULL)",
     "CREATE TABLE IF NOT EXISTS placements (id INTEGER PRIMARY KEY, node_path TEXT NOT NULL, "
     "geometry INTEGER NOT NULL REFERENCES geometries(id), placement BLOB NOT NULL)",
+    // open geometries closed for blocking only (schema version 4; older files have none)
+    "CREATE TABLE IF NOT EXISTS blocking_meshes (geometry INTEGER PRIMARY KEY REFERENCES geometries(id), "
+    "vertices BLOB NOT NULL, triangles BLOB NOT NULL, voxel REAL NOT NULL, deviation REAL NOT NULL)",
     "CREATE TABLE IF NOT EXISTS dropped_parts (id INTEGER PRIMARY KEY, node_path TEXT NOT NULL, reason TEXT NOT NULL)",
     "CREATE TABLE IF NOT EXISTS import_warnings (id INTEGER PRIMARY KEY, text TEXT NOT NULL)",
     // blocking data
@@ -279,11 +282,52 @@ QString officialSteps(const Assembly& a)
     return any ? steps.join(QLatin1Char(' ')) : QString();
 }
 
+// A geometry's vertex and triangle blobs, checked (whole records, indices in range, finite).
+gpu::TriangleMesh meshFrom(std::span<const std::uint8_t> vertices, std::span<const std::uint8_t> triangles,
+                           std::size_t geometry)
+{
+    const QString where = tr("mesh data of geometry %1").arg(geometry);
+    if (vertices.size() % sizeof(Eigen::Vector3d) != 0 || triangles.size() % sizeof(gpu::Triangle) != 0)
+        throw DamagedSection{where};
+    gpu::TriangleMesh mesh;
+    mesh.vertices = fromBytes<Eigen::Vector3d>(vertices);
+    mesh.triangles = fromBytes<gpu::Triangle>(triangles);
+    for (const gpu::Triangle& t : mesh.triangles)
+        for (std::uint32_t v : t)
+            if (v >= mesh.vertices.size())
+                throw DamagedSection{where};
+    for (const Eigen::Vector3d& v : mesh.vertices)
+        if (!v.allFinite())
+            throw DamagedSection{tr("non-finite coordinates in geometry %1").arg(geometry)};
+    return mesh;
+}
+
+// The closed copies of open geometries (a table files before schema version 4 lack).
+void readBlockingMeshes(Database& db, ContentHash& hash, std::vector<Geometry>& geometries)
+{
+    Statement table(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'blocking_meshes'");
+    if (!table.next())
+        return;
+    Statement closed(db,
+                     "SELECT geometry, vertices, triangles, voxel, deviation FROM blocking_meshes ORDER BY geometry");
+    closed.hashInto(&hash);
+    while (closed.next()) {
+        const std::int64_t g = closed.integer(0);
+        if (g < 0 || g >= std::int64_t(geometries.size()))
+            throw DamagedSection{tr("geometry numbering")};
+        Geometry& geometry = geometries[std::size_t(g)];
+        const std::span<const std::uint8_t> vertices = closed.blob(1), triangles = closed.blob(2);
+        geometry.blockingMesh = meshFrom(vertices, triangles, std::size_t(g));
+        geometry.closingVoxel = closed.real(3);
+        geometry.closingDeviation = closed.real(4);
+    }
+}
+
 }  // namespace
 
 void writeModel(Database& db, const ProjectData& data)
 {
-    clear(db, {"model_info", "geometries", "placements", "dropped_parts", "import_warnings"});
+    clear(db, {"model_info", "geometries", "blocking_meshes", "placements", "dropped_parts", "import_warnings"});
     const Assembly& a = data.assembly;
     ContentHash hash;
     putKeyValues(
@@ -311,6 +355,18 @@ void writeModel(Database& db, const ProjectData& data)
             .bind(4, bytesOf(geometry.mesh.triangles))
             .bind(5, json(preparation))
             .run();
+    }
+    Statement closed(db, "INSERT INTO blocking_meshes VALUES (?, ?, ?, ?, ?)");
+    closed.hashInto(&hash);
+    for (std::size_t g = 0; g < a.geometries.size(); ++g) {
+        const Geometry& geometry = a.geometries[g];
+        if (!geometry.blockingMesh.triangles.empty())
+            closed.bind(1, std::int64_t(g))
+                .bind(2, bytesOf(geometry.blockingMesh.vertices))
+                .bind(3, bytesOf(geometry.blockingMesh.triangles))
+                .bind(4, geometry.closingVoxel)
+                .bind(5, geometry.closingDeviation)
+                .run();
     }
     Statement placements(db, "INSERT INTO placements VALUES (?, ?, ?, ?)");
     placements.hashInto(&hash);
@@ -693,23 +749,13 @@ void readModel(Database& db, ProjectData& data)
     Statement geometries(db, "SELECT id, name, vertices, triangles, preparation FROM geometries ORDER BY id");
     geometries.hashInto(&hash);
     while (geometries.next()) {
-        const QString where = tr("mesh data of geometry %1").arg(a.geometries.size());
         if (geometries.integer(0) != std::int64_t(a.geometries.size()))
             throw DamagedSection{tr("geometry numbering")};
         Geometry geometry;
         geometry.name = geometries.text(1);
+        // The blobs in column order: reading them feeds the checksum.
         const std::span<const std::uint8_t> vertices = geometries.blob(2), triangles = geometries.blob(3);
-        if (vertices.size() % sizeof(Eigen::Vector3d) != 0 || triangles.size() % sizeof(gpu::Triangle) != 0)
-            throw DamagedSection{where};
-        geometry.mesh.vertices = fromBytes<Eigen::Vector3d>(vertices);
-        geometry.mesh.triangles = fromBytes<gpu::Triangle>(triangles);
-        for (const gpu::Triangle& t : geometry.mesh.triangles)
-            for (std::uint32_t v : t)
-                if (v >= geometry.mesh.vertices.size())
-                    throw DamagedSection{where};
-        for (const Eigen::Vector3d& v : geometry.mesh.vertices)
-            if (!v.allFinite())
-                throw DamagedSection{tr("non-finite coordinates in geometry %1").arg(a.geometries.size())};
+        geometry.mesh = meshFrom(vertices, triangles, a.geometries.size());
         const QJsonObject prep = parseJson(geometries.text(4));
         geometry.preparation.closed = prep[QStringLiteral("closed")].toBool();
         geometry.preparation.boundaryEdges = std::size_t(prep[QStringLiteral("boundary_edges")].toInteger());
@@ -717,6 +763,7 @@ void readModel(Database& db, ProjectData& data)
         geometry.preparation.shells = std::size_t(prep[QStringLiteral("shells")].toInteger());
         a.geometries.push_back(std::move(geometry));
     }
+    readBlockingMeshes(db, hash, a.geometries);
     Statement placements(db, "SELECT id, node_path, geometry, placement FROM placements ORDER BY id");
     placements.hashInto(&hash);
     while (placements.next()) {

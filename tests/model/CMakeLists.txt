@@ -14,6 +14,7 @@ add_executable(unbolt_model_tests
   ldraw_import_test.cpp
   ldraw_test_models.h
   motion_inspection_test.cpp
+  open_part_closing_test.cpp
   project_file_test.cpp
   project_fixtures.cpp
   project_fixtures.h

@@ -25,9 +25,17 @@ struct RigidTransform {
 // A mesh in its local frame, prepared (welded, oriented, classified), shared by its instances.
 struct Geometry {
     QString name;
-    gpu::TriangleMesh mesh;
+    gpu::TriangleMesh mesh;  // as imported: shown, exported and compared on reimport
     gpu::MeshPreparationReport preparation;
+    // An open `mesh` closed for the blocking engine only (open_part_closing.h), so that the
+    // engine need not keep every feature pair touching an open edge; empty: it takes `mesh`.
+    gpu::TriangleMesh blockingMesh;
+    double closingVoxel = 0;      // the voxel edge of that volumetric closing
+    double closingDeviation = 0;  // its sampled two-sided Hausdorff distance to `mesh`
 };
+
+// What the blocking engine sees of `geometry`: the closed copy where there is one.
+const gpu::TriangleMesh& blockingMesh(const Geometry& geometry);
 
 struct Part {
     QString name;      // unique within the assembly (the node path where plain names repeat)

@@ -43,6 +43,11 @@ struct ImportOptions {
     double repairVoxelSize = 1.0;
     double repairAdaptivity = 0.5;
     double repairErosion = 0.1;
+    // Open geometries of the other formats (glTF, OBJ, STL, STEP, …) get a closed copy for the
+    // blocking engine only (OpenVDB builds; the shown mesh stays as imported), where one within
+    // the fidelity bound of open_part_closing.h exists: the engine otherwise keeps every feature
+    // pair touching an open edge, which takes hours on big CAD parts.
+    bool closeOpenParts = true;
     // Progress in [0, 1]; returning false cancels the import (ImportError "cancelled").
     std::function<bool(double)> progress;
 };

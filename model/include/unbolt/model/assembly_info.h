@@ -23,6 +23,11 @@ struct AssemblyInfo {
     int openParts = 0;
     int closedGeometries = 0;
     int openGeometries = 0;
+    // Open parts whose geometry was closed volumetrically for blocking (Geometry::blockingMesh),
+    // the largest deviation of those copies (model units), and the open geometries without one.
+    int closedForBlockingParts = 0;
+    double worstClosingDeviation = 0;
+    QStringList openForBlocking;
     QStringList warnings;
     std::vector<DroppedPart> dropped;
 };
@@ -30,5 +35,8 @@ struct AssemblyInfo {
 AssemblyInfo describeAssembly(const Assembly& assembly);
 QJsonObject toJson(const AssemblyInfo& info);
 QString toText(const AssemblyInfo& info);
+// "33 open parts closed volumetrically for blocking (deviation at most 2.3 mm); still open:
+// body_3, body_23", or "" without open parts.
+QString closingSummary(const AssemblyInfo& info);
 
 }  // namespace unbolt::model

@@ -16,8 +16,9 @@
 namespace unbolt::model {
 
 // 1: issue 7 (assembly and blocking data only); 2: sections, the document and recovery files;
-// 3: a blocking store bigger than one chunk in rows of its own (version 2 files still open).
-inline constexpr int kProjectSchemaVersion = 3;
+// 3: a blocking store bigger than one chunk in rows of its own (version 2 files still open);
+// 4: closed copies of open geometries for blocking (older files open without them).
+inline constexpr int kProjectSchemaVersion = 4;
 inline constexpr int kOldestReadableSchemaVersion = 2;
 
 // The most bytes of the blocking store in one row: SQLite refuses blobs over 1 GB, and a row is
