@@ -43,6 +43,7 @@ gtest_discover_tests(unbolt_model_tests DISCOVERY_TIMEOUT 60)
 set(_root ${PROJECT_SOURCE_DIR})
 add_executable(unbolt_project_file_asan_test
   ${UNBOLT_PROJECT_FILE_SOURCES}
+  ${_root}/model/src/assembly.cpp
   ${_root}/model/src/blocking_scene.cpp
   ${_root}/model/src/example_assembly.cpp
   ${_root}/model/src/planner_motions.cpp
