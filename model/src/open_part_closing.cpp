@@ -35,7 +35,7 @@ constexpr std::size_t kTrianglesAnyway = 20000;
 constexpr int kHalvings = 4;
 // The remeshed surface bulges out of the original by up to about 0.8 voxel in concave edges
 // (the dual contouring puts a cell's vertex at the mean of its edge crossings, off the corner);
-// the repair erodes half a voxel in the volume, which leaves at most 0.3 voxel there and keeps
+// the repair erodes half a voxel in the volume, which leaves about 0.35 voxel there and keeps
 // walls of one voxel (eroding more empties thin-walled housings, which then become skins), and
 // skins (taken at the larger of half a voxel and the erosion around the surface) their thinnest.
 constexpr double kErosionVoxels = 0.5;
