@@ -14,6 +14,7 @@ add_executable(unbolt_model_tests
   ldraw_import_test.cpp
   ldraw_test_models.h
   motion_inspection_test.cpp
+  open_part_closing_test.cpp
   project_file_test.cpp
   project_fixtures.cpp
   project_fixtures.h
@@ -42,6 +43,7 @@ gtest_discover_tests(unbolt_model_tests DISCOVERY_TIMEOUT 60)
 set(_root ${PROJECT_SOURCE_DIR})
 add_executable(unbolt_project_file_asan_test
   ${UNBOLT_PROJECT_FILE_SOURCES}
+  ${_root}/model/src/assembly.cpp
   ${_root}/model/src/blocking_scene.cpp
   ${_root}/model/src/example_assembly.cpp
   ${_root}/model/src/planner_motions.cpp
