@@ -25,6 +25,12 @@
         <translation>Offizielle Schritte:    %1 Schritte über %2 Bauteile; die geplante Montagereihenfolge stimmt bei %3 % der %4 Bauteilpaare aus verschiedenen Schritten überein, die sie ordnet (τ = %5, %6 Paare gleichauf)
 </translation>
     </message>
+    <message>
+        <source>Open parts:             %1
+</source>
+        <translation>Offene Bauteile:        %1
+</translation>
+    </message>
 </context>
 <context>
     <name>unbolt::app::Language</name>
@@ -987,6 +993,27 @@
     <message>
         <source>this build of Unbolt has no OpenVDB, so open LDraw parts stay open and their blocking is less reliable (rebuild with -DUNBOLT_OPENVDB=ON)</source>
         <translation>diese Unbolt-Version hat kein OpenVDB, daher bleiben offene LDraw-Bauteile offen und ihre Blockierung ist weniger verlässlich (mit -DUNBOLT_OPENVDB=ON neu bauen)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n open part(s) closed volumetrically for blocking (the shown mesh is unchanged; the closed copy deviates at most %1% of the part's size)</source>
+        <translation>
+            <numerusform>%n offenes Bauteil für die Blockierung volumetrisch geschlossen (das angezeigte Netz bleibt unverändert; die geschlossene Kopie weicht höchstens %1% der Bauteilgröße ab)</numerusform>
+            <numerusform>%n offene Bauteile für die Blockierung volumetrisch geschlossen (das angezeigte Netz bleibt unverändert; die geschlossene Kopie weicht höchstens %1% der Bauteilgröße ab)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the closed geometries had holes too wide to tell inside from outside: a skin half a voxel thick around the surface stands for them: %1</source>
+        <translation>
+            <numerusform>%n der geschlossenen Geometrien hatte zu große Löcher, um innen und außen zu unterscheiden: eine Haut von einem halben Voxel Dicke um die Oberfläche steht für sie: %1</numerusform>
+            <numerusform>%n der geschlossenen Geometrien hatten zu große Löcher, um innen und außen zu unterscheiden: eine Haut von einem halben Voxel Dicke um die Oberfläche steht für sie: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n open geometry(ies) could not be closed within the fidelity bound and stay open for blocking (slower, less reliable): %1</source>
+        <translation>
+            <numerusform>%n offene Geometrie ließ sich nicht innerhalb der Genauigkeitsgrenze schließen und bleibt für die Blockierung offen (langsamer, weniger verlässlich): %1</numerusform>
+            <numerusform>%n offene Geometrien ließen sich nicht innerhalb der Genauigkeitsgrenze schließen und bleiben für die Blockierung offen (langsamer, weniger verlässlich): %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2402,6 +2429,24 @@ Verarbeiten Sie das Modell vor, um Überlappungen und blockierte Bauteile zu pr�
     <message>
         <source>%1: cannot read back (%2)</source>
         <translation>%1: kann nicht zurückgelesen werden (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::AssemblyInfo</name>
+    <message>
+        <source>Blocking geometry: %1</source>
+        <translation>Blockiergeometrie: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n open part(s) closed volumetrically (deviation at most %1 %2)</source>
+        <translation>
+            <numerusform>%n offenes Bauteil volumetrisch geschlossen (Abweichung höchstens %1 %2)</numerusform>
+            <numerusform>%n offene Bauteile volumetrisch geschlossen (Abweichung höchstens %1 %2)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; still open: %1</source>
+        <translation>; noch offen: %1</translation>
     </message>
 </context>
 <context>

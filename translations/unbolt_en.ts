@@ -201,6 +201,40 @@
     </message>
 </context>
 <context>
+    <name>unbolt::model::AssemblyImport</name>
+    <message numerus="yes">
+        <source>%n open part(s) closed volumetrically for blocking (the shown mesh is unchanged; the closed copy deviates at most %1% of the part's size)</source>
+        <translation>
+            <numerusform>%n open part closed volumetrically for blocking (the shown mesh is unchanged; the closed copy deviates at most %1% of the part's size)</numerusform>
+            <numerusform>%n open parts closed volumetrically for blocking (the shown mesh is unchanged; the closed copy deviates at most %1% of the part's size)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the closed geometries had holes too wide to tell inside from outside: a skin half a voxel thick around the surface stands for them: %1</source>
+        <translation>
+            <numerusform>%n of the closed geometries had holes too wide to tell inside from outside: a skin half a voxel thick around the surface stands for them: %1</numerusform>
+            <numerusform>%n of the closed geometries had holes too wide to tell inside from outside: a skin half a voxel thick around the surface stands for them: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n open geometry(ies) could not be closed within the fidelity bound and stay open for blocking (slower, less reliable): %1</source>
+        <translation>
+            <numerusform>%n open geometry could not be closed within the fidelity bound and stay open for blocking (slower, less reliable): %1</numerusform>
+            <numerusform>%n open geometries could not be closed within the fidelity bound and stay open for blocking (slower, less reliable): %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>unbolt::model::AssemblyInfo</name>
+    <message numerus="yes">
+        <source>%n open part(s) closed volumetrically (deviation at most %1 %2)</source>
+        <translation>
+            <numerusform>%n open part closed volumetrically (deviation at most %1 %2)</numerusform>
+            <numerusform>%n open parts closed volumetrically (deviation at most %1 %2)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>Undo Commands</name>
     <message numerus="yes">
         <source>Change Colour of %n Part(s)</source>
