@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <optional>
 #include <string>
@@ -35,6 +36,7 @@ struct Options {
     bool withoutCatalog = true;
     double withoutCatalogPartLimit = 1200;  // the uncatalogued run of bigger cases takes too long
     std::string sceneFolder;                // --write-scenes: write each case's scene there instead
+    std::string storeFolder;                // --write-stores: each case's serialized store, to compare builds
 };
 
 void usage()
@@ -44,22 +46,8 @@ void usage()
                  "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
                  "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
                  "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
+                 "                      [--write-stores DIR]  (each case's serialized store, to compare builds)\n"
                  "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
-}
-
-examples::Parameters parseParameters(const std::string& text)
-{
-    examples::Parameters parameters;
-    std::size_t start = 0;
-    while (start < text.size()) {
-        const std::size_t comma = text.find(',', start);
-        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        const std::size_t equals = item.find('=');
-        if (equals != std::string::npos)
-            parameters[item.substr(0, equals)] = std::atof(item.c_str() + equals + 1);
-        start = comma == std::string::npos ? text.size() : comma + 1;
-    }
-    return parameters;
 }
 
 Case exampleCase(const std::string& kind, const examples::Parameters& parameters, const std::string& label)
@@ -78,6 +66,17 @@ std::vector<Case> defaultCases()
     for (double levels : {1.0, 3.0, 10.0})
         cases.push_back(exampleCase("tower", {{"levels", levels}}, "tower levels=" + std::to_string(int(levels))));
     return cases;
+}
+
+// The store's serialized bytes, so that two builds' stores can be compared byte for byte.
+void writeStore(const std::string& path, const gpu::BlockingStore& store)
+{
+    std::ofstream file(path, std::ios::binary);
+    store.serialize([&](std::span<const std::uint8_t> piece) {
+        file.write(reinterpret_cast<const char*>(piece.data()), std::streamsize(piece.size()));
+    });
+    if (!file)
+        std::fprintf(stderr, "could not write %s\n", path.c_str());
 }
 
 int runBlocking(const std::vector<std::string>& arguments)
@@ -111,6 +110,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.primitives.groupCoplanar = false;
         } else if (a == "--no-cores") {
             options.settings.solidCores = false;
+        } else if (a == "--write-stores") {
+            options.storeFolder = value();
         } else if (a == "--catalog-only") {
             options.withoutCatalog = false;
         } else if (a == "--case") {
@@ -118,7 +119,7 @@ int runBlocking(const std::vector<std::string>& arguments)
             const std::size_t colon = v.find(':');
             const std::string kind = v.substr(0, colon);
             options.cases.push_back(exampleCase(
-                kind, colon == std::string::npos ? examples::Parameters{} : parseParameters(v.substr(colon + 1)), v));
+                kind, colon == std::string::npos ? examples::Parameters{} : exampleParameters(v.substr(colon + 1)), v));
 #ifdef UNBOLT_BENCH_SCENE_FILES
         } else if (a == "--scene") {
             const std::string file = value();
@@ -197,6 +198,8 @@ int runBlocking(const std::vector<std::string>& arguments)
                       formatCount(double(s.raysCast)) + " / " + formatCount(double(s.raysByCore)) + " / " +
                           formatCount(double(s.raysByBounds)),
                       gpuSplit, without, ratio, formatCount(double(model.store.byteSize())) + "B", formatCount(peak)});
+        if (!options.storeFolder.empty())
+            writeStore(options.storeFolder + "/" + c.label + ".store", model.store);
         const gpu::StoreSizes sizes = model.store.sizes();
         std::fprintf(stderr, "done: %s (%.2f s; store: broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
                      c.label.c_str(), s.secondsTotal, formatCount(double(sizes.broad)).c_str(),

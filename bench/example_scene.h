@@ -2,8 +2,12 @@
 #pragma once
 
 #include "unbolt/examples/assembly.h"
+#include "unbolt/examples/generators.h"
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/scene.h"
+
+#include <cstdlib>
+#include <string>
 
 namespace unbolt::bench {
 
@@ -19,6 +23,22 @@ inline gpu::Scene sceneFromExample(const examples::Assembly& example)
     for (const examples::Part& part : example.parts)
         scene.parts.push_back({std::uint32_t(part.mesh), part.rotation, part.translation});
     return scene;
+}
+
+// Example parameters written NAME=VALUE,NAME=VALUE (the text after KIND: of a --case).
+inline examples::Parameters exampleParameters(const std::string& text)
+{
+    examples::Parameters parameters;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::size_t equals = item.find('=');
+        if (equals != std::string::npos)
+            parameters[item.substr(0, equals)] = std::atof(item.c_str() + equals + 1);
+        start = comma == std::string::npos ? text.size() : comma + 1;
+    }
+    return parameters;
 }
 
 }  // namespace unbolt::bench

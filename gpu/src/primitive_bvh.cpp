@@ -87,17 +87,52 @@ struct Range {
     std::uint32_t size() const { return end - begin; }
 };
 
+// Ranges grown item by item.
+struct RangeBounds {
+    Box box = Box::empty(), centres = Box::empty();
+
+    void grow(const BuildItem& item)
+    {
+        float c[3];
+        item.centre(c);
+        box.grow(item.box);
+        centres.grow(c);
+    }
+    Range range(std::uint32_t begin, std::uint32_t end) const { return {begin, end, box, centres}; }
+};
+
 // The bounds of the items of [begin, end).
 Range measured(const LargeVector<BuildItem>& items, std::uint32_t begin, std::uint32_t end)
 {
-    Range r{begin, end, Box::empty(), Box::empty()};
-    for (std::uint32_t i = begin; i < end; ++i) {
-        float c[3];
-        items[i].centre(c);
-        r.box.grow(items[i].box);
-        r.centres.grow(c);
+    RangeBounds bounds;
+    for (std::uint32_t i = begin; i < end; ++i)
+        bounds.grow(items[i]);
+    return bounds.range(begin, end);
+}
+
+// std::partition's own swaps (libstdc++'s, for bidirectional iterators: the trees stay as they
+// were), measuring each side on the way instead of in two more passes.
+template <typename Left>
+std::pair<Range, Range> partitioned(LargeVector<BuildItem>& items, const Range& range, Left left)
+{
+    RangeBounds lower, upper;
+    std::uint32_t first = range.begin, last = range.end;
+    while (true) {
+        for (; first != last && left(items[first]); ++first)
+            lower.grow(items[first]);
+        if (first == last)
+            break;
+        for (--last; first != last && !left(items[last]); --last)
+            upper.grow(items[last]);
+        if (first == last) {
+            upper.grow(items[first]);  // where the first loop stopped
+            break;
+        }
+        std::swap(items[first], items[last]);
+        lower.grow(items[first++]);
+        upper.grow(items[last]);
     }
-    return r;
+    return {lower.range(range.begin, first), upper.range(first, range.end)};
 }
 
 // Splits `range` in two by the binned surface-area heuristic along the longest axis of its
@@ -147,20 +182,14 @@ std::pair<Range, Range> split(LargeVector<BuildItem>& items, const Range& range)
             }
         }
     }
-    std::uint32_t middle;
-    if (bestPlane >= 0) {
-        const auto firstRight = std::partition(items.begin() + range.begin, items.begin() + range.end,
-                                               [&](const BuildItem& item) { return binOf(item) <= bestPlane; });
-        middle = std::uint32_t(firstRight - items.begin());
-    } else {
-        // No useful plane (all centres in one bin): split at the median.
-        middle = range.begin + range.size() / 2;
-        std::nth_element(items.begin() + range.begin, items.begin() + middle, items.begin() + range.end,
-                         [axis](const BuildItem& x, const BuildItem& y) {
-                             return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis)
-                                                                     : x.index < y.index;
-                         });
-    }
+    if (bestPlane >= 0)
+        return partitioned(items, range, [&](const BuildItem& item) { return binOf(item) <= bestPlane; });
+    // No useful plane (all centres in one bin): split at the median.
+    const std::uint32_t middle = range.begin + range.size() / 2;
+    std::nth_element(items.begin() + range.begin, items.begin() + middle, items.begin() + range.end,
+                     [axis](const BuildItem& x, const BuildItem& y) {
+                         return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis) : x.index < y.index;
+                     });
     return {measured(items, range.begin, middle), measured(items, middle, range.end)};
 }
 
