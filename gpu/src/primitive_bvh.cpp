@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace unbolt::gpu {
 namespace {
@@ -258,6 +259,31 @@ std::uint64_t spreadBits(std::uint64_t x)
     return x;
 }
 
+using MortonKey = std::pair<std::uint64_t, std::uint32_t>;  // (code, item)
+
+// Sorts keys by code, ties in item order: what std::sort of the pairs gives, since items come
+// numbered in order. Least significant digit first, 11 bits a pass over the 63-bit codes.
+void sortByCode(LargeVector<MortonKey>& keys)
+{
+    constexpr int kDigitBits = 11;
+    constexpr std::uint64_t kDigitMask = (std::uint64_t(1) << kDigitBits) - 1;
+    LargeVector<MortonKey> sorted(keys.size());
+    std::vector<std::uint32_t> starts(std::size_t(kDigitMask) + 1);
+    for (int shift = 0; shift < 63; shift += kDigitBits) {
+        std::fill(starts.begin(), starts.end(), 0);
+        for (const MortonKey& key : keys)
+            ++starts[(key.first >> shift) & kDigitMask];
+        if (std::find(starts.begin(), starts.end(), keys.size()) != starts.end())
+            continue;  // one digit for all: the order stays
+        std::uint32_t start = 0;
+        for (std::uint32_t& s : starts)
+            start += std::exchange(s, start);
+        for (const MortonKey& key : keys)
+            sorted[starts[(key.first >> shift) & kDigitMask]++] = key;
+        keys.swap(sorted);
+    }
+}
+
 // The tree of items sorted along a Morton curve through their centres: each node splits where
 // the highest bit of its codes changes (or at the middle where they are all equal), and boxes
 // are gathered bottom-up. Linear work after the sort, where surface-area splits take a pass
@@ -266,7 +292,8 @@ void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<Prim
 {
     const std::uint32_t n = std::uint32_t(items.size());
     const Range root = measured(items, 0, n);
-    LargeVector<std::pair<std::uint64_t, std::uint32_t>> keys(n);  // (code, item)
+    LargeVector<MortonKey> keys;
+    keys.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
         float c[3];
         items[i].centre(c);
@@ -277,9 +304,9 @@ void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<Prim
             const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
             code |= spreadBits(std::uint64_t(cell)) << k;
         }
-        keys[i] = {code, i};
+        keys.emplace_back(code, i);
     }
-    std::sort(keys.begin(), keys.end());
+    sortByCode(keys);
     {
         LargeVector<BuildItem> sorted;
         sorted.reserve(n);
@@ -337,7 +364,8 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
     const std::size_t n = primitives.size();
     if (n == 0)
         return;
-    LargeVector<BuildItem> items(n);
+    LargeVector<BuildItem> items;
+    items.reserve(n);  // not value-initialised: every item is written
     double scale = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const CSpacePrimitive& p = primitives[i];
@@ -346,13 +374,14 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
             lo = lo.cwiseMin(p.corners[std::size_t(c)]);
             hi = hi.cwiseMax(p.corners[std::size_t(c)]);
         }
-        BuildItem& item = items[i];
+        BuildItem item;
         item.index = std::uint32_t(i);
         for (int k = 0; k < 3; ++k) {
             item.box.lo[k] = below(lo[k]);
             item.box.hi[k] = above(hi[k]);
             scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
         }
+        items.push_back(item);
     }
     // Boxes grow by a hair more so that rounding in the slab test can never lose a hit.
     const double pad = 1e-12 * std::max(scale, 1e-300);
