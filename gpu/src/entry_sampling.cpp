@@ -266,10 +266,12 @@ private:
 
     // Morton order for an entry whose primitives outnumber kPrimitivesPerRay times the rays its
     // pairs could cast at most (every broad sample, both orders' cones and dual midpoints): its
-    // tree costs more to build than its rays to answer.
+    // tree costs more to build than its rays to answer. Far fewer rays are cast than could be
+    // (silhouettes), hence a quarter: at 4 the engine spent a fifth more CPU time, while the
+    // studs tower and the defaults tower, whose rays dominate, kept theirs (at 0 studs lost 3 %).
     BvhBuild treeFor(std::size_t primitives, std::size_t pairs) const
     {
-        constexpr double kPrimitivesPerRay = 4;
+        constexpr double kPrimitivesPerRay = 0.25;
         const MotionLayout& layout = m_in.layout;
         const double raysPerPair = double(m_stage.sampler.sampleCount()) +
                                    2.0 * (6.0 * double(layout.cone.sampleCount()) + double(layout.dualSampleCount()));
