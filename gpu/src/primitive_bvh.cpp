@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace unbolt::gpu {
 namespace {
@@ -87,17 +88,52 @@ struct Range {
     std::uint32_t size() const { return end - begin; }
 };
 
+// Ranges grown item by item.
+struct RangeBounds {
+    Box box = Box::empty(), centres = Box::empty();
+
+    void grow(const BuildItem& item)
+    {
+        float c[3];
+        item.centre(c);
+        box.grow(item.box);
+        centres.grow(c);
+    }
+    Range range(std::uint32_t begin, std::uint32_t end) const { return {begin, end, box, centres}; }
+};
+
 // The bounds of the items of [begin, end).
 Range measured(const LargeVector<BuildItem>& items, std::uint32_t begin, std::uint32_t end)
 {
-    Range r{begin, end, Box::empty(), Box::empty()};
-    for (std::uint32_t i = begin; i < end; ++i) {
-        float c[3];
-        items[i].centre(c);
-        r.box.grow(items[i].box);
-        r.centres.grow(c);
+    RangeBounds bounds;
+    for (std::uint32_t i = begin; i < end; ++i)
+        bounds.grow(items[i]);
+    return bounds.range(begin, end);
+}
+
+// std::partition's own swaps (libstdc++'s, for bidirectional iterators: the trees stay as they
+// were), measuring each side on the way instead of in two more passes.
+template <typename Left>
+std::pair<Range, Range> partitioned(LargeVector<BuildItem>& items, const Range& range, Left left)
+{
+    RangeBounds lower, upper;
+    std::uint32_t first = range.begin, last = range.end;
+    while (true) {
+        for (; first != last && left(items[first]); ++first)
+            lower.grow(items[first]);
+        if (first == last)
+            break;
+        for (--last; first != last && !left(items[last]); --last)
+            upper.grow(items[last]);
+        if (first == last) {
+            upper.grow(items[first]);  // where the first loop stopped
+            break;
+        }
+        std::swap(items[first], items[last]);
+        lower.grow(items[first++]);
+        upper.grow(items[last]);
     }
-    return r;
+    return {lower.range(range.begin, first), upper.range(first, range.end)};
 }
 
 // Splits `range` in two by the binned surface-area heuristic along the longest axis of its
@@ -147,20 +183,14 @@ std::pair<Range, Range> split(LargeVector<BuildItem>& items, const Range& range)
             }
         }
     }
-    std::uint32_t middle;
-    if (bestPlane >= 0) {
-        const auto firstRight = std::partition(items.begin() + range.begin, items.begin() + range.end,
-                                               [&](const BuildItem& item) { return binOf(item) <= bestPlane; });
-        middle = std::uint32_t(firstRight - items.begin());
-    } else {
-        // No useful plane (all centres in one bin): split at the median.
-        middle = range.begin + range.size() / 2;
-        std::nth_element(items.begin() + range.begin, items.begin() + middle, items.begin() + range.end,
-                         [axis](const BuildItem& x, const BuildItem& y) {
-                             return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis)
-                                                                     : x.index < y.index;
-                         });
-    }
+    if (bestPlane >= 0)
+        return partitioned(items, range, [&](const BuildItem& item) { return binOf(item) <= bestPlane; });
+    // No useful plane (all centres in one bin): split at the median.
+    const std::uint32_t middle = range.begin + range.size() / 2;
+    std::nth_element(items.begin() + range.begin, items.begin() + middle, items.begin() + range.end,
+                     [axis](const BuildItem& x, const BuildItem& y) {
+                         return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis) : x.index < y.index;
+                     });
     return {measured(items, range.begin, middle), measured(items, middle, range.end)};
 }
 
@@ -229,6 +259,31 @@ std::uint64_t spreadBits(std::uint64_t x)
     return x;
 }
 
+using MortonKey = std::pair<std::uint64_t, std::uint32_t>;  // (code, item)
+
+// Sorts keys by code, ties in item order: what std::sort of the pairs gives, since items come
+// numbered in order. Least significant digit first, 11 bits a pass over the 63-bit codes.
+void sortByCode(LargeVector<MortonKey>& keys)
+{
+    constexpr int kDigitBits = 11;
+    constexpr std::uint64_t kDigitMask = (std::uint64_t(1) << kDigitBits) - 1;
+    LargeVector<MortonKey> sorted(keys.size());
+    std::vector<std::uint32_t> starts(std::size_t(kDigitMask) + 1);
+    for (int shift = 0; shift < 63; shift += kDigitBits) {
+        std::fill(starts.begin(), starts.end(), 0);
+        for (const MortonKey& key : keys)
+            ++starts[(key.first >> shift) & kDigitMask];
+        if (std::find(starts.begin(), starts.end(), keys.size()) != starts.end())
+            continue;  // one digit for all: the order stays
+        std::uint32_t start = 0;
+        for (std::uint32_t& s : starts)
+            start += std::exchange(s, start);
+        for (const MortonKey& key : keys)
+            sorted[starts[(key.first >> shift) & kDigitMask]++] = key;
+        keys.swap(sorted);
+    }
+}
+
 // The tree of items sorted along a Morton curve through their centres: each node splits where
 // the highest bit of its codes changes (or at the middle where they are all equal), and boxes
 // are gathered bottom-up. Linear work after the sort, where surface-area splits take a pass
@@ -237,7 +292,8 @@ void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<Prim
 {
     const std::uint32_t n = std::uint32_t(items.size());
     const Range root = measured(items, 0, n);
-    LargeVector<std::pair<std::uint64_t, std::uint32_t>> keys(n);  // (code, item)
+    LargeVector<MortonKey> keys;
+    keys.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
         float c[3];
         items[i].centre(c);
@@ -248,9 +304,9 @@ void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<Prim
             const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
             code |= spreadBits(std::uint64_t(cell)) << k;
         }
-        keys[i] = {code, i};
+        keys.emplace_back(code, i);
     }
-    std::sort(keys.begin(), keys.end());
+    sortByCode(keys);
     {
         LargeVector<BuildItem> sorted;
         sorted.reserve(n);
@@ -308,7 +364,8 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
     const std::size_t n = primitives.size();
     if (n == 0)
         return;
-    LargeVector<BuildItem> items(n);
+    LargeVector<BuildItem> items;
+    items.reserve(n);  // not value-initialised: every item is written
     double scale = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const CSpacePrimitive& p = primitives[i];
@@ -317,13 +374,14 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
             lo = lo.cwiseMin(p.corners[std::size_t(c)]);
             hi = hi.cwiseMax(p.corners[std::size_t(c)]);
         }
-        BuildItem& item = items[i];
+        BuildItem item;
         item.index = std::uint32_t(i);
         for (int k = 0; k < 3; ++k) {
             item.box.lo[k] = below(lo[k]);
             item.box.hi[k] = above(hi[k]);
             scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
         }
+        items.push_back(item);
     }
     // Boxes grow by a hair more so that rounding in the slab test can never lose a hit.
     const double pad = 1e-12 * std::max(scale, 1e-300);
