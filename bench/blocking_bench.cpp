@@ -211,8 +211,11 @@ int runBlocking(const std::vector<std::string>& arguments)
         if (!options.storeFolder.empty())
             writeStore(options.storeFolder + "/" + c.label + ".store", model.store);
         const gpu::StoreSizes sizes = model.store.sizes();
-        std::fprintf(stderr, "done: %s (%.2f s; store: broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
-                     c.label.c_str(), s.secondsTotal, formatCount(double(sizes.broad)).c_str(),
+        std::fprintf(stderr,
+                     "done: %s (%.2f s: preparation %.2f, catalog %.2f, contacts %.2f, sampling %.2f, longest entry "
+                     "%.2f; store: broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
+                     c.label.c_str(), s.secondsTotal, s.secondsPreparation, s.secondsCatalog, s.secondsContacts,
+                     s.secondsSampling, s.longestEntrySeconds, formatCount(double(sizes.broad)).c_str(),
                      model.store.storedPairs(), formatCount(double(sizes.dense)).c_str(),
                      formatCount(double(sizes.depth)).c_str(), formatCount(double(sizes.dual)).c_str());
     }

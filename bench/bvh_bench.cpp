@@ -1,6 +1,7 @@
 // unbolt-bench bvh: the generation stage alone (convolution primitives and the entry's BVH) on
-// the biggest catalog entries of one case, on one thread, the best of a few repetitions: what a
-// busy machine still measures steadily. Each tree's checksum tells two builds' trees apart.
+// the biggest catalog entries of one case, on one thread (with --threads, as preprocessing runs
+// it: big entries on threads of their own), the best of a few repetitions: what a busy machine
+// still measures steadily. Each tree's checksum tells two builds' trees apart.
 #include "bench_table.h"
 #include "example_scene.h"
 
@@ -69,14 +70,15 @@ struct BuildTimes {
     std::uint64_t checksum;
 };
 
-BuildTimes timedBuild(const gpu::EntryPrimitives& generated, gpu::BvhBuild build, int repetitions)
+BuildTimes timedBuild(const gpu::EntryPrimitives& generated, gpu::BvhBuild build, std::size_t parallelAbove,
+                      int repetitions)
 {
     std::uint64_t checksum = 0;
     double seconds = std::numeric_limits<double>::infinity();
     for (int r = 0; r < repetitions; ++r) {
         gpu::LargeVector<gpu::CSpacePrimitive> copy = generated.primitives;
         const Stopwatch watch;
-        const gpu::PrimitiveBvh bvh(std::move(copy), build);
+        const gpu::PrimitiveBvh bvh(std::move(copy), build, parallelAbove);
         seconds = std::min(seconds, watch.seconds());
         checksum = treeChecksum(bvh);
     }
@@ -95,16 +97,21 @@ int runBvh(const std::vector<std::string>& arguments)
     std::string kind = "engine", parameters = "cylinders=1";
     std::size_t entryCount = 16;
     int repetitions = 3;
-    for (std::size_t i = 0; i + 1 < arguments.size(); i += 2) {
-        const std::string &a = arguments[i], &v = arguments[i + 1];
-        if (a == "--case") {
+    bool onThreads = false;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& a = arguments[i];
+        const bool valued = i + 1 < arguments.size();
+        if (a == "--threads") {
+            onThreads = true;
+        } else if (a == "--case" && valued) {
+            const std::string& v = arguments[++i];
             const std::size_t colon = v.find(':');
             kind = v.substr(0, colon);
             parameters = colon == std::string::npos ? std::string() : v.substr(colon + 1);
-        } else if (a == "--entries") {
-            entryCount = std::size_t(std::atoi(v.c_str()));
-        } else if (a == "--repetitions") {
-            repetitions = std::max(1, std::atoi(v.c_str()));
+        } else if (a == "--entries" && valued) {
+            entryCount = std::size_t(std::atoi(arguments[++i].c_str()));
+        } else if (a == "--repetitions" && valued) {
+            repetitions = std::max(1, std::atoi(arguments[++i].c_str()));
         }
     }
     // Preprocessing without samples prepares the geometries and the catalog.
@@ -114,6 +121,12 @@ int runBvh(const std::vector<std::string>& arguments)
     settings.dualMidpoints = 0;
     const gpu::Scene scene = sceneFromExample(examples::generate(kind, exampleParameters(parameters)));
     const gpu::BlockingModel model = gpu::preprocess(scene, settings);
+    gpu::PrimitiveOptions options = settings.primitives;
+    std::size_t parallelAbove = gpu::PrimitiveBvh::kParallelAbove;
+    if (!onThreads) {
+        options.parallelCandidates = std::numeric_limits<double>::infinity();
+        parallelAbove = std::numeric_limits<std::size_t>::max();
+    }
     const std::vector<gpu::CatalogEntry>& entries = model.catalog.entries();
     const auto candidates = [&](const gpu::CatalogEntry& e) {
         const gpu::PreparedGeometry &a = model.geometries[e.geometryA], &b = model.geometries[e.geometryB];
@@ -135,11 +148,10 @@ int runBvh(const std::vector<std::string>& arguments)
         const gpu::CatalogEntry& entry = entries[e];
         const gpu::PreparedGeometry &a = model.geometries[entry.geometryA], &b = model.geometries[entry.geometryB];
         gpu::EntryPrimitives generated;
-        const double generation = bestOf(repetitions, [&] {
-            generated = gpu::generatePrimitives(a, b, entry.relativeRotation, settings.primitives);
-        });
-        const BuildTimes surfaceArea = timedBuild(generated, gpu::BvhBuild::SurfaceArea, repetitions);
-        const BuildTimes morton = timedBuild(generated, gpu::BvhBuild::Morton, repetitions);
+        const double generation =
+            bestOf(repetitions, [&] { generated = gpu::generatePrimitives(a, b, entry.relativeRotation, options); });
+        const BuildTimes surfaceArea = timedBuild(generated, gpu::BvhBuild::SurfaceArea, parallelAbove, repetitions);
+        const BuildTimes morton = timedBuild(generated, gpu::BvhBuild::Morton, parallelAbove, repetitions);
         generationTotal += generation;
         surfaceAreaTotal += surfaceArea.seconds;
         mortonTotal += morton.seconds;
@@ -156,8 +168,8 @@ int runBvh(const std::vector<std::string>& arguments)
 
 const bool registered = [] {
     benchmarks().push_back({"bvh",
-                            "[--case KIND[:NAME=VALUE,...]] [--entries N] [--repetitions R]  generation and "
-                            "BVH build of the biggest entries, one thread",
+                            "[--case KIND[:NAME=VALUE,...]] [--entries N] [--repetitions R] [--threads]  "
+                            "generation and BVH build of the biggest entries, one thread (or as preprocessing does)",
                             &runBvh});
     return true;
 }();

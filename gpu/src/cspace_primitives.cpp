@@ -5,11 +5,13 @@
 #include "unbolt/gpu/cspace_primitives.h"
 
 #include "unbolt/gpu/gauss_map_index.h"
+#include "unbolt/gpu/thread_pool.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <optional>
+#include <thread>
 
 namespace unbolt::gpu {
 namespace {
@@ -311,19 +313,54 @@ void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFac
     out.coverPrimitives += out.primitives.size() - before;
 }
 
+using FeaturePair = std::array<std::uint32_t, 2>;
+
+// The kept feature pairs of one chunk of a loop, and the parallel pairs it met (EE only).
+struct KeptChunk {
+    LargeVector<FeaturePair> pairs;
+    std::size_t parallelPairs = 0;
+};
+
+// A loop is cut into at most this many chunks, and none smaller than kMinimumChunk iterations.
+constexpr std::size_t kMaximumChunks = 64;
+constexpr std::size_t kMinimumChunk = 256;
+
+// loop(begin, end, kept) over [0, count) in chunks fixed by `count` alone, the chunks' results in
+// loop order whatever the number of threads.
+template <typename Loop>
+std::vector<KeptChunk> keptInChunks(std::size_t count, unsigned threads, const Loop& loop)
+{
+    const std::size_t grain = std::max(kMinimumChunk, (count + kMaximumChunks - 1) / kMaximumChunks);
+    std::vector<KeptChunk> chunks((count + grain - 1) / grain);
+    forEachChunkOnOwnThreads(count, grain, threads,
+                             [&](std::size_t begin, std::size_t end) { loop(begin, end, chunks[begin / grain]); });
+    return chunks;
+}
+
+std::size_t keptCount(const std::vector<KeptChunk>& chunks)
+{
+    std::size_t total = 0;
+    for (const KeptChunk& chunk : chunks)
+        total += chunk.pairs.size();
+    return total;
+}
+
 // The filtered generation through the Gauss-map indexes. Kept pairs are listed first and their
 // primitives built afterwards into storage of the exact size: at millions of primitives the
-// growth of the output vector costs more than the filter.
+// growth of the output vector costs more than the filter. Each loop runs in chunks whose kept
+// pairs are concatenated in loop order, so the primitives are those of one loop on one thread.
 EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIndex& indexA, const PreparedGeometry& b,
                                      const GaussMapIndex& indexB, const Eigen::Matrix3d& k,
                                      const PrimitiveOptions& options, const PrimitiveBoundCallback& beforeBuilding)
 {
     const PairFilter filter(a, b, k, options);
-    using Pair = std::array<std::uint32_t, 2>;
-    LargeVector<Pair> keptFaceVertex, keptVertexFace, keptEdgeEdge;
     const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
-    std::vector<std::uint32_t> candidates;
+    const double candidatePairs = double(b.mesh.triangles.size()) * aVertexCount +
+                                  double(a.mesh.triangles.size()) * bVertexCount +
+                                  double(a.edges.size()) * double(b.edges.size());
+    const unsigned threads =
+        candidatePairs > options.parallelCandidates ? std::max(1u, std::thread::hardware_concurrency()) : 1;
 
     const bool grouping = options.groupCoplanar;
     const PlanarTies ties = grouping ? findTies(a.planarFaces, b.planarFaces, k) : PlanarTies{};
@@ -331,91 +368,106 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const std::vector<std::uint32_t>& faceOfA = a.planarFaces.faceOfTriangle;
     const std::vector<std::uint32_t>& faceOfB = b.planarFaces.faceOfTriangle;
 
-    TiedVertexMarks tiedInA(anyTie ? aVertexCount : 0);
-    for (std::uint32_t f = 0; f < b.mesh.triangles.size(); ++f) {
-        const Eigen::Vector3d normal = filter.faceNormalB(f);
-        if (indexable(normal))
-            indexA.vertexCandidates(normal, candidates);
-        else
-            everyIndex(aVertexCount, candidates);
-        if (anyTie)
-            tiedInA.select(faceOfB[f], ties.ofB, a.planarFaces);
-        for (std::uint32_t v : candidates)
-            if (!tiedInA.skip(v) && filter.keepsFaceVertex(normal, v))
-                keptFaceVertex.push_back({f, v});
-    }
+    const std::vector<KeptChunk> keptFaceVertex =
+        keptInChunks(b.mesh.triangles.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
+            std::vector<std::uint32_t> candidates;
+            TiedVertexMarks tiedInA(anyTie ? aVertexCount : 0);
+            for (std::uint32_t f = std::uint32_t(begin); f < end; ++f) {
+                const Eigen::Vector3d normal = filter.faceNormalB(f);
+                if (indexable(normal))
+                    indexA.vertexCandidates(normal, candidates);
+                else
+                    everyIndex(aVertexCount, candidates);
+                if (anyTie)
+                    tiedInA.select(faceOfB[f], ties.ofB, a.planarFaces);
+                for (std::uint32_t v : candidates)
+                    if (!tiedInA.skip(v) && filter.keepsFaceVertex(normal, v))
+                        kept.pairs.push_back({f, v});
+            }
+        });
 
     // The filter tests B's rotated edges against n^A_f, that is B's own edges against Kᵀ·n^A_f.
     const Eigen::Matrix3d kt = k.transpose();
-    TiedVertexMarks tiedInB(anyTie ? bVertexCount : 0);
-    for (std::uint32_t f = 0; f < a.mesh.triangles.size(); ++f) {
-        const Eigen::Vector3d query = kt * a.faceNormals[f];
-        if (indexable(query))
-            indexB.vertexCandidates(query, candidates);
-        else
-            everyIndex(bVertexCount, candidates);
-        if (anyTie)
-            tiedInB.select(faceOfA[f], ties.ofA, b.planarFaces);
-        for (std::uint32_t w : candidates)
-            if (!tiedInB.skip(w) && filter.keepsVertexFace(f, w))
-                keptVertexFace.push_back({f, w});
-    }
+    const std::vector<KeptChunk> keptVertexFace =
+        keptInChunks(a.mesh.triangles.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
+            std::vector<std::uint32_t> candidates;
+            TiedVertexMarks tiedInB(anyTie ? bVertexCount : 0);
+            for (std::uint32_t f = std::uint32_t(begin); f < end; ++f) {
+                const Eigen::Vector3d query = kt * a.faceNormals[f];
+                if (indexable(query))
+                    indexB.vertexCandidates(query, candidates);
+                else
+                    everyIndex(bVertexCount, candidates);
+                if (anyTie)
+                    tiedInB.select(faceOfA[f], ties.ofA, b.planarFaces);
+                for (std::uint32_t w : candidates)
+                    if (!tiedInB.skip(w) && filter.keepsVertexFace(f, w))
+                        kept.pairs.push_back({f, w});
+            }
+        });
 
     // EE: a pair passes only where the unit normal ±m/|m| lies on A's own Gauss arc and on B's
     // rotated arc with its sign flipped (B's in-face directions on the other side of m).
     const Eigen::Matrix3d flip = -k;
-    std::vector<std::uint32_t> stamps(a.edges.size(), 0);
-    std::uint32_t stamp = 0;
-    std::size_t parallelPairs = 0;
     const std::vector<char>& flatA = a.planarFaces.interiorEdge;
     const std::vector<char>& flatB = b.planarFaces.interiorEdge;
-    for (std::uint32_t eb = 0; eb < b.edges.size(); ++eb) {
-        const double slack = indexB.directionSlack(eb);
-        if (slack < 0) {  // degenerate direction: compare with every edge
-            for (std::uint32_t ea = 0; ea < a.edges.size(); ++ea) {
-                const PairTest test = filter.edgeEdge(eb, ea, nullptr);
-                parallelPairs += test == PairTest::Parallel ? 1 : 0;
-                if (test == PairTest::Kept)
-                    keptEdgeEdge.push_back({eb, ea});
+    const std::vector<KeptChunk> keptEdgeEdge =
+        keptInChunks(b.edges.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
+            std::vector<std::uint32_t> candidates;
+            std::vector<std::uint32_t> stamps(a.edges.size(), 0);
+            std::uint32_t stamp = 0;
+            for (std::uint32_t eb = std::uint32_t(begin); eb < end; ++eb) {
+                const double slack = indexB.directionSlack(eb);
+                if (slack < 0) {  // degenerate direction: compare with every edge
+                    for (std::uint32_t ea = 0; ea < a.edges.size(); ++ea) {
+                        const PairTest test = filter.edgeEdge(eb, ea, nullptr);
+                        kept.parallelPairs += test == PairTest::Parallel ? 1 : 0;
+                        if (test == PairTest::Kept)
+                            kept.pairs.push_back({eb, ea});
+                    }
+                    continue;
+                }
+                candidates.clear();
+                indexA.parallelCandidates(k * indexB.edgeDirection(eb), slack + 2e-9, candidates, stamps, ++stamp);
+                for (std::uint32_t ea : candidates)
+                    kept.parallelPairs += filter.parallel(eb, ea) ? 1 : 0;
+                if (grouping && flatB[eb])
+                    continue;  // a flat edge inside a planar face pairs with nothing
+
+                std::optional<GaussArc> query;
+                if (indexB.edgeRole(eb) == EdgeRole::Arc)
+                    query = indexB.edgeArc(eb).transformed(flip);
+                else if (indexB.edgeRole(eb) == EdgeRole::Always)
+                    query = GaussArc::fullCircle(k * indexB.edgeDirection(eb), GaussMapIndex::arcDilation(slack));
+                if (!query)
+                    continue;  // reflex: nothing passes
+                candidates.clear();
+                indexA.arcCandidates(*query, candidates, stamps, ++stamp);
+                std::sort(candidates.begin(), candidates.end());
+                const auto tiedEdges = [&](std::uint32_t ea) {
+                    if (!anyTie)
+                        return false;
+                    for (std::uint32_t fb : b.edges[eb].faces)
+                        for (std::uint32_t fa : a.edges[ea].faces)
+                            if (fb != kNoFace && fa != kNoFace && ties.tied(faceOfB[fb], faceOfA[fa]))
+                                return true;
+                    return false;
+                };
+                for (std::uint32_t ea : candidates)
+                    if (!(grouping && flatA[ea]) && !tiedEdges(ea) &&
+                        filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
+                        kept.pairs.push_back({eb, ea});
             }
-            continue;
-        }
-        candidates.clear();
-        indexA.parallelCandidates(k * indexB.edgeDirection(eb), slack + 2e-9, candidates, stamps, ++stamp);
-        for (std::uint32_t ea : candidates)
-            parallelPairs += filter.parallel(eb, ea) ? 1 : 0;
-        if (grouping && flatB[eb])
-            continue;  // a flat edge inside a planar face pairs with nothing
+        });
 
-        std::optional<GaussArc> query;
-        if (indexB.edgeRole(eb) == EdgeRole::Arc)
-            query = indexB.edgeArc(eb).transformed(flip);
-        else if (indexB.edgeRole(eb) == EdgeRole::Always)
-            query = GaussArc::fullCircle(k * indexB.edgeDirection(eb), GaussMapIndex::arcDilation(slack));
-        if (!query)
-            continue;  // reflex: nothing passes
-        candidates.clear();
-        indexA.arcCandidates(*query, candidates, stamps, ++stamp);
-        std::sort(candidates.begin(), candidates.end());
-        const auto tiedEdges = [&](std::uint32_t ea) {
-            if (!anyTie)
-                return false;
-            for (std::uint32_t fb : b.edges[eb].faces)
-                for (std::uint32_t fa : a.edges[ea].faces)
-                    if (fb != kNoFace && fa != kNoFace && ties.tied(faceOfB[fb], faceOfA[fa]))
-                        return true;
-            return false;
-        };
-        for (std::uint32_t ea : candidates)
-            if (!(grouping && flatA[ea]) && !tiedEdges(ea) && filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
-                keptEdgeEdge.push_back({eb, ea});
-    }
-
+    std::size_t parallelPairs = 0;
+    for (const KeptChunk& chunk : keptEdgeEdge)
+        parallelPairs += chunk.parallelPairs;
     EntryPrimitives out;
     out.candidates.faceVertex = b.mesh.triangles.size() * a.mesh.vertices.size();
     out.candidates.vertexFace = a.mesh.triangles.size() * b.mesh.vertices.size();
     out.candidates.edgeEdge = b.edges.size() * a.edges.size() - parallelPairs;
-    out.kept = {keptFaceVertex.size(), keptVertexFace.size(), keptEdgeEdge.size()};
+    out.kept = {keptCount(keptFaceVertex), keptCount(keptVertexFace), keptCount(keptEdgeEdge)};
     // The exact size, up to the tie covers' parallel edges: growing a vector of a hundred
     // million primitives would copy them and briefly hold one and a half times as many.
     std::size_t coverBound = 0;
@@ -424,12 +476,43 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     if (beforeBuilding)
         beforeBuilding(out.kept.total() + coverBound);
     out.primitives.reserve(out.kept.total() + coverBound);
-    for (const auto& [f, v] : keptFaceVertex)
-        out.primitives.push_back(filter.faceVertex(f, filter.faceNormalB(f), v));
-    for (const auto& [f, w] : keptVertexFace)
-        out.primitives.push_back(filter.vertexFace(f, w));
-    for (const auto& [eb, ea] : keptEdgeEdge)
-        filter.edgeEdge(eb, ea, &out.primitives.emplace_back());
+    out.primitives.resize(out.kept.total());
+
+    // Every chunk's primitives, built at its place in the output: FV, VF, EE in loop order.
+    struct BuildJob {
+        PrimitiveKind kind;
+        const KeptChunk* chunk;
+        std::size_t first;
+    };
+    std::vector<BuildJob> jobs;
+    std::size_t first = 0;
+    for (const auto& [kind, chunks] :
+         {std::pair{PrimitiveKind::FaceVertex, &keptFaceVertex}, std::pair{PrimitiveKind::VertexFace, &keptVertexFace},
+          std::pair{PrimitiveKind::EdgeEdge, &keptEdgeEdge}})
+        for (const KeptChunk& chunk : *chunks) {
+            jobs.push_back({kind, &chunk, first});
+            first += chunk.pairs.size();
+        }
+    forEachChunkOnOwnThreads(jobs.size(), 1, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t j = begin; j < end; ++j) {
+            CSpacePrimitive* to = out.primitives.data() + jobs[j].first;
+            for (const auto& [x, y] : jobs[j].chunk->pairs) {
+                switch (jobs[j].kind) {
+                case PrimitiveKind::FaceVertex:
+                    *to = filter.faceVertex(x, filter.faceNormalB(x), y);
+                    break;
+                case PrimitiveKind::VertexFace:
+                    *to = filter.vertexFace(x, y);
+                    break;
+                case PrimitiveKind::EdgeEdge:
+                    *to = CSpacePrimitive{};
+                    filter.edgeEdge(x, y, to);
+                    break;
+                }
+                ++to;
+            }
+        }
+    });
     for (const auto& [p, q] : ties.pairs) {
         const PlanarFace& faceB = b.planarFaces.faces[p];
         const PlanarFace& faceA = a.planarFaces.faces[q];

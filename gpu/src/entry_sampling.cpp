@@ -372,6 +372,7 @@ private:
         stats.raysByCore += m_raysByCore;
         stats.raysByBounds += m_plan.missedBounds + m_raysByBounds;
         if (lastChunk && m_work.counts) {
+            stats.longestEntrySeconds = std::max(stats.longestEntrySeconds, m_work.generationSeconds);
             const EntryPrimitives& counts = *m_work.counts;
             ++stats.entriesWithPrimitives;
             stats.primitivesCandidates += counts.candidates;

@@ -1,10 +1,14 @@
 // The primitive BVH (see primitive_bvh.h).
 #include "unbolt/gpu/primitive_bvh.h"
 
+#include "unbolt/gpu/thread_pool.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <thread>
 #include <utility>
 
 namespace unbolt::gpu {
@@ -216,27 +220,66 @@ void setNodeBox(PrimitiveBvhNode& node, const Box& box, double pad)
     }
 }
 
-// The tree of binned surface-area splits, top down.
-void buildSurfaceAreaTree(LargeVector<BuildItem>& items, double pad, LargeVector<PrimitiveBvhNode>& nodes)
+// A tree of more primitives than BvhThreading::parallelAbove is built on threads of its own: the
+// top levels on one thread until no range holds more than a 64th of the primitives, the subtrees
+// below in parallel, each into nodes of its own that are then appended. The cut depends on the
+// primitives alone, never on the number of threads, so every machine builds the same tree; a
+// smaller tree is built as one subtree (the layout single-threaded builds always had).
+constexpr std::uint32_t kSubtreesPerTree = 64;
+// Chunks of the per-primitive passes.
+constexpr std::size_t kItemsPerChunk = std::size_t(1) << 16;
+
+// How one tree is built: on how many threads, and the most primitives of a subtree grown apart.
+struct BuildPlan {
+    unsigned threads;
+    std::uint32_t subtreeItems;
+
+    BuildPlan(std::size_t primitives, std::size_t parallelAbove)
+        : threads(primitives > parallelAbove ? std::max(1u, std::thread::hardware_concurrency()) : 1),
+          subtreeItems(std::uint32_t(primitives > parallelAbove ? primitives / kSubtreesPerTree : primitives))
+    {
+    }
+    // body(begin, end) over [0, count) in fixed chunks.
+    void forEachChunk(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) const
+    {
+        forEachChunkOnOwnThreads(count, kItemsPerChunk, threads, body);
+    }
+};
+
+// A node's slot and what it will hold, while a tree grows top down.
+template <typename Items>
+struct NodeTask {
+    std::uint32_t node;
+    Items items;
+};
+
+// Grows the tree below `root` depth first into `nodes` (the root's slot exists): a task of at
+// most kLeafSize items becomes a leaf, the others split in two (split(items) → children's items)
+// with their children's slots side by side after every earlier node. settle(node, items) sets
+// what a node knows of its items (its box where known, and a leaf's range). Tasks of at most
+// `subtreeItems` items other than the root are not grown but left in `subtrees` (when given).
+template <typename Items, typename Split, typename Settle>
+void growTree(LargeVector<PrimitiveBvhNode>& nodes, NodeTask<Items> root, std::uint32_t subtreeItems, Split split,
+              Settle settle, std::vector<NodeTask<Items>>* subtrees)
 {
-    struct Task {
-        std::uint32_t node;
-        Range range;
-    };
-    std::vector<Task> tasks{{0, measured(items, 0, std::uint32_t(items.size()))}};
-    nodes.emplace_back();
+    std::vector<NodeTask<Items>> tasks{root};
     while (!tasks.empty()) {
-        const Task task = tasks.back();
+        const NodeTask<Items> task = tasks.back();
         tasks.pop_back();
+        const std::uint32_t size = task.items.size();
+        if (subtrees && size <= subtreeItems && task.node != root.node) {
+            subtrees->push_back(task);
+            continue;
+        }
         PrimitiveBvhNode node{};
-        setNodeBox(node, task.range.box, pad);
-        if (task.range.size() <= kLeafSize) {
-            node.first = task.range.begin;
-            node.count = task.range.size();
+        settle(node, task.items);
+        if (size <= kLeafSize) {
+            node.first = task.items.begin;
+            node.count = size;
             nodes[task.node] = node;
             continue;
         }
-        const auto [left, right] = split(items, task.range);
+        const auto [left, right] = split(task.items);
         node.first = std::uint32_t(nodes.size());
         node.count = 0;
         nodes[task.node] = node;
@@ -245,6 +288,65 @@ void buildSurfaceAreaTree(LargeVector<BuildItem>& items, double pad, LargeVector
         tasks.push_back({node.first, left});
         tasks.push_back({node.first + 1, right});
     }
+}
+
+// Builds the tree of the items `root` holds: grow(nodes, task, subtrees) grows a task's tree
+// (collecting subtrees where `subtrees` is given) and finish(nodes, end) completes nodes
+// [0, end) once all below them are (their boxes, bottom up). Big trees grow their top on this thread and their subtrees
+// in parallel.
+template <typename Items, typename Grow, typename Finish>
+void buildTree(LargeVector<PrimitiveBvhNode>& nodes, const Items& root, const BuildPlan& plan, Grow grow, Finish finish)
+{
+    nodes.emplace_back();
+    if (plan.subtreeItems >= root.size()) {
+        grow(nodes, NodeTask<Items>{0, root}, nullptr);
+        finish(nodes, nodes.size());
+        return;
+    }
+    std::vector<NodeTask<Items>> subtrees;
+    grow(nodes, NodeTask<Items>{0, root}, &subtrees);
+    const std::size_t top = nodes.size();
+    std::vector<LargeVector<PrimitiveBvhNode>> built(subtrees.size());
+    forEachChunkOnOwnThreads(subtrees.size(), 1, plan.threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t) {
+            LargeVector<PrimitiveBvhNode>& local = built[t];
+            local.reserve(std::size_t(subtrees[t].items.size()) / 2 + 2);
+            local.emplace_back();
+            grow(local, NodeTask<Items>{0, subtrees[t].items}, nullptr);
+            finish(local, local.size());
+        }
+    });
+    // Each subtree's root goes to its slot, its other nodes after the top, children renumbered.
+    std::size_t total = top;
+    for (const auto& local : built)
+        total += local.size() - 1;
+    nodes.reserve(total);
+    for (std::size_t t = 0; t < subtrees.size(); ++t) {
+        const std::uint32_t base = std::uint32_t(nodes.size()) - 1;  // local index i ≥ 1 → base + i
+        const auto renumbered = [base](PrimitiveBvhNode node) {
+            if (node.count == 0)
+                node.first += base;
+            return node;
+        };
+        nodes[subtrees[t].node] = renumbered(built[t][0]);
+        for (std::size_t i = 1; i < built[t].size(); ++i)
+            nodes.push_back(renumbered(built[t][i]));
+        LargeVector<PrimitiveBvhNode>().swap(built[t]);
+    }
+    finish(nodes, top);
+}
+
+// The tree of binned surface-area splits, top down; every node's box is its range's.
+void buildSurfaceAreaTree(LargeVector<BuildItem>& items, const Range& root, double pad, const BuildPlan& plan,
+                          LargeVector<PrimitiveBvhNode>& nodes)
+{
+    const auto grow = [&](LargeVector<PrimitiveBvhNode>& into, NodeTask<Range> task,
+                          std::vector<NodeTask<Range>>* subtrees) {
+        growTree(
+            into, task, plan.subtreeItems, [&](const Range& range) { return split(items, range); },
+            [&](PrimitiveBvhNode& node, const Range& range) { setNodeBox(node, range.box, pad); }, subtrees);
+    };
+    buildTree(nodes, root, plan, grow, [](LargeVector<PrimitiveBvhNode>&, std::size_t) {});
 }
 
 // Bits 0, 3, 6, … of the result are those of x (21 bits).
@@ -262,141 +364,183 @@ std::uint64_t spreadBits(std::uint64_t x)
 using MortonKey = std::pair<std::uint64_t, std::uint32_t>;  // (code, item)
 
 // Sorts keys by code, ties in item order: what std::sort of the pairs gives, since items come
-// numbered in order. Least significant digit first, 11 bits a pass over the 63-bit codes.
-void sortByCode(LargeVector<MortonKey>& keys)
+// numbered in order. Least significant digit first, 11 bits a pass over the 63-bit codes; each
+// pass counts digits per chunk of keys and scatters the chunks in parallel, every chunk from
+// its own offsets, so the passes stay stable.
+void sortByCode(LargeVector<MortonKey>& keys, const BuildPlan& plan)
 {
     constexpr int kDigitBits = 11;
-    constexpr std::uint64_t kDigitMask = (std::uint64_t(1) << kDigitBits) - 1;
-    LargeVector<MortonKey> sorted(keys.size());
-    std::vector<std::uint32_t> starts(std::size_t(kDigitMask) + 1);
+    constexpr std::size_t kDigits = std::size_t(1) << kDigitBits;
+    constexpr std::uint64_t kDigitMask = kDigits - 1;
+    const std::size_t n = keys.size();
+    const std::size_t chunks = (n + kItemsPerChunk - 1) / kItemsPerChunk;
+    LargeVector<MortonKey> sorted(n);
+    std::vector<std::uint32_t> starts(chunks * kDigits);  // chunk c's first slot of digit d: [c·kDigits + d]
     for (int shift = 0; shift < 63; shift += kDigitBits) {
-        std::fill(starts.begin(), starts.end(), 0);
-        for (const MortonKey& key : keys)
-            ++starts[(key.first >> shift) & kDigitMask];
-        if (std::find(starts.begin(), starts.end(), keys.size()) != starts.end())
-            continue;  // one digit for all: the order stays
+        const auto digit = [shift](const MortonKey& key) { return std::size_t(key.first >> shift & kDigitMask); };
+        plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+            std::uint32_t* counts = starts.data() + begin / kItemsPerChunk * kDigits;
+            std::fill(counts, counts + kDigits, 0);
+            for (std::size_t i = begin; i < end; ++i)
+                ++counts[digit(keys[i])];
+        });
         std::uint32_t start = 0;
-        for (std::uint32_t& s : starts)
-            start += std::exchange(s, start);
-        for (const MortonKey& key : keys)
-            sorted[starts[(key.first >> shift) & kDigitMask]++] = key;
+        bool oneDigit = false;
+        for (std::size_t d = 0; d < kDigits; ++d) {
+            const std::uint32_t digitStart = start;
+            for (std::size_t c = 0; c < chunks; ++c)
+                start += std::exchange(starts[c * kDigits + d], start);
+            oneDigit = oneDigit || start - digitStart == n;
+        }
+        if (oneDigit)
+            continue;  // one digit for all: the order stays
+        plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+            std::uint32_t* next = starts.data() + begin / kItemsPerChunk * kDigits;
+            for (std::size_t i = begin; i < end; ++i)
+                sorted[next[digit(keys[i])]++] = keys[i];
+        });
         keys.swap(sorted);
     }
 }
+
+// Items [begin, end) of a Morton-ordered node.
+struct KeyRange {
+    std::uint32_t begin, end;
+    std::uint32_t size() const { return end - begin; }
+};
 
 // The tree of items sorted along a Morton curve through their centres: each node splits where
 // the highest bit of its codes changes (or at the middle where they are all equal), and boxes
 // are gathered bottom-up. Linear work after the sort, where surface-area splits take a pass
 // over the items per level.
-void buildMortonTree(LargeVector<BuildItem>& items, double pad, LargeVector<PrimitiveBvhNode>& nodes)
+void buildMortonTree(LargeVector<BuildItem>& items, const Range& root, double pad, const BuildPlan& plan,
+                     LargeVector<PrimitiveBvhNode>& nodes)
 {
     const std::uint32_t n = std::uint32_t(items.size());
-    const Range root = measured(items, 0, n);
-    LargeVector<MortonKey> keys;
-    keys.reserve(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-        float c[3];
-        items[i].centre(c);
-        std::uint64_t code = 0;
-        for (int k = 0; k < 3; ++k) {
-            const float extent = root.centres.hi[k] - root.centres.lo[k];
-            const double unit = extent > 0 ? double(c[k] - root.centres.lo[k]) / double(extent) : 0.0;
-            const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
-            code |= spreadBits(std::uint64_t(cell)) << k;
+    LargeVector<MortonKey> keys(n);
+    plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            float c[3];
+            items[i].centre(c);
+            std::uint64_t code = 0;
+            for (int k = 0; k < 3; ++k) {
+                const float extent = root.centres.hi[k] - root.centres.lo[k];
+                const double unit = extent > 0 ? double(c[k] - root.centres.lo[k]) / double(extent) : 0.0;
+                const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
+                code |= spreadBits(std::uint64_t(cell)) << k;
+            }
+            keys[i] = {code, std::uint32_t(i)};
         }
-        keys.emplace_back(code, i);
-    }
-    sortByCode(keys);
+    });
+    sortByCode(keys, plan);
     {
-        LargeVector<BuildItem> sorted;
-        sorted.reserve(n);
-        for (const auto& key : keys)
-            sorted.push_back(items[key.second]);
+        LargeVector<BuildItem> sorted(n);
+        plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+                sorted[i] = items[keys[i].second];
+        });
         items = std::move(sorted);
     }
-    struct Task {
-        std::uint32_t node, begin, end;
-    };
-    std::vector<Task> tasks{{0, 0, n}};
-    nodes.emplace_back();
-    while (!tasks.empty()) {
-        const Task task = tasks.back();
-        tasks.pop_back();
-        PrimitiveBvhNode& node = nodes[task.node];
-        if (task.end - task.begin <= kLeafSize) {
-            node.first = task.begin;
-            node.count = task.end - task.begin;
-            setNodeBox(node, measured(items, task.begin, task.end).box, pad);
-            continue;
-        }
-        const std::uint64_t first = keys[task.begin].first, last = keys[task.end - 1].first;
-        std::uint32_t middle = task.begin + (task.end - task.begin) / 2;
+    const auto split = [&](const KeyRange& range) {
+        const std::uint64_t first = keys[range.begin].first, last = keys[range.end - 1].first;
+        std::uint32_t middle = range.begin + range.size() / 2;
         if (first != last) {
             const std::uint64_t bit = std::uint64_t(1) << (63 - std::countl_zero(first ^ last));
-            middle = std::uint32_t(std::partition_point(keys.begin() + task.begin, keys.begin() + task.end,
+            middle = std::uint32_t(std::partition_point(keys.begin() + range.begin, keys.begin() + range.end,
                                                         [bit](const auto& key) { return !(key.first & bit); }) -
                                    keys.begin());
         }
-        node.first = std::uint32_t(nodes.size());
-        node.count = 0;
-        nodes.emplace_back();
-        nodes.emplace_back();
-        tasks.push_back({node.first, task.begin, middle});
-        tasks.push_back({node.first + 1, middle, task.end});
-    }
+        return std::pair{KeyRange{range.begin, middle}, KeyRange{middle, range.end}};
+    };
+    const auto settle = [&](PrimitiveBvhNode& node, const KeyRange& range) {
+        if (range.size() <= kLeafSize)
+            setNodeBox(node, measured(items, range.begin, range.end).box, pad);
+    };
+    const auto grow = [&](LargeVector<PrimitiveBvhNode>& into, NodeTask<KeyRange> task,
+                          std::vector<NodeTask<KeyRange>>* subtrees) {
+        growTree(into, task, plan.subtreeItems, split, settle, subtrees);
+    };
     // Children come after their parent: one sweep from the back fills every inner box.
-    for (std::size_t i = nodes.size(); i-- > 0;) {
-        PrimitiveBvhNode& node = nodes[i];
-        if (node.count > 0)
-            continue;
-        const PrimitiveBvhNode &left = nodes[node.first], &right = nodes[node.first + 1];
-        for (int k = 0; k < 3; ++k) {
-            node.lo[k] = std::min(left.lo[k], right.lo[k]);
-            node.hi[k] = std::max(left.hi[k], right.hi[k]);
+    const auto innerBoxes = [](LargeVector<PrimitiveBvhNode>& into, std::size_t end) {
+        for (std::size_t i = end; i-- > 0;) {
+            PrimitiveBvhNode& node = into[i];
+            if (node.count > 0)
+                continue;
+            const PrimitiveBvhNode &left = into[node.first], &right = into[node.first + 1];
+            for (int k = 0; k < 3; ++k) {
+                node.lo[k] = std::min(left.lo[k], right.lo[k]);
+                node.hi[k] = std::max(left.hi[k], right.hi[k]);
+            }
         }
+    };
+    buildTree(nodes, KeyRange{0, n}, plan, grow, innerBoxes);
+}
+
+// The bounds of all items, measured in chunks (boxes only grow, so the order does not matter).
+Range measuredAll(const LargeVector<BuildItem>& items, const BuildPlan& plan)
+{
+    const std::size_t n = items.size();
+    std::vector<RangeBounds> chunks((n + kItemsPerChunk - 1) / kItemsPerChunk);
+    plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+        RangeBounds& bounds = chunks[begin / kItemsPerChunk];
+        for (std::size_t i = begin; i < end; ++i)
+            bounds.grow(items[i]);
+    });
+    RangeBounds all;
+    for (const RangeBounds& chunk : chunks) {
+        all.box.grow(chunk.box);
+        all.centres.grow(chunk.centres);
     }
+    return all.range(0, std::uint32_t(n));
 }
 
 }  // namespace
 
-PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build)
+PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build, std::size_t parallelAbove)
 {
     const std::size_t n = primitives.size();
     if (n == 0)
         return;
-    LargeVector<BuildItem> items;
-    items.reserve(n);  // not value-initialised: every item is written
-    double scale = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const CSpacePrimitive& p = primitives[i];
-        Eigen::Vector3d lo = p.corners[0], hi = p.corners[0];
-        for (int c = 1; c < p.cornerCount(); ++c) {
-            lo = lo.cwiseMin(p.corners[std::size_t(c)]);
-            hi = hi.cwiseMax(p.corners[std::size_t(c)]);
+    const BuildPlan plan(n, parallelAbove);
+    LargeVector<BuildItem> items(n);
+    std::vector<double> scales((n + kItemsPerChunk - 1) / kItemsPerChunk, 0.0);
+    plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+        double& scale = scales[begin / kItemsPerChunk];
+        for (std::size_t i = begin; i < end; ++i) {
+            const CSpacePrimitive& p = primitives[i];
+            Eigen::Vector3d lo = p.corners[0], hi = p.corners[0];
+            for (int c = 1; c < p.cornerCount(); ++c) {
+                lo = lo.cwiseMin(p.corners[std::size_t(c)]);
+                hi = hi.cwiseMax(p.corners[std::size_t(c)]);
+            }
+            BuildItem& item = items[i];
+            item.index = std::uint32_t(i);
+            for (int k = 0; k < 3; ++k) {
+                item.box.lo[k] = below(lo[k]);
+                item.box.hi[k] = above(hi[k]);
+                scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
+            }
         }
-        BuildItem item;
-        item.index = std::uint32_t(i);
-        for (int k = 0; k < 3; ++k) {
-            item.box.lo[k] = below(lo[k]);
-            item.box.hi[k] = above(hi[k]);
-            scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
-        }
-        items.push_back(item);
-    }
+    });
     // Boxes grow by a hair more so that rounding in the slab test can never lose a hit.
+    const double scale = *std::max_element(scales.begin(), scales.end());
     const double pad = 1e-12 * std::max(scale, 1e-300);
 
+    const Range root = measuredAll(items, plan);
     m_nodes.reserve(n + 2);  // surface-area splits leave about 0.65 nodes per primitive
     if (build == BvhBuild::Morton)
-        buildMortonTree(items, pad, m_nodes);
+        buildMortonTree(items, root, pad, plan, m_nodes);
     else
-        buildSurfaceAreaTree(items, pad, m_nodes);
+        buildSurfaceAreaTree(items, root, pad, plan, m_nodes);
 
     // Packed in leaf order; the input goes when the constructor returns.
-    m_primitives.reserve(n);
-    for (const BuildItem& item : items)
-        m_primitives.push_back(packed(primitives[item.index]));
+    m_primitives.resize(n);
+    plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            m_primitives[i] = packed(primitives[items[i].index]);
+    });
 }
+
 double PrimitiveBvh::traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double maxT,
                               Culling culling, bool first) const
 {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <mutex>
+#include <system_error>
 
 namespace unbolt::gpu {
 
@@ -124,6 +126,42 @@ void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::si
         std::rethrow_exception(job.error);
     if (control)
         control->throwIfCancelled();
+}
+
+void forEachChunkOnOwnThreads(std::size_t count, std::size_t grain, unsigned threads,
+                              const std::function<void(std::size_t, std::size_t)>& body)
+{
+    grain = std::max<std::size_t>(grain, 1);
+    const std::size_t chunks = (count + grain - 1) / grain;
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex errorMutex;
+    const auto runChunks = [&] {
+        for (std::size_t c; !failed.load(std::memory_order_relaxed) && (c = next.fetch_add(1)) < chunks;) {
+            try {
+                body(c * grain, std::min(count, (c + 1) * grain));
+            } catch (...) {
+                std::lock_guard lock(errorMutex);
+                if (!error)
+                    error = std::current_exception();
+                failed = true;
+            }
+        }
+    };
+    std::vector<std::thread> helpers;
+    const std::size_t helperCount = chunks > 1 ? std::min<std::size_t>(threads, chunks) - 1 : 0;
+    try {
+        for (std::size_t i = 0; i < helperCount; ++i)
+            helpers.emplace_back(runChunks);
+    } catch (const std::system_error&) {
+        // No more threads to be had: the ones started and this one do the chunks.
+    }
+    runChunks();
+    for (std::thread& helper : helpers)
+        helper.join();
+    if (error)
+        std::rethrow_exception(error);
 }
 
 }  // namespace unbolt::gpu

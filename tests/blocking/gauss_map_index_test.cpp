@@ -247,6 +247,28 @@ TEST(GaussMapIndex, TolerancesAndUnfilteredMatchBruteForce)
     expectSameAsBruteForce(a, b, randomRotation(rng), "unfiltered", {false, 1e-7});
 }
 
+// Big entries generate on threads of their own, loop by loop in chunks: the primitives are
+// those of one thread, in the same order, with coplanar grouping and without.
+TEST(GaussMapIndex, GenerationOnThreadsGivesTheSamePrimitivesInOrder)
+{
+    std::mt19937 rng(23);
+    const PreparedGeometry fine = prepared(tessellatedBox({0, 0, 0}, {1, 2, 1}, 10));  // 1,200 triangles
+    const PreparedGeometry round = prepared(test::cylinder(0.4, -1, 2, 120));
+    PrimitiveOptions onThreads;
+    onThreads.parallelCandidates = 0;
+    for (const bool grouping : {true, false}) {
+        PrimitiveOptions one, many = onThreads;
+        one.groupCoplanar = many.groupCoplanar = grouping;
+        for (const Eigen::Matrix3d& k : {Eigen::Matrix3d::Identity().eval(), randomRotation(rng)}) {
+            const std::string context = grouping ? "grouped" : "ungrouped";
+            expectIdentical(generatePrimitives(fine, round, k, one), generatePrimitives(fine, round, k, many),
+                            context + ", box–cylinder");
+            expectIdentical(generatePrimitives(fine, fine, k, one), generatePrimitives(fine, fine, k, many),
+                            context + ", box–box");
+        }
+    }
+}
+
 TEST(GaussMapIndex, GeometryWithoutIndexMatchesBruteForce)
 {
     PreparedGeometry a = prepared(test::cylinder(0.5, 0, 1, 12));

@@ -109,6 +109,48 @@ TEST(PrimitiveBvh, BothTreesAnswerLikeAScanOfEveryPrimitive)
     expectTreesAnswerLikeTheScan(generatePrimitives(gb, gb, Eigen::Matrix3d::Identity()).primitives, "rod, rod");
 }
 
+// Trees of many primitives grow their top on one thread and their subtrees on threads of their
+// own (here from 2,000 primitives on): sound, and every ray answered as a single-threaded tree of
+// the same primitives answers it (which the scan above vouches for), with all three cullings.
+TEST(PrimitiveBvh, TreesBuiltOnThreadsAnswerLikeSingleThreadedOnes)
+{
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> position(-1, 1), offset(-0.02, 0.02);
+    LargeVector<CSpacePrimitive> triangles;
+    for (int i = 0; i < 150000; ++i) {  // more than two chunks of the parallel passes
+        CSpacePrimitive p;
+        const Eigen::Vector3d centre(position(random), position(random), position(random));
+        for (std::size_t c = 0; c < 3; ++c)
+            p.corners[c] = centre + Eigen::Vector3d(offset(random), offset(random), offset(random));
+        p.corners[3] = p.corners[2];
+        p.normal = (p.corners[1] - p.corners[0]).cross(p.corners[2] - p.corners[0]).normalized();
+        p.twoSided = i % 7 == 0;
+        triangles.push_back(p);
+    }
+    std::normal_distribution<double> normal;
+    for (const BvhBuild build : {BvhBuild::SurfaceArea, BvhBuild::Morton}) {
+        const std::string context = build == BvhBuild::Morton ? "Morton" : "surface-area";
+        const PrimitiveBvh one(triangles, build), many(triangles, build, 2000);
+        expectSoundTree(many, triangles.size(), context + " on threads");
+        int hits = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const Eigen::Vector3d origin(position(random), position(random), position(random));
+            const Eigen::Vector3d direction =
+                Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+            for (const Culling culling : {Culling::All, Culling::Coverage, Culling::Entering}) {
+                const double expected = one.firstHit(origin, direction, culling);
+                hits += expected < kNone ? 1 : 0;
+                ASSERT_EQ(many.firstHit(origin, direction, culling), expected) << context << " ray " << i;
+                ASSERT_EQ(many.anyHit(origin, direction, culling), expected < kNone) << context << " ray " << i;
+                ASSERT_EQ(many.hitWithin(origin, direction, 0.5, culling),
+                          one.hitWithin(origin, direction, 0.5, culling))
+                    << context << " ray " << i;
+            }
+        }
+        EXPECT_GT(hits, 1000) << context;
+    }
+}
+
 TEST(PrimitiveBvh, CoincidentAndSinglePrimitivesGiveSoundTrees)
 {
     CSpacePrimitive triangle;

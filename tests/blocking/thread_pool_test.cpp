@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <stdexcept>
 #include <vector>
 
 namespace unbolt::gpu {
@@ -32,6 +34,29 @@ TEST(ThreadPool, NestedCallsRunInline)
         pool.parallelFor(5, [&](std::size_t b, std::size_t e) { total += int(e - b); });
     });
     EXPECT_EQ(total.load(), 40);
+}
+
+TEST(ThreadPool, OwnThreadsCoverEveryChunkOnceAndRethrow)
+{
+    for (const unsigned threads : {1u, 3u, 64u}) {
+        std::vector<std::atomic<int>> hits(1001);
+        std::atomic<int> wrongChunks{0};
+        forEachChunkOnOwnThreads(hits.size(), 100, threads, [&](std::size_t begin, std::size_t end) {
+            wrongChunks += begin % 100 != 0 || end != std::min<std::size_t>(begin + 100, hits.size()) ? 1 : 0;
+            for (std::size_t i = begin; i < end; ++i)
+                ++hits[i];
+        });
+        EXPECT_EQ(wrongChunks.load(), 0) << threads << " threads";
+        for (const auto& h : hits)
+            EXPECT_EQ(h.load(), 1) << threads << " threads";
+    }
+    EXPECT_THROW(forEachChunkOnOwnThreads(50, 1, 4,
+                                          [](std::size_t begin, std::size_t) {
+                                              if (begin == 17)
+                                                  throw std::runtime_error("boom");
+                                          }),
+                 std::runtime_error);
+    forEachChunkOnOwnThreads(0, 1, 4, [](std::size_t, std::size_t) { FAIL() << "no chunks"; });
 }
 
 TEST(ThreadPool, RethrowsTheFirstException)

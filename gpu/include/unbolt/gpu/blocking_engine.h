@@ -73,6 +73,9 @@ struct PreprocessStatistics {
     std::size_t coverPrimitives = 0;        // their cover primitives (in primitivesKept)
     // Summed over worker threads: primitive generation with its BVH, and ray casting.
     double threadSecondsGeneration = 0, threadSecondsRays = 0;
+    // The longest generation of one entry's primitives with its BVH (wall time): what the
+    // sampling stage cannot take less than.
+    double longestEntrySeconds = 0;
     // CUDA backend: copies and kernels summed over its streams, rays it answered.
     double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
     std::size_t gpuRays = 0;

@@ -41,6 +41,10 @@ struct PrimitiveOptions {
     // Replace the feature pairs of tied planar faces by a cover of their planar Minkowski sum
     // (filtered generation only; see planar_faces.h).
     bool groupCoplanar = true;
+    // Entries with more feature-pair candidates than this generate on threads of their own (the
+    // same primitives in the same order): the biggest entries of an assembly take seconds each
+    // and would otherwise trail at the end of preprocessing while the other workers wait.
+    double parallelCandidates = 2e7;
 };
 
 struct EntryPrimitives {

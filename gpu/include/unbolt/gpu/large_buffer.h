@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #ifdef __linux__
@@ -48,6 +50,20 @@ public:
             ::operator delete(p);
         else
             std::free(p);
+    }
+
+    // resize() default-initialises the new elements instead of value-initialising them: the big
+    // buffers are written element by element right after, in parallel, and zeroing them first on
+    // one thread would fault in and write every page twice.
+    template <typename U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>)
+    {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
 
     template <typename U>

@@ -19,8 +19,13 @@ enum class BvhBuild : std::uint8_t { SurfaceArea, Morton };
 
 class PrimitiveBvh {
 public:
+    // Trees of more primitives than this are built on threads of their own, in subtrees cut by
+    // the primitives alone: the same tree on every machine, whatever its number of cores.
+    static constexpr std::size_t kParallelAbove = std::size_t(1) << 20;
+
     PrimitiveBvh() = default;
-    explicit PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build = BvhBuild::SurfaceArea);
+    explicit PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build = BvhBuild::SurfaceArea,
+                          std::size_t parallelAbove = kParallelAbove);
 
     bool empty() const { return m_primitives.empty(); }
     std::size_t size() const { return m_primitives.size(); }

@@ -48,4 +48,13 @@ private:
     std::mutex m_callMutex;  // one parallelFor at a time; nested calls run inline
 };
 
+// body(begin, end) on the chunks [i·grain, min(count, (i + 1)·grain)), on the calling thread and
+// on up to threads − 1 threads started for this call: for big pieces of work inside a pool's
+// chunk, where a nested parallelFor runs inline, the operating system shares the cores out among
+// such callers. The chunks depend on `grain` alone, so a caller that keeps its results by chunk
+// gets the same results with any number of threads. The first exception a chunk throws is
+// rethrown once every thread is done (the chunks not yet started are skipped).
+void forEachChunkOnOwnThreads(std::size_t count, std::size_t grain, unsigned threads,
+                              const std::function<void(std::size_t, std::size_t)>& body);
+
 }  // namespace unbolt::gpu
