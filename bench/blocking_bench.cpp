@@ -150,8 +150,8 @@ int runBlocking(const std::vector<std::string>& arguments)
         return 2;
     }
     Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
-                 "tied faces", "T_prep", "gen / rays (thread-s)", "rays cast / core / bounds", "GPU kernels / copies",
-                 "T_prep no catalog", "ratio", "store", "peak MiB"});
+                 "tied faces", "T_prep", "gen / rays (thread-s)", "rays cast / core / bounds",
+                 "GPU kernels / copies (batches kept on CPU)", "T_prep no catalog", "ratio", "store", "peak MiB"});
     for (const Case& c : options.cases) {
         gpu::Scene scene;
         try {
@@ -194,7 +194,8 @@ int runBlocking(const std::vector<std::string>& arguments)
         }
         char exhaustion[32], reduction[32], split[64], gpuSplit[64] = "-";
         if (s.backend == gpu::Backend::Cuda)
-            std::snprintf(gpuSplit, sizeof gpuSplit, "%.2f / %.2f s", s.gpuSecondsKernels, s.gpuSecondsTransfer);
+            std::snprintf(gpuSplit, sizeof gpuSplit, "%.2f / %.2f s (%zu on CPU)", s.gpuSecondsKernels,
+                          s.gpuSecondsTransfer, s.gpuBatchesBeforeCopying);
         std::snprintf(split, sizeof split, "%.1f / %.1f", s.threadSecondsGeneration, s.threadSecondsRays);
         std::snprintf(exhaustion, sizeof exhaustion, "%.3f%%", 100 * s.exhaustion);
         std::snprintf(

@@ -97,6 +97,7 @@ int runGpuCheck(const std::vector<std::string>& arguments)
         gpu::BlockingSettings cpu = settings, cuda = settings;
         cpu.backend = gpu::BackendRequest::Cpu;
         cuda.backend = gpu::BackendRequest::Cuda;
+        cuda.cpuBeforeCopying = false;  // every batch on the card
         const gpu::BlockingModel a = gpu::preprocess(c.scene, cpu);
         const gpu::BlockingModel b = gpu::preprocess(c.scene, cuda);
         if (!b.backendNotice.empty())

@@ -173,7 +173,8 @@ struct Stage {
     Stage(const SamplingInputs& inputs, const TaskControl* task, std::size_t entryCount, Backend backend,
           BlockingStore& results, PreprocessStatistics& statistics)
         : in(inputs), control(task), sampler(results.broadSampler()),
-          entries(std::make_unique<EntryWork[]>(entryCount)), executors(backend), store(results), stats(statistics)
+          entries(std::make_unique<EntryWork[]>(entryCount)), executors(backend, inputs.settings.cpuBeforeCopying),
+          store(results), stats(statistics)
     {
     }
 
@@ -450,6 +451,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
     stats.gpuSecondsTransfer = gpuTimes.transferSeconds;
     stats.gpuSecondsKernels = gpuTimes.kernelSeconds;
     stats.gpuRays = gpuTimes.rays;
+    stats.gpuBatchesBeforeCopying = gpuTimes.batchesBeforeCopying;
     if (gpuTimes.batchesOnCpu == 0)
         return {};
     return std::to_string(gpuTimes.batchesOnCpu) + " ray batches answered on the CPU (" + stage.executors.problem() +

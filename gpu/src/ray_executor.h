@@ -17,6 +17,7 @@ namespace unbolt::gpu {
 struct GpuTimes {
     double transferSeconds = 0, kernelSeconds = 0;
     std::size_t rays = 0, coneSamples = 0, batchesOnCpu = 0;
+    std::size_t batchesBeforeCopying = 0;  // answered on the CPU since copying cost more
     GpuTimes& operator+=(const GpuTimes& o);
 };
 
@@ -33,12 +34,16 @@ public:
     virtual std::string problem() const { return {}; }
 };
 
-std::unique_ptr<RayExecutor> makeRayExecutor(Backend backend);
+// cpuBeforeCopying (CUDA): a bound tree's batches are answered on the CPU while their summed
+// cost there stays below that of copying the tree to the device (BlockingSettings).
+std::unique_ptr<RayExecutor> makeRayExecutor(Backend backend, bool cpuBeforeCopying = false);
 
 // Executors lent to worker threads for one preprocessing run (one CUDA stream each).
 class RayExecutorPool {
 public:
-    explicit RayExecutorPool(Backend backend) : m_backend(backend) {}
+    RayExecutorPool(Backend backend, bool cpuBeforeCopying) : m_backend(backend), m_cpuBeforeCopying(cpuBeforeCopying)
+    {
+    }
     std::unique_ptr<RayExecutor> take();
     void give(std::unique_ptr<RayExecutor> executor);
     GpuTimes times() const;
@@ -46,6 +51,7 @@ public:
 
 private:
     Backend m_backend;
+    bool m_cpuBeforeCopying;
     mutable std::mutex m_mutex;
     std::vector<std::unique_ptr<RayExecutor>> m_idle;
 };

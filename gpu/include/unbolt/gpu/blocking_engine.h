@@ -33,6 +33,11 @@ struct BlockingSettings {
     std::optional<double> contactDelta;    // absolute; default 2ε + 1e-4·diagonal
     double catalogToleranceFactor = 1e-3;  // catalog tolerance = factor · ε
     BackendRequest backend = BackendRequest::Auto;
+    // CUDA backend: an entry's rays are answered on the CPU until what they cost there would
+    // reach what copying the entry's tree to the card costs (the answers are the same either
+    // way: one entry of a hundred million primitives and a few thousand rays is not worth its
+    // gigabytes of copies). Off, every batch goes to the card (the agreement check).
+    bool cpuBeforeCopying = true;
 };
 
 // Why `settings` cannot be used (one sentence), or empty when they can. preprocess() throws
@@ -79,6 +84,7 @@ struct PreprocessStatistics {
     // CUDA backend: copies and kernels summed over its streams, rays it answered.
     double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
     std::size_t gpuRays = 0;
+    std::size_t gpuBatchesBeforeCopying = 0;  // answered on the CPU (BlockingSettings::cpuBeforeCopying)
     // Coverage and depth rays cast, and coverage samples settled without a cast: blocked by a
     // solid core, free outside the primitives' bounds.
     std::size_t raysCast = 0, raysByCore = 0, raysByBounds = 0;
