@@ -101,7 +101,7 @@ void finishImport(Assembly& assembly, const QString& path, const ImportOptions& 
     assignUniqueNames(assembly.parts);
     if (options.detectIdenticalGeometries)
         assembly.instancing.detectedInstances = mergeIdenticalGeometries(assembly);
-    // LDraw closes its parts itself, the shown mesh included (ldraw_import.cpp).
+    // LDraw gives its parts their closed copies itself (ldraw_import.cpp).
     if (!ldrawSuffixes().contains(assembly.format))
         closeOpenGeometries(assembly, options);
     for (const Geometry& geometry : assembly.geometries)

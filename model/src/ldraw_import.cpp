@@ -1,8 +1,8 @@
 // The LDraw importer (ldraw_import.h, DESIGN.md §2): the main model's references are walked in
 // file order; a reference to a model file is an assembly level, one to a part file a part. Each
 // part file (with its fold-in scale or mirror) is flattened once into a BFC-oriented triangle
-// soup, welded, and where that leaves it open closed by a volumetric repair, so the blocking
-// engine gets closed geometry it can erode.
+// soup and welded: that is the shown mesh. Where welding leaves it open, a volumetric repair
+// gives it a closed copy, eroded in the volume, for the blocking engine only.
 #include "ldraw_import.h"
 
 #include "import_support.h"
@@ -147,9 +147,9 @@ std::optional<Closing> closeAtVoxel(const gpu::TriangleMesh& mesh, double voxel,
     return std::nullopt;
 }
 
-// Weld; where that does not give one closed shell (LDraw parts are separate surface pieces that
-// meet in T-junctions or overlap), the volumetric repair. Returns why the part has no geometry,
-// or an empty string.
+// Weld (the shown mesh); where that does not give one closed shell (LDraw parts are separate
+// surface pieces that meet in T-junctions or overlap), the volumetric repair gives the closed
+// copy for blocking. Returns why the part has no geometry, or an empty string.
 QString closeGeometry(const gpu::TriangleMesh& soup, Geometry& geometry, const ImportOptions& options,
                       ClosingCounts& counts)
 {
@@ -172,8 +172,9 @@ QString closeGeometry(const gpu::TriangleMesh& soup, Geometry& geometry, const I
             closing = std::move(finer);
     if (!closing)
         return {};
-    geometry.mesh = std::move(closing->closed.mesh);
-    geometry.preparation = closing->closed.report;
+    geometry.blockingMesh = std::move(closing->closed.mesh);
+    geometry.closingVoxel = closing->repair.voxelSize;
+    geometry.closingErosion = closing->repair.erosion;
     ++counts.repaired;
     counts.largestErosion = std::max(counts.largestErosion, closing->repair.erosion);
     if (closing->repair.skinned)

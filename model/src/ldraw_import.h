@@ -1,5 +1,6 @@
 // The LDraw importer (.ldr, .mpd, .dat): sub-models are assembly levels, a reference to a part
-// file is one part, and each part file becomes one closed, colour-independent geometry.
+// file is one part, and each part file becomes one colour-independent geometry: its faces as
+// shown, and a closed copy for blocking where they are not one closed shell.
 #pragma once
 
 #include "unbolt/model/assembly_import.h"

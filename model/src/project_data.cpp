@@ -88,7 +88,8 @@ bool sameAssembly(const Assembly& a, const Assembly& b)
     if (a.sourcePath != b.sourcePath || a.format != b.format || a.units != b.units || a.up != b.up ||
         a.warnings != b.warnings || a.instancing.fileInstances != b.instancing.fileInstances ||
         a.instancing.detectedInstances != b.instancing.detectedInstances || a.parts.size() != b.parts.size() ||
-        a.geometries.size() != b.geometries.size() || a.dropped.size() != b.dropped.size())
+        a.geometries.size() != b.geometries.size() || a.dropped.size() != b.dropped.size() ||
+        a.importErosion != b.importErosion)
         return false;
     for (std::size_t i = 0; i < a.dropped.size(); ++i)
         if (a.dropped[i].nodePath != b.dropped[i].nodePath || a.dropped[i].reason != b.dropped[i].reason)
@@ -101,7 +102,7 @@ bool sameAssembly(const Assembly& a, const Assembly& b)
             x.preparation.nonManifoldEdges != y.preparation.nonManifoldEdges ||
             x.blockingMesh.vertices != y.blockingMesh.vertices ||
             x.blockingMesh.triangles != y.blockingMesh.triangles || x.closingVoxel != y.closingVoxel ||
-            x.closingDeviation != y.closingDeviation)
+            x.closingDeviation != y.closingDeviation || x.closingErosion != y.closingErosion)
             return false;
     }
     for (std::size_t p = 0; p < a.parts.size(); ++p) {

@@ -32,6 +32,9 @@ const char* const kSchema[] = {
     // open geometries closed for blocking only (schema version 4; older files have none)
     "CREATE TABLE IF NOT EXISTS blocking_meshes (geometry INTEGER PRIMARY KEY REFERENCES geometries(id), "
     "vertices BLOB NOT NULL, triangles BLOB NOT NULL, voxel REAL NOT NULL, deviation REAL NOT NULL)",
+    // the erosion a closed copy already has, where not 0 (older files have none: read as 0)
+    "CREATE TABLE IF NOT EXISTS blocking_mesh_erosions (geometry INTEGER PRIMARY KEY REFERENCES geometries(id), "
+    "erosion REAL NOT NULL)",
     "CREATE TABLE IF NOT EXISTS dropped_parts (id INTEGER PRIMARY KEY, node_path TEXT NOT NULL, reason TEXT NOT NULL)",
     "CREATE TABLE IF NOT EXISTS import_warnings (id INTEGER PRIMARY KEY, text TEXT NOT NULL)",
     // blocking data
@@ -321,13 +324,25 @@ void readBlockingMeshes(Database& db, ContentHash& hash, std::vector<Geometry>& 
         geometry.closingVoxel = closed.real(3);
         geometry.closingDeviation = closed.real(4);
     }
+    Statement erosionTable(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'blocking_mesh_erosions'");
+    if (!erosionTable.next())
+        return;
+    Statement erosions(db, "SELECT geometry, erosion FROM blocking_mesh_erosions ORDER BY geometry");
+    erosions.hashInto(&hash);
+    while (erosions.next()) {
+        const std::int64_t g = erosions.integer(0);
+        if (g < 0 || g >= std::int64_t(geometries.size()) || geometries[std::size_t(g)].blockingMesh.triangles.empty())
+            throw DamagedSection{tr("geometry numbering")};
+        geometries[std::size_t(g)].closingErosion = erosions.real(1);
+    }
 }
 
 }  // namespace
 
 void writeModel(Database& db, const ProjectData& data)
 {
-    clear(db, {"model_info", "geometries", "blocking_meshes", "placements", "dropped_parts", "import_warnings"});
+    clear(db, {"model_info", "geometries", "blocking_meshes", "blocking_mesh_erosions", "placements", "dropped_parts",
+               "import_warnings"});
     const Assembly& a = data.assembly;
     ContentHash hash;
     putKeyValues(
@@ -368,6 +383,13 @@ void writeModel(Database& db, const ProjectData& data)
                 .bind(4, geometry.closingVoxel)
                 .bind(5, geometry.closingDeviation)
                 .run();
+    }
+    Statement erosions(db, "INSERT INTO blocking_mesh_erosions VALUES (?, ?)");
+    erosions.hashInto(&hash);
+    for (std::size_t g = 0; g < a.geometries.size(); ++g) {
+        const Geometry& geometry = a.geometries[g];
+        if (!geometry.blockingMesh.triangles.empty() && geometry.closingErosion != 0)
+            erosions.bind(1, std::int64_t(g)).bind(2, geometry.closingErosion).run();
     }
     Statement placements(db, "INSERT INTO placements VALUES (?, ?, ?, ?)");
     placements.hashInto(&hash);

@@ -3,6 +3,7 @@
 // parts, and the closing of parts made of separate surface pieces.
 #include "ldraw_test_models.h"
 
+#include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/official_order.h"
 #include "unbolt/model/project_data.h"
@@ -195,7 +196,7 @@ TEST(LDrawImport, PartsComeFromTheLibraryFolderAndMissingOnesAreListed)
     EXPECT_TRUE(assembly.warnings.join(QLatin1Char('\n')).contains(QStringLiteral("nowhere.dat")));
 }
 
-TEST(LDrawImport, APartOfSeparatePiecesIsClosedIntoOneShell)
+TEST(LDrawImport, APartOfSeparatePiecesShowsItsFacesAndBlocksWithAClosedCopy)
 {
     if (!volumetricRepairAvailable())
         GTEST_SKIP() << "built without OpenVDB";
@@ -210,33 +211,64 @@ TEST(LDrawImport, APartOfSeparatePiecesIsClosedIntoOneShell)
     const Assembly soup = importAssembly(path, open);
     ASSERT_EQ(soup.parts.size(), 1u);
     EXPECT_FALSE(soup.geometries[0].preparation.closed && soup.geometries[0].preparation.shells == 1);
+    EXPECT_TRUE(soup.geometries[0].blockingMesh.triangles.empty());
 
     const Assembly assembly = importAssembly(path);
     ASSERT_EQ(assembly.parts.size(), 1u);
     const Geometry& brick = assembly.geometries[0];
-    EXPECT_TRUE(brick.preparation.closed);
-    EXPECT_EQ(brick.preparation.shells, 1u);
-    EXPECT_LT(brick.mesh.triangles.size(), 20000u) << "adaptive remeshing keeps the count sensible";
+    // Shown (and exported): the welded faces, as without the closing.
+    EXPECT_EQ(brick.mesh.vertices, soup.geometries[0].mesh.vertices);
+    EXPECT_EQ(brick.mesh.triangles, soup.geometries[0].mesh.triangles);
+    EXPECT_EQ(brick.preparation.closed, soup.geometries[0].preparation.closed);
+    EXPECT_EQ(brick.preparation.shells, soup.geometries[0].preparation.shells);
+    // Blocking: the closed copy, one shell.
+    const gpu::TriangleMesh& closed = blockingMesh(brick);
+    ASSERT_FALSE(brick.blockingMesh.triangles.empty());
+    const gpu::MeshPreparationReport copy = gpu::prepareMesh(closed).report;
+    EXPECT_TRUE(copy.closed);
+    EXPECT_EQ(copy.shells, 1u);
+    EXPECT_LT(closed.triangles.size(), 20000u) << "adaptive remeshing keeps the count sensible";
+    EXPECT_NEAR(brick.closingVoxel, 0.5, 1e-9);
     // The erosion in the volume: the option's 0.1 LDU beyond the remeshing's error (one voxel of
-    // 0.5 LDU), recorded so that contacts can allow for it.
-    const double erosion = assembly.importErosion;
+    // 0.5 LDU), recorded so that the engine does not erode again and contacts allow for it.
+    const double erosion = brick.closingErosion;
     EXPECT_NEAR(erosion, 0.1 + 0.5, 1e-9);
+    EXPECT_DOUBLE_EQ(assembly.importErosion, erosion);
     // The body's volume (40·40·24 − 32·32·20 = 17,920) and the studs' (4 · 16-gon · 4 ≈ 1,763),
     // less the erosion over the surface and the voxel-sized chamfers of edges.
-    const double area = gpu::surfaceArea(brick.mesh);
-    EXPECT_NEAR(gpu::signedVolume(brick.mesh), 17920 + 1763 - erosion * area, 350) << "edges are chamfered by a voxel";
-    const gpu::BoundingBox box = worldBoundingBox(assembly);
+    const double area = gpu::surfaceArea(closed);
+    EXPECT_NEAR(gpu::signedVolume(closed), 17920 + 1763 - erosion * area, 350) << "edges are chamfered by a voxel";
+    const gpu::BoundingBox box = gpu::boundingBox(closed);
     EXPECT_NEAR(box.min.y(), -4 + erosion, 0.05);
     EXPECT_NEAR(box.max.y(), 24 - erosion, 0.05);
     EXPECT_NEAR(box.max.x(), 20 - erosion, 0.05);
+    EXPECT_NEAR(worldBoundingBox(assembly).min.y(), -4, 1e-9) << "the shown faces are not eroded";
+}
 
-    // Saved and reopened, the project keeps the erosion its contacts allow for.
+TEST(LDrawImport, AProjectOfAnLDrawModelReopensWithItsClosedCopies)
+{
+    if (!volumetricRepairAvailable())
+        GTEST_SKIP() << "built without OpenVDB";
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bricks.mpd"));
+    test::writeLDraw(path, QStringLiteral("0 FILE main.ldr\n0 !LDRAW_ORG Model\n") +
+                               ldrawReference(4, {0, 0, 0}, I, QStringLiteral("brick2x2.dat")) +
+                               ldrawReference(1, {40, 0, 0}, I, QStringLiteral("cube.dat")) +
+                               QStringLiteral("0 NOFILE\n") + test::ldrawBrick2x2() + cubePart() + ldrawBoxPrimitive() +
+                               test::ldrawStudPrimitive());
     ProjectData data;
-    data.assembly = assembly;
+    data.assembly = importAssembly(path);
     data.modelRevision = newRevision();
-    const QString projectPath = dir.filePath(QStringLiteral("brick.unbolt"));
+    ASSERT_EQ(data.assembly.geometries.size(), 2u);
+    EXPECT_GT(data.assembly.geometries[0].closingErosion, 0);
+    EXPECT_TRUE(data.assembly.geometries[1].blockingMesh.triangles.empty()) << "the cube is closed already";
+    const QString projectPath = dir.filePath(QStringLiteral("bricks.unbolt"));
     writeProjectFile(projectPath, data);
-    EXPECT_DOUBLE_EQ(readProjectFile(projectPath).assembly.importErosion, erosion);
+    const ProjectData read = readProjectFile(projectPath);
+    EXPECT_TRUE(sameAssembly(read.assembly, data.assembly));
+    EXPECT_EQ(read.assembly.geometries[0].blockingMesh.vertices, data.assembly.geometries[0].blockingMesh.vertices);
+    EXPECT_EQ(read.assembly.geometries[0].closingErosion, data.assembly.geometries[0].closingErosion);
+    EXPECT_DOUBLE_EQ(read.assembly.importErosion, data.assembly.importErosion);
 }
 
 TEST(LDrawImport, ASubModelThatContainsItselfIsCutOffWithAWarning)

@@ -123,8 +123,9 @@ private Q_SLOTS:
         QCOMPARE(offscreen.view().lastFrame().uploadedBytes, 4 * project->assembly().parts.size());
     }
 
-    // Three LDraw bricks (red and blue side by side, yellow on the red one), imported and closed:
-    // −Y up reads upright, studs on top, the LDraw colours.
+    // Three LDraw bricks (red and blue side by side, yellow on the red one), imported: their own
+    // faces are shown (the closed copies serve blocking only), −Y up reads upright, studs on top,
+    // the LDraw colours.
     void ldrawBricksMatchTheirReference()
     {
         if (!model::volumetricRepairAvailable())

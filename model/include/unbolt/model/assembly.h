@@ -27,11 +27,16 @@ struct Geometry {
     QString name;
     gpu::TriangleMesh mesh;  // as imported: shown, exported and compared on reimport
     gpu::MeshPreparationReport preparation;
-    // An open `mesh` closed for the blocking engine only (open_part_closing.h), so that the
-    // engine need not keep every feature pair touching an open edge; empty: it takes `mesh`.
+    // An open `mesh` closed for the blocking engine only (open_part_closing.h; LDraw parts in
+    // ldraw_import.cpp), so that the engine need not keep every feature pair touching an open
+    // edge; empty: it takes `mesh`.
     gpu::TriangleMesh blockingMesh;
     double closingVoxel = 0;      // the voxel edge of that volumetric closing
-    double closingDeviation = 0;  // its sampled two-sided Hausdorff distance to `mesh`
+    double closingDeviation = 0;  // its sampled two-sided Hausdorff distance to `mesh` (0: not measured)
+    // How far the closing took `blockingMesh` inside the part's surface (its erosion in the
+    // volume, model units; 0 for a skin, which lies around the surface): the engine does not
+    // erode such a copy again, and contacts allow for twice it (blocking_scene.h).
+    double closingErosion = 0;
 };
 
 // What the blocking engine sees of `geometry`: the closed copy where there is one.
@@ -72,7 +77,8 @@ struct Assembly {
     QStringList warnings;
     InstancingStatistics instancing;
     // The largest erosion the import applied to geometries it closed (LDraw's volumetric repair),
-    // in model units: parts that touch may be twice this apart, so contacts allow for it.
+    // in model units: parts that touch may be twice this apart, so contacts allow for it. Files
+    // of projects whose LDraw parts were shown closed (before the closed copies) hold only this.
     double importErosion = 0;
 };
 

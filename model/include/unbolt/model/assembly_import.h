@@ -35,11 +35,13 @@ struct ImportOptions {
     // LDraw: the library folder (with parts/, p/, models/) where parts not embedded in the model
     // are looked up; empty: only the model's own and neighbouring files.
     QString ldrawLibrary;
-    // LDraw parts that welding does not close are repaired volumetrically (OpenVDB builds): voxel
-    // edge in LDU, the remeshing's adaptivity in [0, 1], and the erosion done in the volume (LDU)
-    // beyond the remeshing's error (a voxel, which the closing adds so that a stud and the
-    // socket it fits in do not overlap): the engine's per-vertex offset folds on remeshed surfaces,
-    // so these parts come eroded. Assembly::importErosion records the total; contacts allow for it.
+    // LDraw parts that welding does not close get a closed copy for blocking from a volumetric
+    // repair (OpenVDB builds; the shown mesh stays the welded faces): voxel edge in LDU, the
+    // remeshing's adaptivity in [0, 1], and the erosion done in the volume (LDU) beyond the
+    // remeshing's error (a voxel, which the closing adds so that a stud and the socket it fits in
+    // do not overlap): the engine's per-vertex offset folds on remeshed surfaces, so these copies
+    // come eroded (Geometry::closingErosion; the engine does not erode them again) and contacts
+    // allow for twice it.
     bool volumetricRepair = true;
     double repairVoxelSize = 0.5;
     double repairAdaptivity = 0.5;
