@@ -25,9 +25,15 @@
 namespace unbolt::bench {
 namespace {
 
+// A case's scene and the contact tolerance its model asks for (none: the engine's default).
+struct CaseScene {
+    gpu::Scene scene;
+    std::optional<double> contactDelta;
+};
+
 struct Case {
     std::string label;
-    std::function<gpu::Scene()> scene;
+    std::function<CaseScene()> scene;
 };
 
 struct Options {
@@ -54,7 +60,9 @@ void usage()
 
 Case exampleCase(const std::string& kind, const examples::Parameters& parameters, const std::string& label)
 {
-    return {label, [kind, parameters] { return sceneFromExample(examples::generate(kind, parameters)); }};
+    return {label, [kind, parameters] {
+                return CaseScene{sceneFromExample(examples::generate(kind, parameters)), std::nullopt};
+            }};
 }
 
 std::vector<Case> defaultCases()
@@ -125,7 +133,10 @@ int runBlocking(const std::vector<std::string>& arguments)
 #ifdef UNBOLT_BENCH_SCENE_FILES
         } else if (a == "--scene") {
             const std::string file = value();
-            options.cases.push_back({file.substr(file.find_last_of('/') + 1), [file] { return readSceneFile(file); }});
+            options.cases.push_back({file.substr(file.find_last_of('/') + 1), [file] {
+                                         SceneFile read = readSceneFile(file);
+                                         return CaseScene{std::move(read.scene), read.contactDelta};
+                                     }});
         } else if (a == "--write-scenes") {
             options.sceneFolder = value();
         } else if (a == "--write-snapshots") {
@@ -135,8 +146,11 @@ int runBlocking(const std::vector<std::string>& arguments)
         } else if (a == "--model") {
             const std::string file = value();
             options.cases.push_back(
-                {file.substr(file.find_last_of('/') + 1),
-                 [file] { return model::blockingScene(model::importAssembly(QString::fromStdString(file))); }});
+                {file.substr(file.find_last_of('/') + 1), [file, &options] {
+                     const model::Assembly assembly = model::importAssembly(QString::fromStdString(file));
+                     return CaseScene{model::blockingScene(assembly),
+                                      model::blockingSettings(assembly, options.settings).contactDelta};
+                 }});
 #endif
         } else {
             return usage(), 2;
@@ -153,23 +167,28 @@ int runBlocking(const std::vector<std::string>& arguments)
                  "tied faces", "T_prep", "gen / rays (thread-s)", "rays cast / core / bounds", "GPU kernels / copies",
                  "T_prep no catalog", "ratio", "store", "peak MiB"});
     for (const Case& c : options.cases) {
-        gpu::Scene scene;
+        CaseScene caseScene;
         try {
-            scene = c.scene();
+            caseScene = c.scene();
         } catch (const std::exception& error) {
             std::fprintf(stderr, "%s: %s\n", c.label.c_str(), error.what());
             continue;
         }
+        const gpu::Scene& scene = caseScene.scene;
+        gpu::BlockingSettings settings = options.settings;
+        if (!settings.contactDelta)
+            settings.contactDelta = caseScene.contactDelta;
 #ifdef UNBOLT_BENCH_SCENE_FILES
         if (!options.sceneFolder.empty()) {
             const std::string path = options.sceneFolder + "/" + c.label + ".scene";
-            writeSceneFile(path, scene);
-            std::fprintf(stderr, "wrote %s (%zu parts)\n", path.c_str(), scene.parts.size());
+            const std::size_t parts = scene.parts.size();
+            writeSceneFile(path, {std::move(caseScene.scene), caseScene.contactDelta});
+            std::fprintf(stderr, "wrote %s (%zu parts)\n", path.c_str(), parts);
             continue;
         }
 #endif
         resetPeakMemory();
-        const gpu::BlockingModel model = gpu::preprocess(scene, options.settings);
+        const gpu::BlockingModel model = gpu::preprocess(scene, settings);
         const double peak = peakMemoryMiB();
         if (!model.backendNotice.empty())
             std::fprintf(stderr, "%s\n", model.backendNotice.c_str());
@@ -182,7 +201,7 @@ int runBlocking(const std::vector<std::string>& arguments)
         const gpu::PreprocessStatistics& s = model.statistics;
         std::string without = "-", ratio = "-";
         if (options.withoutCatalog && double(s.parts) <= options.withoutCatalogPartLimit) {
-            gpu::BlockingSettings off = options.settings;
+            gpu::BlockingSettings off = settings;
             off.catalog = false;
             const gpu::BlockingModel uncatalogued = gpu::preprocess(scene, off);
             without = formatSeconds(uncatalogued.statistics.secondsTotal);

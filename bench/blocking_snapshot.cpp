@@ -1,26 +1,29 @@
 // The benchmarks' preprocessing snapshots (see blocking_snapshot.h). Layout, little-endian:
 // the magic, the settings and ε, the geometry reports, then the contacts and the store as
 // length-prefixed byte blocks in their own serialized forms. Both directions stream the store
-// in pieces: a store of gigabytes is never held in memory a second time.
+// in pieces: a store of gigabytes is never held in memory a second time. Scene files: their
+// magic (version 02), the contact tolerance (a flag and the value), the geometries (counts, the
+// erosion they already had, vertices, triangles), then the parts.
 #include "blocking_snapshot.h"
 
 #include "unbolt/gpu/contact_serialization.h"
-#include "unbolt/gpu/mesh_preparation.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <span>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace unbolt::bench {
 namespace {
 
-constexpr char kMagic[8] = {'U', 'B', 'S', 'N', 'A', 'P', '0', '1'};
-constexpr char kSceneMagic[8] = {'U', 'B', 'S', 'C', 'E', 'N', '0', '1'};
+constexpr std::string_view kMagic = "UBSNAP01";
+constexpr std::string_view kSceneMagic = "UBSCEN02";
+// Version 01 had neither the geometries' erosion nor the contact tolerance.
+constexpr std::string_view kSceneMagicVersion01 = "UBSCEN01";
 
 // Writes straight into the file (beside the target, renamed when whole).
 class Writer {
@@ -129,12 +132,11 @@ private:
     std::uint64_t m_left = 0;
 };
 
-void expectMagic(Reader& r, const std::string& path, const char (&magic)[8], const std::string& what)
+std::string magicOf(Reader& r)
 {
-    char found[8];
-    r.read(found, sizeof found);
-    if (std::memcmp(found, magic, sizeof magic) != 0)
-        throw std::runtime_error(path + " is not " + what);
+    std::string found(8, '\0');
+    r.read(found.data(), found.size());
+    return found;
 }
 
 }  // namespace
@@ -142,7 +144,7 @@ void expectMagic(Reader& r, const std::string& path, const char (&magic)[8], con
 void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& model)
 {
     Writer w(path);
-    w.raw(kMagic, sizeof kMagic);
+    w.raw(kMagic.data(), kMagic.size());
     const gpu::BlockingSettings& s = model.settings;
     w.put(std::int32_t(s.broadResolution));
     w.put(std::int32_t(s.denseResolution));
@@ -169,7 +171,8 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
 gpu::BlockingModel readBlockingSnapshot(const std::string& path)
 {
     Reader r(path);
-    expectMagic(r, path, kMagic, "a blocking snapshot");
+    if (magicOf(r) != kMagic)
+        throw std::runtime_error(path + " is not a blocking snapshot");
     gpu::BlockingModel model;
     gpu::BlockingSettings& s = model.settings;
     s.broadResolution = r.get<std::int32_t>();
@@ -198,14 +201,19 @@ gpu::BlockingModel readBlockingSnapshot(const std::string& path)
     return model;
 }
 
-void writeSceneFile(const std::string& path, const gpu::Scene& scene)
+void writeSceneFile(const std::string& path, const SceneFile& file)
 {
+    const gpu::Scene& scene = file.scene;
     Writer w(path);
-    w.raw(kSceneMagic, sizeof kSceneMagic);
+    w.raw(kSceneMagic.data(), kSceneMagic.size());
+    w.put(std::uint8_t(file.contactDelta.has_value()));
+    w.put(file.contactDelta.value_or(0.0));
     w.put(std::uint64_t(scene.geometries.size()));
-    for (const gpu::TriangleMesh& mesh : scene.geometries) {
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g) {
+        const gpu::TriangleMesh& mesh = scene.geometries[g];
         w.put(std::uint64_t(mesh.vertices.size()));
         w.put(std::uint64_t(mesh.triangles.size()));
+        w.put(scene.alreadyErodedBy(g));
         for (const Eigen::Vector3d& v : mesh.vertices)
             w.raw(v.data(), 3 * sizeof(double));
         for (const gpu::Triangle& t : mesh.triangles)
@@ -220,15 +228,30 @@ void writeSceneFile(const std::string& path, const gpu::Scene& scene)
     w.finish();
 }
 
-gpu::Scene readSceneFile(const std::string& path)
+SceneFile readSceneFile(const std::string& path)
 {
     Reader r(path);
-    expectMagic(r, path, kSceneMagic, "a scene file");
-    gpu::Scene scene;
+    const std::string magic = magicOf(r);
+    if (magic == kSceneMagicVersion01)
+        throw std::runtime_error(path +
+                                 " is a scene file of an older version (01), without the geometries' erosion and "
+                                 "the contact tolerance: write it again with `unbolt-bench blocking "
+                                 "--write-scenes`");
+    if (magic != kSceneMagic)
+        throw std::runtime_error(path + " is not a scene file");
+    SceneFile file;
+    const bool hasContactDelta = r.get<std::uint8_t>() != 0;
+    const auto contactDelta = r.get<double>();
+    if (hasContactDelta)
+        file.contactDelta = contactDelta;
+    gpu::Scene& scene = file.scene;
     scene.geometries.resize(r.get<std::uint64_t>());
-    for (gpu::TriangleMesh& mesh : scene.geometries) {
+    scene.alreadyEroded.resize(scene.geometries.size());
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g) {
+        gpu::TriangleMesh& mesh = scene.geometries[g];
         mesh.vertices.resize(r.get<std::uint64_t>());
         mesh.triangles.resize(r.get<std::uint64_t>());
+        scene.alreadyEroded[g] = r.get<double>();
         for (Eigen::Vector3d& v : mesh.vertices)
             r.read(v.data(), 3 * sizeof(double));
         for (gpu::Triangle& t : mesh.triangles) {
@@ -246,32 +269,7 @@ gpu::Scene readSceneFile(const std::string& path)
         r.read(part.rotation.data(), 9 * sizeof(double));
         r.read(part.translation.data(), 3 * sizeof(double));
     }
-    return scene;
-}
-
-std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
-                                                      const std::vector<gpu::GeometryReport>& reports)
-{
-    if (reports.size() != scene.geometries.size())
-        throw std::runtime_error("the snapshot's geometry reports are not those of this scene");
-    std::vector<gpu::PreparedGeometry> geometries(scene.geometries.size());
-    for (std::size_t g = 0; g < geometries.size(); ++g) {
-        // What preprocessing kept of its erosion attempts (blocking_engine.cpp, erodeGeometry).
-        const gpu::TriangleMesh& mesh = scene.geometries[g];
-        switch (reports[g].status) {
-        case gpu::ErosionStatus::Eroded:
-            geometries[g] = gpu::prepareGeometry(mesh, gpu::isClosedManifold(mesh), reports[g].epsilon);
-            break;
-        case gpu::ErosionStatus::NeedsVolumetricRepair:
-            geometries[g] = gpu::prepareGeometry(mesh, false, 0);
-            break;
-        case gpu::ErosionStatus::Failed:
-            geometries[g] = gpu::prepareGeometry(mesh, true, 0);
-            break;
-        }
-        geometries[g].erosion.status = reports[g].status;
-    }
-    return geometries;
+    return file;
 }
 
 }  // namespace unbolt::bench

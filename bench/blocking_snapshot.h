@@ -6,6 +6,7 @@
 
 #include "unbolt/gpu/blocking_engine.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,16 @@ void writeBlockingSnapshot(const std::string& path, const gpu::BlockingModel& mo
 // preprocessing time); throws std::runtime_error (or gpu::StoreFormatError) on a bad file.
 gpu::BlockingModel readBlockingSnapshot(const std::string& path);
 
-// The prepared (eroded) geometries of `scene` as preprocessing left them, from a snapshot's
-// geometry reports: what the validator and on-demand sampling need besides the store.
-std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
-                                                      const std::vector<gpu::GeometryReport>& reports);
-
-// A scene (geometries and placed parts) in a file of the benchmarks' own, so that models only
-// the full build can import (LDraw, glTF) can be preprocessed on the GPU machine.
-void writeSceneFile(const std::string& path, const gpu::Scene& scene);
-gpu::Scene readSceneFile(const std::string& path);
+// A scene (geometries, which of them are already eroded, and placed parts) and the contact
+// tolerance its model asks for, in a file of the benchmarks' own, so that models only the full
+// build can import (LDraw, glTF) can be preprocessed on the GPU machine exactly as here.
+struct SceneFile {
+    gpu::Scene scene;
+    std::optional<double> contactDelta;  // none: the engine's default
+};
+void writeSceneFile(const std::string& path, const SceneFile& file);
+// Throws std::runtime_error on a bad file, and on one of an older version (they lack what the
+// engine needs to reproduce the model's preprocessing).
+SceneFile readSceneFile(const std::string& path);
 
 }  // namespace unbolt::bench

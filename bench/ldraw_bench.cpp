@@ -13,6 +13,7 @@
 #include "unbolt/model/assembly_info.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/official_order.h"
+#include "unbolt/model/planner_motions.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/triangle_bvh.h"
@@ -38,33 +39,43 @@ std::string fileBytes(const std::filesystem::path& path)
 
 // The model planned from DIR's snapshot of exactly this scene, preprocessed with the contact
 // tolerance this import asks for, or null (with the reason on stderr) when there is none.
-std::unique_ptr<planner_tests::PlannedExample>
-plannedFromSnapshot(const std::filesystem::path& directory, const std::string& name, const model::Assembly& assembly)
+std::unique_ptr<planner_tests::PlannedExample> plannedFromSnapshot(const std::filesystem::path& directory,
+                                                                   const std::string& name,
+                                                                   const model::Assembly& assembly,
+                                                                   const gpu::BlockingSettings& settings)
 {
     const std::filesystem::path sent = directory / (name + ".scene"), snapshot = directory / (name + ".snapshot");
     if (!std::filesystem::exists(sent) || !std::filesystem::exists(snapshot)) {
         std::fprintf(stderr, "%s: no scene and snapshot in %s, preprocessing here\n", name.c_str(), directory.c_str());
         return nullptr;
     }
-    gpu::Scene scene = model::blockingScene(assembly);
-    const std::filesystem::path mine = std::filesystem::temp_directory_path() / (name + ".this-import.scene");
-    writeSceneFile(mine.string(), scene);
-    const bool same = fileBytes(mine) == fileBytes(sent);
-    std::filesystem::remove(mine);
+    SceneFile mine{model::blockingScene(assembly), model::blockingSettings(assembly, settings).contactDelta};
+    const std::filesystem::path minePath = std::filesystem::temp_directory_path() / (name + ".this-import.scene");
+    writeSceneFile(minePath.string(), mine);
+    const bool same = fileBytes(minePath) == fileBytes(sent);
+    std::filesystem::remove(minePath);
     if (!same) {
         std::fprintf(stderr, "%s: the snapshot is of another scene (an older import?), preprocessing here\n",
                      name.c_str());
         return nullptr;
     }
     gpu::BlockingModel model = readBlockingSnapshot(snapshot.string());
-    // `blocking --scene` preprocesses with the default tolerance, which repaired parts widen.
+    // `blocking --scene` preprocesses with the tolerance the scene file carries.
     if (model.contactDelta != model::contactDelta(assembly, model.epsilon)) {
         std::fprintf(stderr, "%s: the snapshot was preprocessed with another contact tolerance, preprocessing here\n",
                      name.c_str());
         return nullptr;
     }
-    model.geometries = preparedGeometries(scene, model.geometryReports);
-    return planner_tests::planPreprocessed(std::move(scene), std::move(model), assembly.up);
+    model.geometries = model::preparedGeometries(mine.scene, model.geometryReports);
+    return planner_tests::planPreprocessed(std::move(mine.scene), std::move(model), assembly.up);
+}
+
+std::size_t placedBlockingTriangles(const model::Assembly& assembly)
+{
+    std::size_t count = 0;
+    for (const model::Part& part : assembly.parts)
+        count += model::blockingMesh(assembly.geometries[std::size_t(part.geometry)]).triangles.size();
+    return count;
 }
 
 int runLDraw(const std::vector<std::string>& arguments)
@@ -90,22 +101,18 @@ int runLDraw(const std::vector<std::string>& arguments)
     for (const std::string& file : files) {
         const QString path = QString::fromStdString(file);
         try {
-            model::ImportOptions soupOptions;
-            soupOptions.volumetricRepair = false;
-            const model::Assembly soup = model::importAssembly(path, soupOptions);
-            const std::size_t soupTriangles = model::placedTriangleCount(soup);
-            // The geometries welding leaves open or in several shells: those the import repairs.
-            int repaired = 0;
-            for (const model::Geometry& g : soup.geometries)
-                repaired += !(g.preparation.closed && g.preparation.shells == 1);
             Stopwatch watch;
             const model::Assembly assembly = model::importAssembly(path);
             const double importSeconds = watch.seconds();
+            // The geometries welding leaves open or in several shells get closed copies.
+            int repaired = 0;
+            for (const model::Geometry& g : assembly.geometries)
+                repaired += !g.blockingMesh.triangles.empty();
             std::fprintf(stderr, "%s: imported in %.1f s, preprocessing…\n", file.c_str(), importSeconds);
             const std::string name = file.substr(file.find_last_of('/') + 1);
             std::unique_ptr<planner_tests::PlannedExample> planned;
             if (!snapshots.empty())
-                planned = plannedFromSnapshot(snapshots, name, assembly);
+                planned = plannedFromSnapshot(snapshots, name, assembly, settings);
             const bool fromSnapshot = planned != nullptr;
             if (!planned)
                 planned = planner_tests::planScene(model::blockingScene(assembly), assembly.up,
@@ -127,14 +134,14 @@ int runLDraw(const std::vector<std::string>& arguments)
                 agrees = text;
             }
             const gpu::PreprocessStatistics& s = planned->model.statistics;
-            table.addRow({name, std::to_string(assembly.parts.size()), formatCount(double(soupTriangles)),
-                          formatCount(double(model::placedTriangleCount(assembly))),
-                          std::to_string(assembly.geometries.size()), std::to_string(repaired),
-                          formatSeconds(importSeconds),
-                          fromSnapshot ? std::string("-") : formatCount(double(s.catalogEntries)),
-                          formatSeconds(s.secondsTotal) + (fromSnapshot ? " (snapshot)" : ""),
-                          formatSeconds(planSeconds), std::to_string(result.steps.size()),
-                          std::to_string(result.stuck.size()), valid, agrees, formatCount(peakMemoryMiB())});
+            table.addRow(
+                {name, std::to_string(assembly.parts.size()), formatCount(double(model::placedTriangleCount(assembly))),
+                 formatCount(double(placedBlockingTriangles(assembly))), std::to_string(assembly.geometries.size()),
+                 std::to_string(repaired), formatSeconds(importSeconds),
+                 fromSnapshot ? std::string("-") : formatCount(double(s.catalogEntries)),
+                 formatSeconds(s.secondsTotal) + (fromSnapshot ? " (snapshot)" : ""), formatSeconds(planSeconds),
+                 std::to_string(result.steps.size()), std::to_string(result.stuck.size()), valid, agrees,
+                 formatCount(peakMemoryMiB())});
             std::printf("%s", table.toString().c_str());  // after every model: long runs may be cut off
             std::fflush(stdout);
         } catch (const model::ImportError& error) {
@@ -144,7 +151,7 @@ int runLDraw(const std::vector<std::string>& arguments)
     return 0;
 }
 
-// A part's closed geometry placed in the world, with a tree over it.
+// A part's blocking geometry (its closed copy where it has one) placed in the world, with a tree over it.
 struct PlacedClosed {
     gpu::TriangleMesh mesh;
     gpu::TriangleBvh tree;
@@ -155,7 +162,7 @@ std::vector<std::unique_ptr<PlacedClosed>> placeAll(const model::Assembly& assem
     std::vector<std::unique_ptr<PlacedClosed>> placed;
     for (const model::Part& part : assembly.parts) {
         auto p = std::make_unique<PlacedClosed>();
-        p->mesh = assembly.geometries[std::size_t(part.geometry)].mesh;
+        p->mesh = model::blockingMesh(assembly.geometries[std::size_t(part.geometry)]);
         for (Eigen::Vector3d& v : p->mesh.vertices)
             v = part.transform.apply(v);
         p->tree = gpu::TriangleBvh(p->mesh);
@@ -202,7 +209,7 @@ void printOutwardDeviation(const model::Assembly& soup, const model::Assembly& c
     Table table({"geometry", "soup tris", "closed tris", "shells", "volume", "vertices outside", "max outside", "at"});
     for (std::size_t g = 0; g < closed.geometries.size(); ++g) {
         const gpu::TriangleMesh& faces = soup.geometries[g].mesh;
-        const gpu::TriangleMesh& shell = closed.geometries[g].mesh;
+        const gpu::TriangleMesh& shell = model::blockingMesh(closed.geometries[g]);
         const gpu::TriangleBvh tree(faces);
         int outside = 0;
         double farthest = 0;
@@ -222,7 +229,7 @@ void printOutwardDeviation(const model::Assembly& soup, const model::Assembly& c
         std::snprintf(text[0], sizeof text[0], "%.3f", farthest);
         std::snprintf(text[1], sizeof text[1], "%.2f %.2f %.2f", at.x(), at.y(), at.z());
         table.addRow({closed.geometries[g].name.toStdString(), std::to_string(faces.triangles.size()),
-                      std::to_string(shell.triangles.size()), std::to_string(closed.geometries[g].preparation.shells),
+                      std::to_string(shell.triangles.size()), std::to_string(gpu::prepareMesh(shell).report.shells),
                       text[2], std::to_string(outside), text[0], text[1]});
     }
     std::printf("%s", table.toString().c_str());

@@ -25,41 +25,6 @@ double secondsSince(std::chrono::steady_clock::time_point start)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-GeometryReport erodeGeometry(const TriangleMesh& mesh, std::uint32_t index, double epsilon,
-                             const ErosionDefaults& defaults, PreparedGeometry& prepared)
-{
-    GeometryReport report;
-    report.geometry = index;
-    const bool closed = isClosedManifold(mesh);
-    if (!closed || epsilon <= 0) {
-        prepared = prepareGeometry(mesh, closed, 0);
-        prepared.erosion.status = closed ? ErosionStatus::Eroded : ErosionStatus::NeedsVolumetricRepair;
-        report.status = prepared.erosion.status;
-        if (!closed)
-            report.problem = "open or non-manifold: not eroded (volumetric repair needed)";
-        return report;
-    }
-    double e = std::min(epsilon, epsilonCap(mesh, defaults));
-    for (int attempt = 0; attempt < 4; ++attempt, e *= 0.5) {
-        prepared = prepareGeometry(mesh, true, e);
-        if (prepared.erosion.status == ErosionStatus::Eroded)
-            break;
-        report.thin = report.thin || prepared.erosion.thinnerThanTwoEpsilon;
-        report.problem = prepared.erosion.problem;
-    }
-    report.epsilon = e;
-    report.status = prepared.erosion.status;
-    if (report.status != ErosionStatus::Eroded) {
-        // Never let a folded offset into the engine: fall back to the uneroded geometry.
-        prepared = prepareGeometry(mesh, true, 0);
-        prepared.erosion.status = ErosionStatus::Failed;
-        report.epsilon = 0;
-    } else if (report.thin) {
-        report.problem = "thinner than 2ε: eroded by " + std::to_string(e) + " instead";
-    }
-    return report;
-}
-
 // Eroded surfaces that still cross (or one inside the other) overlap by more than the erosion.
 std::optional<double> overlapDepth(const Scene& scene, const std::vector<PreparedGeometry>& geometries,
                                    const std::vector<TriangleBvh>& trees, std::uint32_t a, std::uint32_t b,
@@ -100,6 +65,64 @@ std::optional<double> overlapDepth(const Scene& scene, const std::vector<Prepare
 }
 
 }  // namespace
+
+PreparedGeometry prepareAsReported(const Scene& scene, const GeometryReport& report)
+{
+    const TriangleMesh& mesh = scene.geometries[report.geometry];
+    const double alreadyEroded = scene.alreadyErodedBy(report.geometry);
+    PreparedGeometry prepared;
+    switch (report.status) {
+    case ErosionStatus::Eroded:
+        prepared = prepareGeometry(mesh, true, alreadyEroded > 0 ? 0.0 : report.epsilon);
+        if (alreadyEroded > 0)
+            prepared.erosion.epsilon = alreadyEroded;
+        break;
+    case ErosionStatus::NeedsVolumetricRepair:
+        prepared = prepareGeometry(mesh, false, 0);
+        break;
+    case ErosionStatus::Failed:  // never a folded offset: the uneroded geometry
+        prepared = prepareGeometry(mesh, true, 0);
+        break;
+    }
+    prepared.erosion.status = report.status;
+    return prepared;
+}
+
+GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double epsilon,
+                             const ErosionDefaults& defaults, PreparedGeometry& prepared)
+{
+    const TriangleMesh& mesh = scene.geometries[geometry];
+    GeometryReport report;
+    report.geometry = geometry;
+    const bool closed = isClosedManifold(mesh);
+    const double alreadyEroded = scene.alreadyErodedBy(geometry);
+    if (!closed || epsilon <= 0 || alreadyEroded > 0) {
+        report.status = closed ? ErosionStatus::Eroded : ErosionStatus::NeedsVolumetricRepair;
+        report.epsilon = closed ? alreadyEroded : 0.0;
+        if (!closed)
+            report.problem = "open or non-manifold: not eroded (volumetric repair needed)";
+        prepared = prepareAsReported(scene, report);
+        return report;
+    }
+    double e = std::min(epsilon, epsilonCap(mesh, defaults));
+    for (int attempt = 0; attempt < 4; ++attempt, e *= 0.5) {
+        prepared = prepareGeometry(mesh, true, e);
+        if (prepared.erosion.status == ErosionStatus::Eroded)
+            break;
+        report.thin = report.thin || prepared.erosion.thinnerThanTwoEpsilon;
+        report.problem = prepared.erosion.problem;
+    }
+    report.epsilon = e;
+    report.status = prepared.erosion.status;
+    if (report.status != ErosionStatus::Eroded) {
+        report.status = ErosionStatus::Failed;
+        report.epsilon = 0;
+        prepared = prepareAsReported(scene, report);
+    } else if (report.thin) {
+        report.problem = "thinner than 2ε: eroded by " + std::to_string(e) + " instead";
+    }
+    return report;
+}
 
 std::string settingsProblem(const BlockingSettings& settings)
 {
@@ -181,8 +204,8 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
         scene.geometries.size(),
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t g = begin; g < end; ++g)
-                model.geometryReports[g] = erodeGeometry(scene.geometries[g], std::uint32_t(g), model.epsilon,
-                                                         settings.erosion, model.geometries[g]);
+                model.geometryReports[g] =
+                    erodeGeometry(scene, std::uint32_t(g), model.epsilon, settings.erosion, model.geometries[g]);
         },
         1, control);
     stats.secondsPreparation = secondsSince(start);

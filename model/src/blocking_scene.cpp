@@ -3,17 +3,35 @@
 
 #include "unbolt/gpu/erosion.h"
 
+#include <algorithm>
+
 namespace unbolt::model {
 
 gpu::Scene blockingScene(const Assembly& assembly)
 {
     gpu::Scene scene;
     scene.geometries.reserve(assembly.geometries.size());
-    for (const Geometry& geometry : assembly.geometries)
+    scene.alreadyEroded.reserve(assembly.geometries.size());
+    for (const Geometry& geometry : assembly.geometries) {
         scene.geometries.push_back(blockingMesh(geometry));
+        scene.alreadyEroded.push_back(blockingMeshErosion(geometry));
+    }
     for (const Part& part : assembly.parts)
         scene.parts.push_back({std::uint32_t(part.geometry), part.transform.rotation, part.transform.translation});
     return scene;
+}
+
+double blockingMeshErosion(const Geometry& geometry)
+{
+    return geometry.blockingMesh.triangles.empty() ? 0.0 : geometry.closingErosion;
+}
+
+double largestBlockingErosion(const Assembly& assembly)
+{
+    double largest = assembly.importErosion;
+    for (const Geometry& geometry : assembly.geometries)
+        largest = std::max(largest, blockingMeshErosion(geometry));
+    return largest;
 }
 
 double contactDelta(const Assembly& assembly, std::optional<double> epsilon, const gpu::ErosionDefaults& erosion)
@@ -26,12 +44,12 @@ double contactDelta(const Assembly& assembly, std::optional<double> epsilon, con
             meshes.push_back(&mesh);
         epsilon = gpu::defaultEpsilon(diagonal, meshes, erosion);
     }
-    return gpu::defaultContactDelta(*epsilon, diagonal) + 2 * assembly.importErosion;
+    return gpu::defaultContactDelta(*epsilon, diagonal) + 2 * largestBlockingErosion(assembly);
 }
 
 gpu::BlockingSettings blockingSettings(const Assembly& assembly, gpu::BlockingSettings settings)
 {
-    if (!settings.contactDelta && assembly.importErosion > 0)
+    if (!settings.contactDelta && largestBlockingErosion(assembly) > 0)
         settings.contactDelta = contactDelta(assembly, settings.epsilon, settings.erosion);
     return settings;
 }

@@ -611,23 +611,15 @@ std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
                                                       const std::vector<gpu::GeometryReport>& reports)
 {
     std::vector<gpu::PreparedGeometry> prepared(scene.geometries.size());
-    for (std::size_t g = 0; g < scene.geometries.size(); ++g) {
-        const gpu::TriangleMesh& mesh = scene.geometries[g];
-        const gpu::GeometryReport* report = nullptr;
-        for (const gpu::GeometryReport& r : reports)
-            if (r.geometry == g)
-                report = &r;
-        // As the engine's erosion: eroded by the recorded ε, else (open, ε = 0, or failed)
-        // prepared uneroded with the recorded status.
-        const double epsilon = report && report->status == gpu::ErosionStatus::Eroded ? report->epsilon : 0.0;
-        if (epsilon > 0) {
-            prepared[g] = gpu::prepareGeometry(mesh, true, epsilon);
-        } else {
-            prepared[g] = gpu::prepareGeometry(mesh, gpu::isClosedManifold(mesh), 0);
-            if (report)
-                prepared[g].erosion.status = report->status;
+    std::vector<char> reported(scene.geometries.size(), 0);
+    for (const gpu::GeometryReport& r : reports)
+        if (r.geometry < scene.geometries.size()) {
+            prepared[r.geometry] = gpu::prepareAsReported(scene, r);
+            reported[r.geometry] = 1;
         }
-    }
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g)
+        if (!reported[g])
+            prepared[g] = gpu::prepareGeometry(scene.geometries[g], gpu::isClosedManifold(scene.geometries[g]), 0);
     return prepared;
 }
 

@@ -26,3 +26,8 @@ target_sources(unbolt_blocking_tests PRIVATE coplanar_grouping_test.cpp)
 target_sources(unbolt_blocking_tests PRIVATE solid_core_test.cpp)
 # Both ways of building the primitive BVH against a scan of every primitive.
 target_sources(unbolt_blocking_tests PRIVATE primitive_bvh_test.cpp)
+# Geometries already eroded at import: taken as they are, and rebuilt from their reports.
+target_sources(unbolt_blocking_tests PRIVATE already_eroded_test.cpp)
+# The benchmarks' scene files (bench/blocking_snapshot.cpp) written and read back.
+target_sources(unbolt_blocking_tests PRIVATE scene_file_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/blocking_snapshot.cpp)
+target_include_directories(unbolt_blocking_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)

@@ -1,5 +1,6 @@
 // LDraw bricks through the whole pipeline (issue 18): imported from a file the test writes,
-// closed by the importer, eroded and sampled by the engine, and checked with the exact oracle:
+// closed for blocking by the importer (eroded there, not again by the engine), sampled by the
+// engine, and checked with the exact oracle:
 // a brick may slide along the side it shares with its neighbour, a brick locked on studs comes
 // out only upward, a cap pressed on a stud does not overlap it and comes off only upward, and
 // the planned sequence passes the validator.
@@ -93,12 +94,17 @@ TEST_F(LDrawBricks, TheImportedBricksAreClosedAndEroded)
 {
     ASSERT_EQ(s_assembly->parts.size(), 3u);
     ASSERT_EQ(s_assembly->geometries.size(), 1u);
-    EXPECT_TRUE(s_assembly->geometries[0].preparation.closed);
-    // Eroded by the engine, or where its per-vertex offset fails on the remeshed surface, by the
-    // closing's erosion in the volume, which is more than the engine's ε.
-    EXPECT_GT(s_assembly->importErosion, s_planned->model.epsilon);
-    for (const gpu::GeometryReport& g : s_planned->model.geometryReports)
-        EXPECT_NE(g.status, gpu::ErosionStatus::NeedsVolumetricRepair) << g.problem;
+    const model::Geometry& brick = s_assembly->geometries[0];
+    EXPECT_FALSE(brick.preparation.closed && brick.preparation.shells == 1) << "shown: the faces of the part file";
+    EXPECT_TRUE(gpu::isClosedManifold(model::blockingMesh(brick))) << "blocking: the closed copy";
+    // Eroded once, by the closing's erosion in the volume (more than the engine's ε), not again
+    // by the engine, whose per-vertex offset folds on remeshed surfaces.
+    EXPECT_GT(brick.closingErosion, s_planned->model.epsilon);
+    for (const gpu::GeometryReport& g : s_planned->model.geometryReports) {
+        EXPECT_EQ(g.status, gpu::ErosionStatus::Eroded) << g.problem;
+        EXPECT_DOUBLE_EQ(g.epsilon, brick.closingErosion);
+    }
+    EXPECT_EQ(s_planned->model.geometries[0].mesh.vertices, brick.blockingMesh.vertices) << "not eroded again";
     EXPECT_TRUE(s_planned->model.overlaps.empty()) << "touching bricks must not overlap after erosion";
 }
 
@@ -144,10 +150,11 @@ TEST_F(LDrawBricks, ThePlanLiftsTheLockedBrickUpAndPassesTheValidator)
 
 TEST_F(LDrawBricks, TouchingRepairedBricksStayInContact)
 {
-    // The closing erodes each brick by Assembly::importErosion, so A and C are twice that apart;
-    // the contact tolerance allows for it, and the stability check finds B resting on A.
-    ASSERT_GT(s_assembly->importErosion, 0);
-    EXPECT_GE(s_planned->model.contactDelta, 2 * s_assembly->importErosion);
+    // The closing erodes each brick by its closingErosion, so A and C are twice that apart; the
+    // contact tolerance allows for it, and the stability check finds B resting on A.
+    const double erosion = s_assembly->geometries[0].closingErosion;
+    ASSERT_GT(erosion, 0);
+    EXPECT_GE(s_planned->model.contactDelta, 2 * erosion);
     auto touching = [&](std::uint32_t a, std::uint32_t b) {
         for (const gpu::Contact& c : s_planned->model.contacts.contacts)
             if ((c.a == a && c.b == b) || (c.a == b && c.b == a))
@@ -201,8 +208,9 @@ TEST_F(LDrawPressFit, BothPartsAreRepairedAndDoNotOverlap)
     EXPECT_TRUE(s_fit->assembly.warnings.join(QLatin1Char('\n')).contains(QStringLiteral("2 open part(s) closed")))
         << s_fit->assembly.warnings.join(QLatin1Char('\n')).toStdString();
     for (const model::Geometry& g : s_fit->assembly.geometries) {
-        EXPECT_TRUE(g.preparation.closed) << g.name.toStdString();
-        EXPECT_EQ(g.preparation.shells, 1u) << g.name.toStdString();
+        const gpu::MeshPreparationReport copy = gpu::prepareMesh(model::blockingMesh(g)).report;
+        EXPECT_TRUE(copy.closed) << g.name.toStdString();
+        EXPECT_EQ(copy.shells, 1u) << g.name.toStdString();
     }
     EXPECT_TRUE(s_fit->planned->model.overlaps.empty()) << "the stud's base must not fill the socket's mouth";
     EXPECT_FALSE(s_fit->planned->model.contacts.contacts.empty()) << "the cap rests on the knob";

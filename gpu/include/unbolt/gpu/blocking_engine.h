@@ -99,6 +99,17 @@ struct BlockingModel {
 
 BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control = nullptr);
 
+// Preprocessing's preparation of geometry `geometry` of `scene` (DESIGN.md §2): a closed one is
+// eroded by ε (capped per part, halved up to three times where the offset fails, left uneroded
+// where it still does); one the scene says is already eroded is taken as it is, with that
+// erosion recorded and no attempt; an open one is not eroded.
+GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double epsilon,
+                             const ErosionDefaults& defaults, PreparedGeometry& prepared);
+
+// The prepared geometry that `report` (from erodeGeometry) stands for, rebuilt without erosion
+// attempts: how snapshots and reopened projects get exactly what preprocessing had.
+PreparedGeometry prepareAsReported(const Scene& scene, const GeometryReport& report);
+
 // The absolute tolerance within which pairs share a catalog entry: factor · ε (at least
 // 1e-12 of the scene's diagonal). On-demand sampling shares pair BVHs by the same rule.
 double catalogTolerance(const Scene& scene, double epsilon, double factor = BlockingSettings{}.catalogToleranceFactor);

@@ -22,6 +22,15 @@ struct ScenePart {
 struct Scene {
     std::vector<TriangleMesh> geometries;  // prepared (welded, oriented) meshes, local frames
     std::vector<ScenePart> parts;
+    // Parallel to `geometries`, or empty: how far each geometry was already eroded before it came
+    // here (a closed copy that model/ eroded in the volume, in model units; 0: not). The engine
+    // takes such a geometry, where closed, as eroded by that and does not erode it again.
+    std::vector<double> alreadyEroded;
+
+    double alreadyErodedBy(std::size_t geometry) const
+    {
+        return geometry < alreadyEroded.size() ? alreadyEroded[geometry] : 0.0;
+    }
 };
 
 BoundingBox worldBoundingBox(const Scene& scene, std::size_t part);

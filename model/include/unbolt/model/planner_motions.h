@@ -127,8 +127,8 @@ struct OnDemandGeometry {
 };
 
 // The prepared geometries on-demand queries need, for a project reopened from its file (the
-// store keeps no geometry): each geometry of `scene` eroded again by the ε its report records,
-// exactly as preprocessing did.
+// store keeps no geometry): each geometry of `scene` as its report says preprocessing prepared
+// it (gpu::prepareAsReported); one without a report uneroded.
 std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,
                                                       const std::vector<gpu::GeometryReport>& reports);
 
