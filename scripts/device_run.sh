@@ -10,7 +10,8 @@
 #   scripts/device_run.sh plan
 # With SURVEY=1, `plan` instead times the engine's preprocessing, the defaults tower's plan and
 # each xz-compressed scene file named in SCENES (written by `unbolt-bench blocking --write-scenes`),
-# and those in CPU_SCENES on the host's cores; DEFAULTS_S=0 skips the tower.
+# and those in CPU_SCENES on the host's cores; DEFAULTS_S=0 skips the tower; ENGINE_CPU_S also
+# times the engine on the host's CPU backend, TOWER_PREP_S the paper tower's preprocessing.
 set -uo pipefail
 mode="${1:-all}"
 out="${OUT:-/tmp/out}"
@@ -40,6 +41,16 @@ if [[ "$mode" == plan ]]; then
     echo "== engine, defaults (budget ${ENGINE_S:-150} s)" | tee -a "$log"
     timeout "${ENGINE_S:-150}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --case engine 2>&1 |
       tee -a "$log"
+    if [[ -n "${ENGINE_CPU_S:-}" ]]; then  # the same on the host's cores, for the GPU/CPU ratio
+      echo "== engine, defaults, CPU backend (budget ${ENGINE_CPU_S} s)" | tee -a "$log"
+      timeout "$ENGINE_CPU_S" "$build/bench/unbolt-bench" blocking --backend cpu --catalog-only --case engine 2>&1 |
+        tee -a "$log"
+    fi
+    if [[ -n "${TOWER_PREP_S:-}" ]]; then  # the 4,193-part tower's preprocessing, paper parameters
+      echo "== tower 4,193 parts, paper (budget ${TOWER_PREP_S} s)" | tee -a "$log"
+      timeout "$TOWER_PREP_S" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --broad off \
+        --dense 255 --dual 9 --case tower 2>&1 | tee -a "$log"
+    fi
     [[ "${DEFAULTS_S:-300}" != 0 ]] && plan "${DEFAULTS_S:-300}" --settings default --case tower --repeat 5
     scene_run() {  # backend scene-file
       echo "== $2, $1 (budget ${SCENE_S:-60} s)" | tee -a "$log"
