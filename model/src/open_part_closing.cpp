@@ -3,6 +3,7 @@
 #include "open_part_closing.h"
 
 #include "import_support.h"
+#include "inward_simplification.h"
 #include "volumetric_repair.h"
 
 #include "unbolt/gpu/triangle_bvh.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace unbolt::model::detail {
 namespace {
@@ -40,6 +42,13 @@ constexpr int kHalvings = 4;
 // skins (taken at the larger of half a voxel and the erosion around the surface) their thinnest.
 constexpr double kErosionVoxels = 0.5;
 constexpr int kSamplesPerEdge = 16;
+// The accepted copy is simplified inward (inward_simplification.h) with each of these error
+// bounds in voxels, and the one with the fewest triangles within the fidelity bound is kept: on
+// the saw's bodies a bound of 2 voxels often cuts through thin walls or rounds sharp edges past
+// the bound, half a voxel still halves the triangles.
+constexpr double kSimplificationVoxels[] = {2.0, 1.0, 0.5};
+// Rounds of keeping the vertices around crossings that a simplification made.
+constexpr int kCrossingRounds = 4;
 
 // Calls visit(point) for the vertices of `t` and a barycentric grid of about `spacing` on it.
 template <typename Visit>
@@ -94,6 +103,48 @@ OpenPartClosing repairAt(const gpu::TriangleMesh& open, double voxel)
     return result;
 }
 
+// The inward simplification of `mesh` by `deviation`, without crossing faces that `mesh` does
+// not have: a collapse keeps the surface inside itself only locally, so across a wall thinner
+// than `deviation` it can cut through the other side. The vertices around such crossings stay,
+// and the rest is simplified again. Nothing where the result is not closed.
+std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation)
+{
+    std::vector<char> locked(mesh.vertices.size(), 0);
+    for (int round = 1; round <= kCrossingRounds; ++round) {
+        gpu::PreparedMesh simplified = gpu::prepareMesh(simplifyInward(mesh, deviation, locked));
+        if (!simplified.report.closed)
+            return std::nullopt;
+        const std::vector<gpu::BoundingBox> crossings = selfIntersections(simplified.mesh, mesh);
+        if (crossings.empty())
+            return std::move(simplified.mesh);
+        const Eigen::Vector3d margin = Eigen::Vector3d::Constant((round - 1) * deviation);
+        for (const gpu::BoundingBox& box : crossings)
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+                if ((mesh.vertices[v].array() >= (box.min - margin).array()).all() &&
+                    (mesh.vertices[v].array() <= (box.max + margin).array()).all())
+                    locked[v] = 1;
+    }
+    return std::nullopt;
+}
+
+// Replaces the copy by its smallest inward simplification that stays closed, adds no crossing
+// faces and keeps the deviation within the bound.
+void simplifyWithinBound(const gpu::TriangleMesh& open, OpenPartClosing& closing)
+{
+    const gpu::TriangleMesh repaired = closing.mesh;
+    for (const double voxels : kSimplificationVoxels) {
+        std::optional<gpu::TriangleMesh> simplified =
+            simplifiedWithoutNewCrossings(repaired, voxels * closing.voxelSize);
+        if (!simplified || simplified->triangles.size() >= closing.mesh.triangles.size())
+            continue;
+        const double deviation = sampledHausdorffDistance(open, *simplified, closing.voxelSize / 2);
+        if (deviation <= closing.bound) {
+            closing.mesh = std::move(*simplified);
+            closing.deviation = deviation;
+        }
+    }
+}
+
 QString percent(double share)
 {
     return QString::number(100 * share, 'f', 1);
@@ -130,7 +181,9 @@ OpenPartClosing closeOpenPart(const gpu::TriangleMesh& open, double assemblyDiag
         if (met || finest || tooBig)
             break;
     }
-    if (!(best.deviation <= best.bound))
+    if (best.deviation <= best.bound)
+        simplifyWithinBound(open, best);
+    else
         best.mesh = {};
     return best;
 }

@@ -26,7 +26,8 @@ struct OpenPartClosing {
 // Closes one open geometry: the first voxel from the part's thinnest extent, kept between
 // 1/400 and 1/50 of `assemblyDiagonal` and at most 1/20 of the part's diagonal; then halved (at
 // most 4 times) while the deviation exceeds 5 voxels or 1/20 of the part's diagonal, unless the
-// copy would have more than 8 times the original's triangles (and over 20,000).
+// copy would have more than 8 times the original's triangles (and over 20,000). The accepted
+// copy is then simplified inward where that stays within the bound (never growing the copy).
 OpenPartClosing closeOpenPart(const gpu::TriangleMesh& open, double assemblyDiagonal);
 
 // Gives every open geometry of a mesh or B-rep import its closed blocking mesh where

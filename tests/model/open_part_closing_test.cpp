@@ -4,6 +4,7 @@
 #include "test_files.h"
 #include "test_meshes.h"
 
+#include "../../model/src/inward_simplification.h"
 #include "../../model/src/open_part_closing.h"
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/triangle_bvh.h"
@@ -58,6 +59,52 @@ gpu::TriangleMesh slottedBlock(double scale)
         mesh.triangles.push_back({i, j, j + 8});
         mesh.triangles.push_back({i, j + 8, i + 8});
     }
+    return mesh;
+}
+
+// The box [0, size] tiled with n × n squares on each face (as CAD exports tile big flat faces),
+// outward oriented; the faces' borders are welded on import.
+gpu::TriangleMesh tiledBox(const Eigen::Vector3d& size, int n)
+{
+    const Eigen::Vector3d x = size.x() * Eigen::Vector3d::UnitX(), y = size.y() * Eigen::Vector3d::UnitY(),
+                          z = size.z() * Eigen::Vector3d::UnitZ(), o = Eigen::Vector3d::Zero();
+    // Each face: a corner and two sides whose cross product points outward.
+    const Eigen::Vector3d faces[6][3] = {{o, y, x}, {z, x, y}, {o, x, z}, {y, z, x}, {o, z, y}, {x, y, z}};
+    gpu::TriangleMesh mesh;
+    for (const auto& [corner, u, v] : faces) {
+        const auto index = [&, first = std::uint32_t(mesh.vertices.size())](int i, int j) {
+            return first + std::uint32_t(i * (n + 1) + j);
+        };
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; j <= n; ++j)
+                mesh.vertices.push_back(corner + (double(i) / n) * u + (double(j) / n) * v);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                mesh.triangles.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
+                mesh.triangles.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
+            }
+    }
+    return mesh;
+}
+
+// A torus (major radius 2, minor 0.7) of 48 × 24 quads: curved both ways, concave inside.
+gpu::TriangleMesh torus()
+{
+    const int around = 48, across = 24;
+    const double pi = std::acos(-1.0);
+    gpu::TriangleMesh mesh;
+    for (int i = 0; i < around; ++i)
+        for (int j = 0; j < across; ++j) {
+            const double a = 2 * pi * i / around, b = 2 * pi * j / across;
+            const double r = 2 + 0.7 * std::cos(b);
+            mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), 0.7 * std::sin(b));
+        }
+    const auto index = [&](int i, int j) { return std::uint32_t((i % around) * across + j % across); };
+    for (int i = 0; i < around; ++i)
+        for (int j = 0; j < across; ++j) {
+            mesh.triangles.push_back({index(i, j), index(i + 1, j), index(i + 1, j + 1)});
+            mesh.triangles.push_back({index(i, j), index(i + 1, j + 1), index(i, j + 1)});
+        }
     return mesh;
 }
 
@@ -121,6 +168,47 @@ TEST(OpenPartClosing, SampledHausdorffDistanceOfParallelSquares)
     gpu::TriangleMesh wider = upper;
     wider.vertices[1].x() = 2;
     EXPECT_GT(detail::sampledHausdorffDistance(lower, wider, 0.1), 0.9);
+}
+
+// Flat faces shrink to a few triangles; edges and corners (whose collapse would cut off more
+// than the bound) stay, so the volume is the box's.
+TEST(InwardSimplification, ATiledBoxKeepsItsShapeWithFewTriangles)
+{
+    const gpu::TriangleMesh tiled = gpu::prepareMesh(tiledBox({6, 4, 2}, 16)).mesh;
+    ASSERT_TRUE(gpu::isClosedManifold(tiled));
+    const gpu::TriangleMesh simplified = detail::simplifyInward(tiled, 0.01);
+    EXPECT_TRUE(gpu::isClosedManifold(simplified));
+    EXPECT_LE(simplified.triangles.size(), 60u) << "of " << tiled.triangles.size();
+    EXPECT_NEAR(gpu::signedVolume(simplified), 48, 1e-9);
+    EXPECT_EQ(gpu::boundingBox(simplified).min, gpu::boundingBox(tiled).min);
+    EXPECT_EQ(gpu::boundingBox(simplified).max, gpu::boundingBox(tiled).max);
+}
+
+// On a curved, partly concave surface the simplified copy lies inside the original everywhere,
+// not only at its vertices (which are the original's).
+TEST(InwardSimplification, ATorusOnlyShrinks)
+{
+    const gpu::TriangleMesh original = torus();
+    ASSERT_TRUE(gpu::isClosedManifold(original));
+    ASSERT_GT(gpu::signedVolume(original), 0) << "outward";
+    const gpu::TriangleMesh simplified = detail::simplifyInward(original, 0.1);
+    EXPECT_TRUE(gpu::isClosedManifold(simplified));
+    EXPECT_TRUE(detail::selfIntersections(simplified).empty());
+    EXPECT_LT(simplified.triangles.size(), original.triangles.size() / 2) << simplified.triangles.size();
+    EXPECT_LT(gpu::signedVolume(simplified), gpu::signedVolume(original));
+    const gpu::TriangleBvh tree(original);
+    double outside = 0;
+    for (const gpu::Triangle& t : simplified.triangles)
+        for (const double a : {0.1, 1.0 / 3, 0.45})
+            for (const double b : {0.1, 1.0 / 3, 0.45}) {
+                const Eigen::Vector3d p = simplified.vertices[t[0]] +
+                                          a * (simplified.vertices[t[1]] - simplified.vertices[t[0]]) +
+                                          b * (simplified.vertices[t[2]] - simplified.vertices[t[0]]);
+                if (!gpu::isInsideClosedMesh(tree, p))
+                    outside = std::max(outside, tree.distanceTo(p));
+            }
+    EXPECT_LE(outside, 1e-4 * 0.1);
+    EXPECT_LE(detail::sampledHausdorffDistance(original, simplified, 0.02), 0.1 * 2);
 }
 
 TEST(OpenPartClosing, AnOpenBoxIsClosedForBlockingAndShownAsImported)
@@ -192,6 +280,25 @@ TEST(OpenPartClosing, ASmallPartKeepsItsSlotAndIsNotBiggerThanTheOriginal)
         if (!gpu::isInsideClosedMesh(tree, v))
             outside = std::max(outside, tree.distanceTo(v));
     EXPECT_LE(outside, 0.35 * assembly.geometries[0].closingVoxel);
+}
+
+// A big flat-faced part with a hole in one of its many tiles: the copy closes it with far fewer
+// triangles than the original has, inside the original's box.
+TEST(OpenPartClosing, AnOpenTiledBoxGetsACheaperCopyInsideItsBox)
+{
+    if (!volumetricRepairAvailable())
+        GTEST_SKIP() << "built without OpenVDB";
+    QTemporaryDir dir;
+    const gpu::TriangleMesh tiled = withoutTriangles(tiledBox({12, 4, 2}, 16), 2 * (8 * 16 + 8), 2);
+    const Assembly assembly = importedGltf(dir, {tiled, housing()});
+    const Geometry& geometry = assembly.geometries[0];
+    const gpu::TriangleMesh& closed = expectClosedWithinBound(geometry);
+    EXPECT_TRUE(detail::selfIntersections(closed).empty());
+    EXPECT_LT(closed.triangles.size(), geometry.mesh.triangles.size() / 4)
+        << closed.triangles.size() << " of " << geometry.mesh.triangles.size();
+    const gpu::BoundingBox box = gpu::boundingBox(closed), original = gpu::boundingBox(geometry.mesh);
+    EXPECT_TRUE((box.min.array() >= original.min.array()).all() && (box.max.array() <= original.max.array()).all())
+        << "eroded, so inside the original's box";
 }
 
 TEST(OpenPartClosing, TheProjectFileKeepsTheClosedCopy)
