@@ -1,6 +1,8 @@
 // Open parts of mesh files closed volumetrically for blocking only (open_part_closing.h): the
 // blocking mesh closed and within the fidelity bound, small parts kept in shape, not bigger than
-// the original, the shown mesh unchanged, the option off as before, kept by the project file.
+// the original, far fewer triangles than a finely tiled original, the shown mesh unchanged, the
+// option off as before, kept by the project file; and the inward simplification of the copies
+// (inward_simplification.h): closed, only ever shrinking.
 #include "test_files.h"
 #include "test_meshes.h"
 
