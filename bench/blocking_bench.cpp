@@ -48,14 +48,15 @@ struct Options {
 
 void usage()
 {
-    std::fprintf(stderr,
-                 "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
-                 "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only]\n"
-                 "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
-                 "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
-                 "                      [--write-snapshots DIR]  (and their preprocessing, for planning elsewhere)\n"
-                 "                      [--write-stores DIR]  (each case's serialized store, to compare builds)\n"
-                 "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
+    std::fprintf(
+        stderr,
+        "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
+        "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only] [--memory-budget GB]\n"
+        "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
+        "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
+        "                      [--write-snapshots DIR]  (and their preprocessing, for planning elsewhere)\n"
+        "                      [--write-stores DIR]  (each case's serialized store, to compare builds)\n"
+        "Without --case or --model: every example at its defaults, studs and tower at several sizes.\n");
 }
 
 Case exampleCase(const std::string& kind, const examples::Parameters& parameters, const std::string& label)
@@ -120,6 +121,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.primitives.groupCoplanar = false;
         } else if (a == "--no-cores") {
             options.settings.solidCores = false;
+        } else if (a == "--memory-budget") {
+            options.settings.memoryBudget = std::atof(value().c_str()) * 1e9;
         } else if (a == "--write-stores") {
             options.storeFolder = value();
         } else if (a == "--catalog-only") {
@@ -233,11 +236,13 @@ int runBlocking(const std::vector<std::string>& arguments)
         const gpu::StoreSizes sizes = model.store.sizes();
         std::fprintf(stderr,
                      "done: %s (%.2f s: preparation %.2f, catalog %.2f, contacts %.2f, sampling %.2f, longest entry "
-                     "%.2f; store: broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
+                     "%.2f (%s primitives), memory waits %.1f thread-s; store: broad %sB in %zu pairs, dense %sB, "
+                     "depth %sB, dual %sB)\n",
                      c.label.c_str(), s.secondsTotal, s.secondsPreparation, s.secondsCatalog, s.secondsContacts,
-                     s.secondsSampling, s.longestEntrySeconds, formatCount(double(sizes.broad)).c_str(),
-                     model.store.storedPairs(), formatCount(double(sizes.dense)).c_str(),
-                     formatCount(double(sizes.depth)).c_str(), formatCount(double(sizes.dual)).c_str());
+                     s.secondsSampling, s.longestEntrySeconds, formatCount(double(s.longestEntryPrimitives)).c_str(),
+                     s.threadSecondsMemoryWait, formatCount(double(sizes.broad)).c_str(), model.store.storedPairs(),
+                     formatCount(double(sizes.dense)).c_str(), formatCount(double(sizes.depth)).c_str(),
+                     formatCount(double(sizes.dual)).c_str());
     }
     std::printf("%s", table.toString().c_str());
     return 0;

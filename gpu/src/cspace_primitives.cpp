@@ -513,11 +513,19 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
             }
         }
     });
-    for (const auto& [p, q] : ties.pairs) {
-        const PlanarFace& faceB = b.planarFaces.faces[p];
-        const PlanarFace& faceA = a.planarFaces.faces[q];
+    // The tie covers, tied pair by tied pair on the threads, appended in pair order.
+    std::vector<EntryPrimitives> covers(ties.pairs.size());
+    forEachChunkOnOwnThreads(ties.pairs.size(), 1, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t) {
+            const PlanarFace& faceB = b.planarFaces.faces[ties.pairs[t][0]];
+            emitTieCover(filter, faceB, a.planarFaces.faces[ties.pairs[t][1]], k * faceB.normal, covers[t]);
+        }
+    });
+    for (const EntryPrimitives& cover : covers) {
+        out.primitives.insert(out.primitives.end(), cover.primitives.begin(), cover.primitives.end());
+        out.kept += cover.kept;
+        out.coverPrimitives += cover.coverPrimitives;
         ++out.tiedFacePairs;
-        emitTieCover(filter, faceB, faceA, k * faceB.normal, out);
     }
     return out;
 }

@@ -86,7 +86,7 @@ double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
 }
 
 // Half the machine's memory (16 GB where it cannot be told).
-double memoryBudget()
+double halfTheMemory()
 {
 #ifdef _SC_PHYS_PAGES
     const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
@@ -159,7 +159,8 @@ struct EntryWork {
     std::optional<PrimitiveBvh> bvh;
     RayShortcuts shortcuts;
     std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
-    double generationSeconds = 0;
+    double generationSeconds = 0;           // with the wait for memory
+    double memoryWaitSeconds = 0;
     std::atomic<std::size_t> chunksLeft{0};
 };
 
@@ -183,7 +184,7 @@ struct Stage {
     const CubeMapSampler& sampler;
     std::unique_ptr<EntryWork[]> entries;
     RayExecutorPool executors;
-    MemoryGate largeEntries{memoryBudget()};
+    MemoryGate largeEntries{in.settings.memoryBudget ? *in.settings.memoryBudget : halfTheMemory()};
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
@@ -298,8 +299,10 @@ private:
             const auto takeShare = [&](std::size_t bound) {
                 const double share = m_stage.largeEntries.share(bound);
                 if (share > 0) {
+                    const auto waitStart = std::chrono::steady_clock::now();
                     m_stage.largeEntries.take(share, m_stage.control);
                     work.memoryShare = share;
+                    work.memoryWaitSeconds = secondsSince(waitStart);
                 }
             };
             const auto start = std::chrono::steady_clock::now();
@@ -373,8 +376,12 @@ private:
         stats.raysByCore += m_raysByCore;
         stats.raysByBounds += m_plan.missedBounds + m_raysByBounds;
         if (lastChunk && m_work.counts) {
-            stats.longestEntrySeconds = std::max(stats.longestEntrySeconds, m_work.generationSeconds);
             const EntryPrimitives& counts = *m_work.counts;
+            if (m_work.generationSeconds > stats.longestEntrySeconds) {
+                stats.longestEntrySeconds = m_work.generationSeconds;
+                stats.longestEntryPrimitives = counts.kept.total();
+            }
+            stats.threadSecondsMemoryWait += m_work.memoryWaitSeconds;
             ++stats.entriesWithPrimitives;
             stats.primitivesCandidates += counts.candidates;
             stats.primitivesKept += counts.kept;

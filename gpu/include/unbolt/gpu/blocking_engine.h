@@ -38,6 +38,9 @@ struct BlockingSettings {
     // way: one entry of a hundred million primitives and a few thousand rays is not worth its
     // gigabytes of copies). Off, every batch goes to the card (the agreement check).
     bool cpuBeforeCopying = true;
+    // Bytes the sampling stage lets large entries hold at once while they are built and sampled
+    // (one still runs alone when it needs more); default half the machine's memory.
+    std::optional<double> memoryBudget;
 };
 
 // Why `settings` cannot be used (one sentence), or empty when they can. preprocess() throws
@@ -81,6 +84,9 @@ struct PreprocessStatistics {
     // The longest generation of one entry's primitives with its BVH (wall time): what the
     // sampling stage cannot take less than.
     double longestEntrySeconds = 0;
+    std::size_t longestEntryPrimitives = 0;
+    // Summed over worker threads: waiting for memory before building a large entry.
+    double threadSecondsMemoryWait = 0;
     // CUDA backend: copies and kernels summed over its streams, rays it answered.
     double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
     std::size_t gpuRays = 0;
