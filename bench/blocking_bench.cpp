@@ -52,6 +52,7 @@ void usage()
         stderr,
         "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
         "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only] [--memory-budget GB]\n"
+        "                      [--big-entries N]  (entries generating on threads of their own at once; 0: all)\n"
         "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
         "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
         "                      [--write-snapshots DIR]  (and their preprocessing, for planning elsewhere)\n"
@@ -123,6 +124,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.solidCores = false;
         } else if (a == "--memory-budget") {
             options.settings.memoryBudget = std::atof(value().c_str()) * 1e9;
+        } else if (a == "--big-entries") {
+            options.settings.bigEntriesAtOnce = std::atoi(value().c_str());
         } else if (a == "--write-stores") {
             options.storeFolder = value();
         } else if (a == "--catalog-only") {

@@ -96,38 +96,33 @@ double halfTheMemory()
     return 16e9;
 }
 
-// Shares of the memory budget, taken by the thread that builds a large entry and given back by
-// whichever thread finishes that entry's last chunk (so not a mutex); an entry bigger than the
-// whole budget waits until it has it all. Once a chunk fails or is cancelled the gate is
-// abandoned: waiting threads stop waiting, and the stage ends with the first error.
-class MemoryGate {
+// Shares of a budget (bytes of memory, or slots), taken by the thread that builds an entry and
+// given back by whichever thread is done with it (so not a mutex); a request bigger than the whole
+// budget waits until it has it all. Once a chunk fails or is cancelled the budget is abandoned:
+// waiting threads stop waiting, and the stage ends with the first error.
+class SharedBudget {
 public:
-    explicit MemoryGate(double budget) : m_budget(budget) {}
+    explicit SharedBudget(double budget) : m_budget(budget) {}
 
-    // The budget held while `primitives` are built and sampled (none for a small entry).
-    double share(std::size_t primitives) const
-    {
-        const double bytes = double(primitives) * kBytesPerPrimitive;
-        return bytes > kLargeEntryBytes ? std::min(m_budget, bytes) : 0.0;
-    }
+    double size() const { return m_budget; }
 
-    // Waits for `bytes` of the budget; a cancelled run stops waiting (the chunks that would have
+    // Waits for `amount` of the budget; a cancelled run stops waiting (the chunks that would have
     // given theirs back are then skipped).
-    void take(double bytes, const TaskControl* control)
+    void take(double amount, const TaskControl* control)
     {
         std::unique_lock lock(m_mutex);
-        while (m_taken + bytes > m_budget && m_taken > 0 && !m_abandoned) {
+        while (m_taken + amount > m_budget && m_taken > 0 && !m_abandoned) {
             m_free.wait_for(lock, std::chrono::milliseconds(50));
             if (control)
                 control->throwIfCancelled();
         }
         if (m_abandoned)
             throw std::runtime_error("sampling was abandoned");
-        m_taken += bytes;
+        m_taken += amount;
     }
-    void give(double bytes)
+    void give(double amount)
     {
-        update([&] { m_taken -= bytes; });
+        update([&] { m_taken -= amount; });
     }
     void abandon()
     {
@@ -152,10 +147,18 @@ private:
     bool m_abandoned = false;
 };
 
+// The memory an entry of `primitives` holds of `budget` while it is built and sampled (none for
+// a small entry).
+double memoryShare(std::size_t primitives, const SharedBudget& budget)
+{
+    const double bytes = double(primitives) * kBytesPerPrimitive;
+    return bytes > kLargeEntryBytes ? std::min(budget.size(), bytes) : 0.0;
+}
+
 // One catalog entry while its chunks are sampled.
 struct EntryWork {
     std::once_flag built;
-    double memoryShare = 0;  // of the MemoryGate, held until its last chunk is done
+    double memoryShare = 0;  // of Stage::largeEntries, held until its last chunk is done
     std::optional<PrimitiveBvh> bvh;
     RayShortcuts shortcuts;
     std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
@@ -184,7 +187,8 @@ struct Stage {
     const CubeMapSampler& sampler;
     std::unique_ptr<EntryWork[]> entries;
     RayExecutorPool executors;
-    MemoryGate largeEntries{in.settings.memoryBudget ? *in.settings.memoryBudget : halfTheMemory()};
+    SharedBudget largeEntries{in.settings.memoryBudget ? *in.settings.memoryBudget : halfTheMemory()};
+    SharedBudget bigGenerations{double(in.settings.bigEntriesAtOnce)};
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
@@ -297,7 +301,7 @@ private:
             // a share is already on a worker that needs nothing more: the wait always ends.
             // The share is taken once generation knows how many primitives it will build.
             const auto takeShare = [&](std::size_t bound) {
-                const double share = m_stage.largeEntries.share(bound);
+                const double share = memoryShare(bound, m_stage.largeEntries);
                 if (share > 0) {
                     const auto waitStart = std::chrono::steady_clock::now();
                     m_stage.largeEntries.take(share, m_stage.control);
@@ -306,6 +310,13 @@ private:
                 }
             };
             const auto start = std::chrono::steady_clock::now();
+            // Entries that generate on threads of their own take a slot while they do: the cores
+            // go to the few biggest first (they come first), and none trails at the end the way
+            // it does sharing the cores with every other big entry in flight.
+            const bool big = m_in.settings.bigEntriesAtOnce > 0 &&
+                             candidatePairs(m_ga, m_gb) > m_in.settings.primitives.parallelCandidates;
+            if (big)
+                m_stage.bigGenerations.take(1, m_stage.control);
             EntryPrimitives primitives;
             try {
                 primitives =
@@ -315,8 +326,12 @@ private:
             } catch (...) {
                 if (work.memoryShare > 0)
                     m_stage.largeEntries.give(work.memoryShare);
+                if (big)
+                    m_stage.bigGenerations.give(1);
                 throw;
             }
+            if (big)
+                m_stage.bigGenerations.give(1);
             work.counts = std::move(primitives);
             if (m_in.settings.solidCores) {
                 work.shortcuts.root = work.bvh->empty() ? nullptr : &work.bvh->nodes().front();
@@ -446,6 +461,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
                     ChunkSampler(stage, chunks[c]).run(groups[chunks[c].entry], chunks[c]);
                 } catch (...) {
                     stage.largeEntries.abandon();  // an entry this chunk held may never finish now
+                    stage.bigGenerations.abandon();
                     throw;
                 }
                 const std::size_t finished = ++done;

@@ -41,6 +41,9 @@ struct BlockingSettings {
     // Bytes the sampling stage lets large entries hold at once while they are built and sampled
     // (one still runs alone when it needs more); default half the machine's memory.
     std::optional<double> memoryBudget;
+    // How many entries generate on threads of their own at once (PrimitiveOptions::
+    // parallelCandidates); 0: no limit.
+    int bigEntriesAtOnce = 4;
 };
 
 // Why `settings` cannot be used (one sentence), or empty when they can. preprocess() throws
