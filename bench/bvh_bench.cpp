@@ -6,6 +6,7 @@
 #include "example_scene.h"
 
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/gpu/cspace_primitives.h"
 #include "unbolt/gpu/primitive_bvh.h"
 
 #include <algorithm>
@@ -129,10 +130,7 @@ int runBvh(const std::vector<std::string>& arguments)
     }
     const std::vector<gpu::CatalogEntry>& entries = model.catalog.entries();
     const auto candidates = [&](const gpu::CatalogEntry& e) {
-        const gpu::PreparedGeometry &a = model.geometries[e.geometryA], &b = model.geometries[e.geometryB];
-        return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
-               double(a.mesh.triangles.size()) * double(b.mesh.vertices.size()) +
-               double(a.edges.size()) * double(b.edges.size());
+        return gpu::featurePairCount(model.geometries[e.geometryA], model.geometries[e.geometryB]);
     };
     std::vector<std::size_t> order(entries.size());
     for (std::size_t e = 0; e < order.size(); ++e)

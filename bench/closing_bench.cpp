@@ -5,6 +5,7 @@
 #include "bench_table.h"
 
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/gpu/cspace_primitives.h"
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
 
@@ -47,14 +48,6 @@ void printClosings(const model::Assembly& assembly, double importSeconds)
                 formatSeconds(importSeconds).c_str());
 }
 
-// Feature pairs the filters look at for one entry (FV, VF and EE candidates).
-double candidatePairs(const gpu::PreparedGeometry& a, const gpu::PreparedGeometry& b)
-{
-    return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
-           double(a.mesh.triangles.size()) * double(b.mesh.vertices.size()) +
-           double(a.edges.size()) * double(b.edges.size());
-}
-
 void printBiggestEntries(const model::Assembly& assembly, std::size_t entryCount, std::size_t generateCount)
 {
     gpu::BlockingSettings settings;
@@ -64,7 +57,7 @@ void printBiggestEntries(const model::Assembly& assembly, std::size_t entryCount
     const gpu::BlockingModel model = gpu::preprocess(model::blockingScene(assembly), settings);
     const std::vector<gpu::CatalogEntry>& entries = model.catalog.entries();
     const auto candidates = [&](std::size_t e) {
-        return candidatePairs(model.geometries[entries[e].geometryA], model.geometries[entries[e].geometryB]);
+        return gpu::featurePairCount(model.geometries[entries[e].geometryA], model.geometries[entries[e].geometryB]);
     };
     std::vector<std::size_t> order(entries.size());
     std::iota(order.begin(), order.end(), std::size_t(0));

@@ -356,11 +356,7 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const PairFilter filter(a, b, k, options);
     const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
-    const double candidatePairs = double(b.mesh.triangles.size()) * aVertexCount +
-                                  double(a.mesh.triangles.size()) * bVertexCount +
-                                  double(a.edges.size()) * double(b.edges.size());
-    const unsigned threads =
-        candidatePairs > options.parallelCandidates ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+    const unsigned threads = generatesOnThreads(a, b, options) ? std::max(1u, std::thread::hardware_concurrency()) : 1;
 
     const bool grouping = options.groupCoplanar;
     const PlanarTies ties = grouping ? findTies(a.planarFaces, b.planarFaces, k) : PlanarTies{};
@@ -538,6 +534,18 @@ bool nearlyOrthogonal(const Eigen::Matrix3d& k)
 }
 
 }  // namespace
+
+double featurePairCount(const PreparedGeometry& a, const PreparedGeometry& b)
+{
+    return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
+           double(a.mesh.triangles.size()) * double(b.mesh.vertices.size()) +
+           double(a.edges.size()) * double(b.edges.size());
+}
+
+bool generatesOnThreads(const PreparedGeometry& a, const PreparedGeometry& b, const PrimitiveOptions& options)
+{
+    return featurePairCount(a, b) > options.parallelCandidates;
+}
 
 EntryPrimitives generatePrimitivesBruteForce(const PreparedGeometry& a, const PreparedGeometry& b,
                                              const Eigen::Matrix3d& k, const PrimitiveOptions& options)

@@ -77,14 +77,6 @@ constexpr double kLargeEntryBytes = 512e6;
 // the tree keeps (128) and the kept feature pair it came from (8).
 constexpr double kBytesPerPrimitive = 400;
 
-// All feature pairs of an entry: how long its generation takes, roughly.
-double candidatePairs(const PreparedGeometry& a, const PreparedGeometry& b)
-{
-    return double(b.mesh.triangles.size()) * double(a.mesh.vertices.size()) +
-           double(a.mesh.triangles.size()) * double(b.mesh.vertices.size()) +
-           double(a.edges.size()) * double(b.edges.size());
-}
-
 // Half the machine's memory (16 GB where it cannot be told).
 double halfTheMemory()
 {
@@ -313,8 +305,8 @@ private:
             // Entries that generate on threads of their own take a slot while they do: the cores
             // go to the few biggest first (they come first), and none trails at the end the way
             // it does sharing the cores with every other big entry in flight.
-            const bool big = m_in.settings.bigEntriesAtOnce > 0 &&
-                             candidatePairs(m_ga, m_gb) > m_in.settings.primitives.parallelCandidates;
+            const bool big =
+                m_in.settings.bigEntriesAtOnce > 0 && generatesOnThreads(m_ga, m_gb, m_in.settings.primitives);
             if (big)
                 m_stage.bigGenerations.take(1, m_stage.control);
             EntryPrimitives primitives;
@@ -442,7 +434,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
     for (std::uint32_t e = 0; e < groups.size(); ++e) {
         const CatalogEntry& entry = inputs.catalog.entries()[e];
         order[e] = e;
-        candidates[e] = candidatePairs(inputs.geometries[entry.geometryA], inputs.geometries[entry.geometryB]);
+        candidates[e] = featurePairCount(inputs.geometries[entry.geometryA], inputs.geometries[entry.geometryB]);
     }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t x, std::uint32_t y) { return candidates[x] > candidates[y]; });

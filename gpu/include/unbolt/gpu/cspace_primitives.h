@@ -57,6 +57,14 @@ struct EntryPrimitives {
     std::size_t coverPrimitives = 0;
 };
 
+// All feature pairs of the entry of A and B (FV, VF and EE candidates): roughly what its
+// generation costs.
+double featurePairCount(const PreparedGeometry& a, const PreparedGeometry& b);
+
+// Whether generatePrimitives() runs on threads of its own for A and B (PrimitiveOptions::
+// parallelCandidates).
+bool generatesOnThreads(const PreparedGeometry& a, const PreparedGeometry& b, const PrimitiveOptions& options);
+
 // Told how many primitives generation will build at most, once the kept feature pairs are
 // known and before the primitives are stored: a caller may wait there for the memory they need.
 using PrimitiveBoundCallback = std::function<void(std::size_t primitives)>;
