@@ -8,6 +8,7 @@ add_executable(unbolt-bench
   blocking_bench.cpp
   example_scene.h
   bvh_bench.cpp
+  catalog_bench.cpp
   gpu_check_bench.cpp
 )
 target_link_libraries(unbolt-bench PRIVATE unbolt::blocking unbolt::examples)

@@ -11,7 +11,8 @@
 # With SURVEY=1, `plan` instead times the engine's preprocessing, the defaults tower's plan and
 # each xz-compressed scene file named in SCENES (written by `unbolt-bench blocking --write-scenes`),
 # and those in CPU_SCENES on the host's cores; DEFAULTS_S=0 skips the tower; ENGINE_CPU_S also
-# times the engine on the host's CPU backend, TOWER_PREP_S the paper tower's preprocessing.
+# times the engine on the host's CPU backend, TOWER_PREP_S the paper tower's preprocessing, and
+# ENGINE_VARIANTS (argument lists separated by `;`) times the engine once more with each.
 set -uo pipefail
 mode="${1:-all}"
 out="${OUT:-/tmp/out}"
@@ -41,6 +42,13 @@ if [[ "$mode" == plan ]]; then
     echo "== engine, defaults (budget ${ENGINE_S:-150} s)" | tee -a "$log"
     timeout "${ENGINE_S:-150}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --case engine 2>&1 |
       tee -a "$log"
+    IFS=';' read -ra variants <<<"${ENGINE_VARIANTS:-}"  # further settings, `;` between runs
+    for variant in "${variants[@]}"; do
+      echo "== engine, $variant (budget ${ENGINE_S:-150} s)" | tee -a "$log"
+      # shellcheck disable=SC2086  # each variant is a list of arguments
+      timeout "${ENGINE_S:-150}" "$build/bench/unbolt-bench" blocking --backend cuda --catalog-only --case engine \
+        $variant 2>&1 | tee -a "$log"
+    done
     if [[ -n "${ENGINE_CPU_S:-}" ]]; then  # the same on the host's cores, for the GPU/CPU ratio
       echo "== engine, defaults, CPU backend (budget ${ENGINE_CPU_S} s)" | tee -a "$log"
       timeout "$ENGINE_CPU_S" "$build/bench/unbolt-bench" blocking --backend cpu --catalog-only --case engine 2>&1 |

@@ -215,7 +215,7 @@ BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, T
     if (control)
         control->report(0.05, "building the constellation catalog");
     model.catalog = ConstellationCatalog::build(
-        scene, {catalogTolerance(scene, model.epsilon, settings.catalogToleranceFactor), settings.catalog});
+        scene, {catalogTolerance(scene, model.epsilon, settings.catalogToleranceFactor), settings.catalog}, &pool);
     stats.catalogEntries = model.catalog.entries().size();
     stats.pairs = model.catalog.pairCount();
     stats.exhaustion = model.catalog.exhaustion();

@@ -1,11 +1,14 @@
 // Building the constellation catalog (see constellation_catalog.h).
 #include "unbolt/gpu/constellation_catalog.h"
 
+#include "unbolt/gpu/thread_pool.h"
+
 #include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace unbolt::gpu {
 namespace {
@@ -105,6 +108,47 @@ private:
     std::unordered_map<CellKey, std::vector<std::uint32_t>, CellKeyHash> m_cells;
 };
 
+// A pair's entry as the index finds it: the orientation the entry is built for (the smaller
+// geometry index moves; equal geometries try both) and the entry, or -1 for a new one.
+struct PairLookup {
+    std::uint32_t movingGeometry = 0, fixedGeometry = 0;
+    Eigen::Matrix3d k;
+    long entry = -1;
+    bool reversed = false;
+};
+
+PairLookup lookUp(const Scene& scene, const EntryIndex* index, std::uint32_t a, std::uint32_t b)
+{
+    const ScenePart& partA = scene.parts[a];
+    const ScenePart& partB = scene.parts[b];
+    const bool swap = partA.geometry > partB.geometry;
+    const ScenePart& moving = swap ? partB : partA;
+    const ScenePart& fixed = swap ? partA : partB;
+    PairLookup lookup{moving.geometry, fixed.geometry, moving.rotation.transpose() * fixed.rotation, -1, swap};
+    if (!index)
+        return lookup;
+    lookup.entry = index->find(moving.geometry, fixed.geometry, lookup.k);
+    if (lookup.entry < 0 && moving.geometry == fixed.geometry) {
+        lookup.entry = index->find(fixed.geometry, moving.geometry, lookup.k.transpose());
+        if (lookup.entry >= 0)
+            lookup.reversed = !lookup.reversed;
+    }
+    return lookup;
+}
+
+// Pairs are looked up a block of rows at a time on the pool, against the index as it stood
+// before the block, then recorded in pair order on one thread. A pair's lookup depends only on
+// the entries of its own geometry pair (they are the index's keys), so it is the one-thread
+// answer unless an earlier pair of the block added an entry for the same geometry pair: such
+// pairs are looked up again, in order. The catalog is therefore the one of one thread looking
+// up each pair in turn (what `build` does without a pool), down to the entry numbers.
+constexpr std::size_t kPairsPerBlock = std::size_t(1) << 16;
+
+std::uint64_t geometryPairKey(std::uint32_t a, std::uint32_t b)
+{
+    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
 }  // namespace
 
 std::size_t ConstellationCatalog::pairIndex(std::size_t parts, std::uint32_t a, std::uint32_t b)
@@ -112,7 +156,7 @@ std::size_t ConstellationCatalog::pairIndex(std::size_t parts, std::uint32_t a, 
     return std::size_t(a) * parts - std::size_t(a) * (std::size_t(a) + 1) / 2 + (b - a - 1);
 }
 
-ConstellationCatalog ConstellationCatalog::build(const Scene& scene, const CatalogOptions& options)
+ConstellationCatalog ConstellationCatalog::build(const Scene& scene, const CatalogOptions& options, ThreadPool* pool)
 {
     ConstellationCatalog catalog;
     const std::size_t n = scene.parts.size();
@@ -122,37 +166,52 @@ ConstellationCatalog ConstellationCatalog::build(const Scene& scene, const Catal
     for (std::size_t g = 0; g < radii.size(); ++g)
         radii[g] = radiusAboutOrigin(scene.geometries[g]);
     EntryIndex index(catalog.m_entries, radii, options.tolerance);
+    const EntryIndex* lookupIndex = options.enabled ? &index : nullptr;
 
+    std::vector<PairLookup> block;
+    std::vector<std::size_t> rowStart;        // offsets of the block's rows in `block`
+    std::unordered_set<std::uint64_t> grown;  // geometry pairs given an entry in this block
     std::size_t pair = 0;
-    for (std::uint32_t a = 0; a < n; ++a) {
-        const ScenePart& partA = scene.parts[a];
-        for (std::uint32_t b = a + 1; b < n; ++b, ++pair) {
-            const ScenePart& partB = scene.parts[b];
-            // Canonical orientation: the smaller geometry index moves; equal geometries try both.
-            const bool swap = partA.geometry > partB.geometry;
-            const ScenePart& moving = swap ? partB : partA;
-            const ScenePart& fixed = swap ? partA : partB;
-            const Eigen::Matrix3d k = moving.rotation.transpose() * fixed.rotation;
-            long entry = -1;
-            bool reversed = swap;
-            if (options.enabled) {
-                entry = index.find(moving.geometry, fixed.geometry, k);
-                if (entry < 0 && moving.geometry == fixed.geometry) {
-                    entry = index.find(fixed.geometry, moving.geometry, k.transpose());
-                    reversed = !reversed;
-                    if (entry < 0)
-                        reversed = !reversed;
-                }
-            }
-            if (entry < 0) {
-                entry = long(catalog.m_entries.size());
-                catalog.m_entries.push_back({moving.geometry, fixed.geometry, k, 0});
-                if (options.enabled)
-                    index.insert(std::uint32_t(entry));
-            }
-            ++catalog.m_entries[std::size_t(entry)].pairCount;
-            catalog.m_pairEntry[pair] = std::uint32_t(entry) | (reversed ? kReversedBit : 0u);
+    for (std::uint32_t firstRow = 0; firstRow < n;) {
+        rowStart.assign(1, 0);
+        std::uint32_t endRow = firstRow;
+        while (endRow < n && rowStart.back() < kPairsPerBlock) {
+            rowStart.push_back(rowStart.back() + (n - endRow - 1));
+            ++endRow;
         }
+        block.resize(rowStart.back());
+        const auto lookUpRows = [&](std::size_t begin, std::size_t end) {
+            for (std::size_t row = begin; row < end; ++row) {
+                const std::uint32_t a = firstRow + std::uint32_t(row);
+                for (std::uint32_t b = a + 1; b < n; ++b)
+                    block[rowStart[row] + (b - a - 1)] = lookUp(scene, lookupIndex, a, b);
+            }
+        };
+        if (pool)
+            pool->parallelFor(endRow - firstRow, lookUpRows);
+
+        grown.clear();
+        for (std::uint32_t a = firstRow; a < endRow; ++a) {
+            for (std::uint32_t b = a + 1; b < n; ++b, ++pair) {
+                PairLookup& lookup = block[rowStart[a - firstRow] + (b - a - 1)];
+                if (!pool)  // each pair in turn against the index as it stands
+                    lookup = lookUp(scene, lookupIndex, a, b);
+                const std::uint64_t key = geometryPairKey(lookup.movingGeometry, lookup.fixedGeometry);
+                if (pool && !grown.empty() && grown.contains(key))
+                    lookup = lookUp(scene, lookupIndex, a, b);
+                if (lookup.entry < 0) {
+                    lookup.entry = long(catalog.m_entries.size());
+                    catalog.m_entries.push_back({lookup.movingGeometry, lookup.fixedGeometry, lookup.k, 0});
+                    if (options.enabled) {
+                        index.insert(std::uint32_t(lookup.entry));
+                        grown.insert(key);
+                    }
+                }
+                ++catalog.m_entries[std::size_t(lookup.entry)].pairCount;
+                catalog.m_pairEntry[pair] = std::uint32_t(lookup.entry) | (lookup.reversed ? kReversedBit : 0u);
+            }
+        }
+        firstRow = endRow;
     }
     return catalog;
 }

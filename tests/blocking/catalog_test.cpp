@@ -4,6 +4,7 @@
 
 #include "unbolt/gpu/constellation_catalog.h"
 #include "unbolt/gpu/mesh_preparation.h"
+#include "unbolt/gpu/thread_pool.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -155,6 +156,44 @@ TEST(ConstellationCatalog, ExhaustionAndDisabledCatalog)
     for (const CatalogEntry& e : on.entries())
         total += e.pairCount;
     EXPECT_EQ(total, 66u);
+}
+
+TEST(ConstellationCatalog, BuiltOnThreadsIsTheOneThreadCatalog)
+{
+    // Enough parts for several blocks of lookups; a third of the parts in rotations of their own
+    // (new entries in every block, some of them of geometry pairs seen before) and some in
+    // rotations within the tolerance of another (matches in neighbouring cells).
+    std::mt19937 random(41);
+    Scene scene = randomScene(random, 700);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (ScenePart& part : scene.parts) {
+        const double u = unit(random);
+        if (u < 0.3)
+            part.rotation = randomRotation(random);
+        else if (u < 0.4)
+            part.rotation = rotationZ(M_PI / 2 + 1e-9 * unit(random));
+    }
+    ThreadPool pool(4);
+    for (const bool enabled : {true, false}) {
+        const ConstellationCatalog one = ConstellationCatalog::build(scene, {1e-6, enabled});
+        const ConstellationCatalog many = ConstellationCatalog::build(scene, {1e-6, enabled}, &pool);
+        ASSERT_EQ(many.entries().size(), one.entries().size());
+        for (std::size_t e = 0; e < one.entries().size(); ++e) {
+            EXPECT_EQ(many.entries()[e].geometryA, one.entries()[e].geometryA);
+            EXPECT_EQ(many.entries()[e].geometryB, one.entries()[e].geometryB);
+            EXPECT_EQ(many.entries()[e].relativeRotation, one.entries()[e].relativeRotation);
+            EXPECT_EQ(many.entries()[e].pairCount, one.entries()[e].pairCount);
+        }
+        std::size_t differing = 0;
+        for (std::uint32_t a = 0; a < 700; ++a)
+            for (std::uint32_t b = a + 1; b < 700; ++b)
+                differing += many.constellationOf(a, b).entry != one.constellationOf(a, b).entry ||
+                             many.constellationOf(a, b).reversed != one.constellationOf(a, b).reversed;
+        EXPECT_EQ(differing, 0u);
+        if (enabled) {
+            EXPECT_LT(one.entries().size(), one.pairCount() / 2);  // reuse, so lookups matter
+        }
+    }
 }
 
 }  // namespace

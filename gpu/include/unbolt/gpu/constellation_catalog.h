@@ -13,6 +13,8 @@
 
 namespace unbolt::gpu {
 
+class ThreadPool;
+
 struct CatalogEntry {
     std::uint32_t geometryA = 0;                                     // moving
     std::uint32_t geometryB = 0;                                     // static
@@ -38,7 +40,8 @@ struct CatalogOptions {
 class ConstellationCatalog {
 public:
     ConstellationCatalog() = default;
-    static ConstellationCatalog build(const Scene& scene, const CatalogOptions& options);
+    // With a pool, pairs are looked up on its threads; the catalog is the same either way.
+    static ConstellationCatalog build(const Scene& scene, const CatalogOptions& options, ThreadPool* pool = nullptr);
 
     const std::vector<CatalogEntry>& entries() const { return m_entries; }
     std::size_t partCount() const { return m_parts; }
