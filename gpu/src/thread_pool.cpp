@@ -9,11 +9,7 @@
 
 namespace unbolt::gpu {
 
-namespace {
-thread_local bool t_insideParallelFor = false;
-}
-
-struct ThreadPool::Job {
+struct detail::ChunkJob {
     std::size_t count = 0;
     std::size_t grain = 1;
     const std::function<void(std::size_t, std::size_t)>* body = nullptr;
@@ -23,6 +19,37 @@ struct ThreadPool::Job {
     std::exception_ptr error;
     std::mutex errorMutex;
 };
+
+namespace {
+
+thread_local bool t_insideParallelFor = false;
+
+// Claims and runs the job's chunks until none is left, a chunk threw or the job is cancelled;
+// a nested parallelFor inside a chunk runs inline.
+void runChunks(detail::ChunkJob& job)
+{
+    const bool wasInside = t_insideParallelFor;
+    t_insideParallelFor = true;
+    while (!job.failed.load(std::memory_order_relaxed)) {
+        if (job.control && job.control->cancelled())
+            break;
+        const std::size_t begin = job.next.fetch_add(job.grain);
+        if (begin >= job.count)
+            break;
+        const std::size_t end = std::min(job.count, begin + job.grain);
+        try {
+            (*job.body)(begin, end);
+        } catch (...) {
+            std::lock_guard lock(job.errorMutex);
+            if (!job.error)
+                job.error = std::current_exception();
+            job.failed = true;
+        }
+    }
+    t_insideParallelFor = wasInside;
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(unsigned threads)
 {
@@ -49,34 +76,11 @@ ThreadPool& ThreadPool::shared()
     return pool;
 }
 
-void ThreadPool::runChunks(Job& job)
-{
-    const bool wasInside = t_insideParallelFor;
-    t_insideParallelFor = true;
-    while (!job.failed.load(std::memory_order_relaxed)) {
-        if (job.control && job.control->cancelled())
-            break;
-        const std::size_t begin = job.next.fetch_add(job.grain);
-        if (begin >= job.count)
-            break;
-        const std::size_t end = std::min(job.count, begin + job.grain);
-        try {
-            (*job.body)(begin, end);
-        } catch (...) {
-            std::lock_guard lock(job.errorMutex);
-            if (!job.error)
-                job.error = std::current_exception();
-            job.failed = true;
-        }
-    }
-    t_insideParallelFor = wasInside;
-}
-
 void ThreadPool::workerLoop()
 {
     std::size_t seen = 0;
     for (;;) {
-        Job* job = nullptr;
+        detail::ChunkJob* job = nullptr;
         {
             std::unique_lock lock(m_mutex);
             m_wake.wait(lock, [&] { return m_stopping || (m_job && m_generation != seen); });
@@ -101,7 +105,7 @@ void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::si
     if (count == 0)
         return;
     grain = std::max<std::size_t>(grain, 1);
-    Job job;
+    detail::ChunkJob job;
     job.count = count;
     job.grain = grain;
     job.body = &body;
@@ -131,37 +135,24 @@ void ThreadPool::parallelFor(std::size_t count, const std::function<void(std::si
 void forEachChunkOnOwnThreads(std::size_t count, std::size_t grain, unsigned threads,
                               const std::function<void(std::size_t, std::size_t)>& body)
 {
-    grain = std::max<std::size_t>(grain, 1);
-    const std::size_t chunks = (count + grain - 1) / grain;
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    std::exception_ptr error;
-    std::mutex errorMutex;
-    const auto runChunks = [&] {
-        for (std::size_t c; !failed.load(std::memory_order_relaxed) && (c = next.fetch_add(1)) < chunks;) {
-            try {
-                body(c * grain, std::min(count, (c + 1) * grain));
-            } catch (...) {
-                std::lock_guard lock(errorMutex);
-                if (!error)
-                    error = std::current_exception();
-                failed = true;
-            }
-        }
-    };
+    detail::ChunkJob job;
+    job.count = count;
+    job.grain = std::max<std::size_t>(grain, 1);
+    job.body = &body;
+    const std::size_t chunks = (count + job.grain - 1) / job.grain;
     std::vector<std::thread> helpers;
     const std::size_t helperCount = chunks > 1 ? std::min<std::size_t>(threads, chunks) - 1 : 0;
     try {
         for (std::size_t i = 0; i < helperCount; ++i)
-            helpers.emplace_back(runChunks);
+            helpers.emplace_back([&job] { runChunks(job); });
     } catch (const std::system_error&) {
         // No more threads to be had: the ones started and this one do the chunks.
     }
-    runChunks();
+    runChunks(job);
     for (std::thread& helper : helpers)
         helper.join();
-    if (error)
-        std::rethrow_exception(error);
+    if (job.error)
+        std::rethrow_exception(job.error);
 }
 
 }  // namespace unbolt::gpu

@@ -12,6 +12,10 @@
 
 namespace unbolt::gpu {
 
+namespace detail {
+struct ChunkJob;  // chunks claimed by the threads that run them
+}
+
 class ThreadPool {
 public:
     // threads = 0: one per hardware thread.
@@ -33,15 +37,13 @@ public:
     static ThreadPool& shared();
 
 private:
-    struct Job;
     void workerLoop();
-    static void runChunks(Job& job);
 
     std::vector<std::thread> m_workers;
     std::mutex m_mutex;
     std::condition_variable m_wake;
     std::condition_variable m_done;
-    Job* m_job = nullptr;
+    detail::ChunkJob* m_job = nullptr;
     std::size_t m_generation = 0;
     std::size_t m_busy = 0;
     bool m_stopping = false;
