@@ -24,6 +24,6 @@ if(TARGET unbolt::model)
 endif()
 # The LDraw benchmark plans and validates with the planner tests' fixtures (exact oracle).
 if(TARGET unbolt_planner_fixtures)
-  target_sources(unbolt-bench PRIVATE ldraw_bench.cpp)
+  target_sources(unbolt-bench PRIVATE ldraw_bench.cpp stuck_bench.cpp)
   target_link_libraries(unbolt-bench PRIVATE unbolt_planner_fixtures)
 endif()

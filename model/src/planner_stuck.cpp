@@ -9,6 +9,58 @@
 #include <map>
 
 namespace unbolt::model {
+namespace {
+
+constexpr std::size_t kPairsNamed = 12;  // the note names this many pairs, then counts the rest
+
+// The note on stuck units that no sampled motion separates from one of their blockers even with
+// only the two present: they interlock, or their surfaces overlap or touch where a part could
+// not be eroded, so every direction reads blocked (the motions cannot tell these apart; the
+// preprocessing's overlap and erosion reports can). Designated motions and excluded directions
+// do not count: a pair kept together only by them is the user's doing. Empty when there are none.
+std::string inseparablePairsNote(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
+                                 const std::vector<int>& stuckTargets, const std::map<int, std::vector<int>>& edges,
+                                 bool dual, std::size_t partCount)
+{
+    const MotionRules anyMotion{nullptr, {}, dual};  // the geometry's verdict, not the constraints'
+
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<char> pair(partCount, 0);
+    for (int u : stuckTargets) {
+        const auto out = edges.find(u);
+        if (out == edges.end())
+            continue;
+        for (int v : out->second) {
+            const std::pair<int, int> key{std::min(u, v), std::max(u, v)};
+            if (std::find(pairs.begin(), pairs.end(), key) != pairs.end())
+                continue;
+            for (int w : {u, v})
+                for (std::uint32_t p : units[std::size_t(w)])
+                    pair[p] = 1;
+            if (!motions.freeMotion(units[std::size_t(u)], pair, anyMotion) &&
+                !motions.freeMotion(units[std::size_t(v)], pair, anyMotion))
+                pairs.push_back(key);
+            for (int w : {u, v})
+                for (std::uint32_t p : units[std::size_t(w)])
+                    pair[p] = 0;
+        }
+    }
+    if (pairs.empty())
+        return {};
+    std::sort(pairs.begin(), pairs.end());
+    std::string note = std::to_string(pairs.size()) +
+                       " pair(s) of parts cannot be separated by any sampled motion even with only the two present: "
+                       "they interlock, overlap, or touch where a part could not be eroded (see the overlapping "
+                       "pairs and the un-eroded parts); fuse them or correct the geometry:";
+    for (std::size_t i = 0; i < std::min(pairs.size(), kPairsNamed); ++i)
+        note += " " + std::to_string(units[std::size_t(pairs[i].first)].front()) + "–" +
+                std::to_string(units[std::size_t(pairs[i].second)].front());
+    if (pairs.size() > kPairsNamed)
+        note += " and " + std::to_string(pairs.size() - kPairsNamed) + " more";
+    return note;
+}
+
+}  // namespace
 
 void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
                  const std::vector<int>& unitOf, const std::vector<char>& present,
@@ -50,6 +102,9 @@ void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::
         s.parent = parent;
         result.stuck.push_back(std::move(s));
     }
+    if (std::string note = inseparablePairsNote(motions, units, stuckTargets, edges, dual, present.size());
+        !note.empty())
+        result.notes.push_back(std::move(note));
 
     // Tarjan's strongly connected components over the explored units.
     std::map<int, int> index, low;

@@ -134,6 +134,56 @@ TEST(PlannerExamples, InterlockedLinksAreStuckAsAGroup)
     EXPECT_EQ(after.remaining, (std::vector<std::uint32_t>{0, 1}));
 }
 
+// A block sunk into the base deeper than the erosion (modelled interference, as in the
+// reciprocating saw's CAD): it is stuck, and the note names the pair that no motion separates
+// even alone, while the block that only touches the base still comes off.
+TEST(PlannerExamples, OverlappingPairIsNamedInTheNotes)
+{
+    examples::Assembly a;
+    a.kind = "overlap";
+    a.meshes.push_back(examples::box({0, 0, 0}, {0.3, 0.05, 0.3}, "base"));
+    a.meshes.push_back(examples::box({0, 0, 0}, {0.05, 0.05, 0.05}, "block"));
+    for (const auto& [name, at] :
+         {std::pair{"base", Eigen::Vector3d(0, 0, 0)}, std::pair{"sunk", Eigen::Vector3d(0.05, 0.02, 0.05)},
+          std::pair{"resting", Eigen::Vector3d(0.2, 0.05, 0.2)}}) {
+        examples::Part part;
+        part.name = name;
+        part.mesh = std::string(name) == "base" ? 0 : 1;
+        part.translation = at;
+        a.parts.push_back(part);
+    }
+    const auto e = planExample(a);
+    const model::PlanResult r = e->plan();
+    ASSERT_EQ(r.stuck.size(), 1u) << describe(r);
+    EXPECT_EQ(r.stuck[0].parts, std::vector<std::uint32_t>{1});
+    EXPECT_EQ(movedParts(r), std::vector<std::uint32_t>{2});
+    const auto note = std::find_if(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.find("cannot be separated by any sampled motion") != std::string::npos;
+    });
+    ASSERT_NE(note, r.notes.end()) << describe(r);
+    EXPECT_EQ(note->substr(0, note->find(' ')), "1");
+    EXPECT_NE(note->find(" 0–1"), std::string::npos) << *note;
+    expectValid(*e, r);
+}
+
+// The true interlock is named too (the motions cannot tell it from an overlap); parts stuck
+// only because the user excluded every direction are not: alone, each pair comes apart.
+TEST(PlannerExamples, OnlyPairsThatNeverSeparateAreNamed)
+{
+    auto named = [](const model::PlanResult& r) {
+        return std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+            return n.find("cannot be separated by any sampled motion") != std::string::npos;
+        });
+    };
+    EXPECT_TRUE(named(planExample(examples::generate("interlock"))->plan()));
+    const auto press = planExample(examples::generate("press"));
+    model::PlanConstraints c;
+    c.excluded.push_back({Eigen::Vector3d::UnitY(), M_PI});  // within 180° of +Y: every direction
+    const model::PlanResult r = press->plan(c);
+    ASSERT_FALSE(r.reachedTargets()) << describe(r);
+    EXPECT_FALSE(named(r)) << describe(r);
+}
+
 TEST(PlannerExamples, PressFullDisassemblyIsValid)
 {
     const auto e = planExample(examples::generate("press"));
