@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 
 namespace unbolt::model {
 namespace {
@@ -24,37 +25,38 @@ std::string inseparablePairsNote(const UnitMotions& motions, const std::vector<s
 {
     const MotionRules anyMotion{nullptr, {}, dual};  // the geometry's verdict, not the constraints'
 
-    std::vector<std::pair<int, int>> pairs;
-    std::vector<char> pair(partCount, 0);
+    std::set<std::pair<int, int>> checked, pairs;  // unit pairs, lower first
+    std::vector<char> onlyTheTwo(partCount, 0);
+    auto mark = [&](int u, int v, char value) {
+        for (int w : {u, v})
+            for (std::uint32_t p : units[std::size_t(w)])
+                onlyTheTwo[p] = value;
+    };
     for (int u : stuckTargets) {
         const auto out = edges.find(u);
         if (out == edges.end())
             continue;
         for (int v : out->second) {
             const std::pair<int, int> key{std::min(u, v), std::max(u, v)};
-            if (std::find(pairs.begin(), pairs.end(), key) != pairs.end())
+            if (!checked.insert(key).second)
                 continue;
-            for (int w : {u, v})
-                for (std::uint32_t p : units[std::size_t(w)])
-                    pair[p] = 1;
-            if (!motions.freeMotion(units[std::size_t(u)], pair, anyMotion) &&
-                !motions.freeMotion(units[std::size_t(v)], pair, anyMotion))
-                pairs.push_back(key);
-            for (int w : {u, v})
-                for (std::uint32_t p : units[std::size_t(w)])
-                    pair[p] = 0;
+            mark(u, v, 1);
+            if (!motions.freeMotion(units[std::size_t(u)], onlyTheTwo, anyMotion) &&
+                !motions.freeMotion(units[std::size_t(v)], onlyTheTwo, anyMotion))
+                pairs.insert(key);
+            mark(u, v, 0);
         }
     }
     if (pairs.empty())
         return {};
-    std::sort(pairs.begin(), pairs.end());
     std::string note = std::to_string(pairs.size()) +
                        " pair(s) of parts cannot be separated by any sampled motion even with only the two present: "
                        "they interlock, overlap, or touch where a part could not be eroded (see the overlapping "
                        "pairs and the un-eroded parts); fuse them or correct the geometry:";
-    for (std::size_t i = 0; i < std::min(pairs.size(), kPairsNamed); ++i)
-        note += " " + std::to_string(units[std::size_t(pairs[i].first)].front()) + "–" +
-                std::to_string(units[std::size_t(pairs[i].second)].front());
+    std::size_t named = 0;
+    for (auto it = pairs.begin(); it != pairs.end() && named < kPairsNamed; ++it, ++named)
+        note += " " + std::to_string(units[std::size_t(it->first)].front()) + "–" +
+                std::to_string(units[std::size_t(it->second)].front());
     if (pairs.size() > kPairsNamed)
         note += " and " + std::to_string(pairs.size() - kPairsNamed) + " more";
     return note;
