@@ -7,8 +7,62 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 
 namespace unbolt::model {
+namespace {
+
+constexpr std::size_t kPairsNamed = 12;  // the note names this many pairs, then counts the rest
+
+// The note on stuck units that no sampled motion separates from one of their blockers even with
+// only the two present: they interlock, or their surfaces overlap or touch where a part could
+// not be eroded, so every direction reads blocked (the motions cannot tell these apart; the
+// preprocessing's overlap and erosion reports can). Designated motions and excluded directions
+// do not count: a pair kept together only by them is the user's doing. Empty when there are none.
+std::string inseparablePairsNote(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
+                                 const std::vector<int>& stuckTargets, const std::map<int, std::vector<int>>& edges,
+                                 bool dual, std::size_t partCount)
+{
+    const MotionRules anyMotion{nullptr, {}, dual};  // the geometry's verdict, not the constraints'
+
+    std::set<std::pair<int, int>> checked, pairs;  // unit pairs, lower first
+    std::vector<char> onlyTheTwo(partCount, 0);
+    auto mark = [&](int u, int v, char value) {
+        for (int w : {u, v})
+            for (std::uint32_t p : units[std::size_t(w)])
+                onlyTheTwo[p] = value;
+    };
+    for (int u : stuckTargets) {
+        const auto out = edges.find(u);
+        if (out == edges.end())
+            continue;
+        for (int v : out->second) {
+            const std::pair<int, int> key{std::min(u, v), std::max(u, v)};
+            if (!checked.insert(key).second)
+                continue;
+            mark(u, v, 1);
+            if (!motions.freeMotion(units[std::size_t(u)], onlyTheTwo, anyMotion) &&
+                !motions.freeMotion(units[std::size_t(v)], onlyTheTwo, anyMotion))
+                pairs.insert(key);
+            mark(u, v, 0);
+        }
+    }
+    if (pairs.empty())
+        return {};
+    std::string note = std::to_string(pairs.size()) +
+                       " pair(s) of parts cannot be separated by any sampled motion even with only the two present: "
+                       "they interlock, overlap, or touch where a part could not be eroded (see the overlapping "
+                       "pairs and the un-eroded parts); fuse them or correct the geometry:";
+    std::size_t named = 0;
+    for (auto it = pairs.begin(); it != pairs.end() && named < kPairsNamed; ++it, ++named)
+        note += " " + std::to_string(units[std::size_t(it->first)].front()) + "–" +
+                std::to_string(units[std::size_t(it->second)].front());
+    if (pairs.size() > kPairsNamed)
+        note += " and " + std::to_string(pairs.size() - kPairsNamed) + " more";
+    return note;
+}
+
+}  // namespace
 
 void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
                  const std::vector<int>& unitOf, const std::vector<char>& present,
@@ -50,6 +104,9 @@ void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::
         s.parent = parent;
         result.stuck.push_back(std::move(s));
     }
+    if (std::string note = inseparablePairsNote(motions, units, stuckTargets, edges, dual, present.size());
+        !note.empty())
+        result.notes.push_back(std::move(note));
 
     // Tarjan's strongly connected components over the explored units.
     std::map<int, int> index, low;
