@@ -1,6 +1,7 @@
 // Inward simplification by half-edge collapses (inward_simplification.h).
 #include "inward_simplification.h"
 
+#include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/triangle_bvh.h"
 
 #include <Eigen/Geometry>
@@ -21,6 +22,8 @@ constexpr double kOutwardTolerance = 1e-3;
 // an angle of about 0.06° (its sine), which the engine's ray tests would only graze.
 constexpr double kMinimumNormalCosine = 0.5;
 constexpr double kMinimumSine = 1e-3;
+// Rounds of keeping the vertices around crossings that a simplification made.
+constexpr int kCrossingRounds = 4;
 
 using Quadric = Eigen::Matrix4d;
 
@@ -273,6 +276,26 @@ std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, c
         });
     }
     return crossings;
+}
+
+std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation)
+{
+    std::vector<char> locked(mesh.vertices.size(), 0);
+    for (int round = 1; round <= kCrossingRounds; ++round) {
+        gpu::PreparedMesh simplified = gpu::prepareMesh(simplifyInward(mesh, deviation, locked));
+        if (!simplified.report.closed)
+            return std::nullopt;
+        const std::vector<gpu::BoundingBox> crossings = selfIntersections(simplified.mesh, mesh);
+        if (crossings.empty())
+            return std::move(simplified.mesh);
+        const Eigen::Vector3d margin = Eigen::Vector3d::Constant((round - 1) * deviation);
+        for (const gpu::BoundingBox& box : crossings)
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+                if ((mesh.vertices[v].array() >= (box.min - margin).array()).all() &&
+                    (mesh.vertices[v].array() <= (box.max + margin).array()).all())
+                    locked[v] = 1;
+    }
+    return std::nullopt;
 }
 
 }  // namespace unbolt::model::detail

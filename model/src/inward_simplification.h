@@ -9,6 +9,7 @@
 
 #include "unbolt/gpu/mesh.h"
 
+#include <optional>
 #include <vector>
 
 namespace unbolt::model::detail {
@@ -25,5 +26,11 @@ gpu::TriangleMesh simplifyInward(const gpu::TriangleMesh& closed, double maximum
 // Boxes around the pairs of non-adjacent triangles of `mesh` that cross, leaving out pairs whose
 // two triangles (by their corners) are in `before` too: a simplification must not add any.
 std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, const gpu::TriangleMesh& before = {});
+
+// The inward simplification of `mesh` by `deviation`, without crossing faces that `mesh` does
+// not have: a collapse keeps the surface inside itself only locally, so across a wall thinner
+// than `deviation` it can cut through the other side. The vertices around such crossings stay,
+// and the rest is simplified again. Nothing where the result is not closed.
+std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation);
 
 }  // namespace unbolt::model::detail

@@ -47,8 +47,6 @@ constexpr int kSamplesPerEdge = 16;
 // the saw's bodies a bound of 2 voxels often cuts through thin walls or rounds sharp edges past
 // the bound, half a voxel still halves the triangles.
 constexpr double kSimplificationVoxels[] = {2.0, 1.0, 0.5};
-// Rounds of keeping the vertices around crossings that a simplification made.
-constexpr int kCrossingRounds = 4;
 
 // Calls visit(point) for the vertices of `t` and a barycentric grid of about `spacing` on it.
 template <typename Visit>
@@ -101,30 +99,6 @@ OpenPartClosing repairAt(const gpu::TriangleMesh& open, double voxel)
         }
     }
     return result;
-}
-
-// The inward simplification of `mesh` by `deviation`, without crossing faces that `mesh` does
-// not have: a collapse keeps the surface inside itself only locally, so across a wall thinner
-// than `deviation` it can cut through the other side. The vertices around such crossings stay,
-// and the rest is simplified again. Nothing where the result is not closed.
-std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation)
-{
-    std::vector<char> locked(mesh.vertices.size(), 0);
-    for (int round = 1; round <= kCrossingRounds; ++round) {
-        gpu::PreparedMesh simplified = gpu::prepareMesh(simplifyInward(mesh, deviation, locked));
-        if (!simplified.report.closed)
-            return std::nullopt;
-        const std::vector<gpu::BoundingBox> crossings = selfIntersections(simplified.mesh, mesh);
-        if (crossings.empty())
-            return std::move(simplified.mesh);
-        const Eigen::Vector3d margin = Eigen::Vector3d::Constant((round - 1) * deviation);
-        for (const gpu::BoundingBox& box : crossings)
-            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-                if ((mesh.vertices[v].array() >= (box.min - margin).array()).all() &&
-                    (mesh.vertices[v].array() <= (box.max + margin).array()).all())
-                    locked[v] = 1;
-    }
-    return std::nullopt;
 }
 
 // Replaces the copy by its smallest inward simplification that stays closed, adds no crossing
