@@ -1,10 +1,14 @@
-// unbolt-bench ldraw [--broad R] [--dense R] [--no-validate] [--snapshots DIR] FILE...: LDraw models
+// unbolt-bench ldraw [--broad R] [--dense R] [--no-validate] [--snapshots DIR] [--simplify V] FILE...: LDraw models
 // through the whole pipeline: import (with the parts' closing), triangles before and after closing,
 // catalog entries, preprocessing and plan time, whether the plan passes the test suite's validator
 // (collision and stability, exact oracle), and the plan against the official building steps.
 // With --snapshots, a model whose preprocessing another machine did is planned from it: DIR holds
 // NAME.scene (the scene sent there, `blocking --write-scenes`) and NAME.snapshot (`blocking
 // --write-snapshots`), used only when NAME.scene is byte for byte the scene this import gives.
+// --simplify V: the closed copies simplified inward by V voxels (0: not at all) instead of the
+// importer's default. `unbolt-bench ldraw-closing [--simplify V] [--write-scenes DIR] FILE...`
+// only imports: the closed copies' triangles, placed and unique, and the import time; with
+// --write-scenes also each model's scene as `blocking --write-scenes --model FILE` writes it.
 #include "bench_table.h"
 #include "blocking_snapshot.h"
 #include "planned_example.h"
@@ -78,9 +82,74 @@ std::size_t placedBlockingTriangles(const model::Assembly& assembly)
     return count;
 }
 
+std::size_t uniqueBlockingTriangles(const model::Assembly& assembly)
+{
+    std::size_t count = 0;
+    for (const model::Geometry& geometry : assembly.geometries)
+        count += model::blockingMesh(geometry).triangles.size();
+    return count;
+}
+
+// The geometries welding leaves open or in several shells get closed copies.
+int repairedGeometries(const model::Assembly& assembly)
+{
+    int repaired = 0;
+    for (const model::Geometry& g : assembly.geometries)
+        repaired += !g.blockingMesh.triangles.empty();
+    return repaired;
+}
+
+// Takes "--simplify V" at arguments[i] into `options`.
+bool readSimplification(const std::vector<std::string>& arguments, std::size_t& i, model::ImportOptions& options)
+{
+    if (arguments[i] != "--simplify" || i + 1 >= arguments.size())
+        return false;
+    options.repairSimplificationVoxels = std::atof(arguments[++i].c_str());
+    return true;
+}
+
+int runLDrawClosing(const std::vector<std::string>& arguments)
+{
+    model::ImportOptions options;
+    std::string sceneFolder;  // empty: no scene files
+    std::vector<std::string> files;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        if (arguments[i] == "--write-scenes" && i + 1 < arguments.size())
+            sceneFolder = arguments[++i];
+        else if (!readSimplification(arguments, i, options))
+            files.push_back(arguments[i]);
+    }
+    Table table({"file", "parts", "geometries", "repaired", "tris (soup)", "closed placed", "closed unique", "import",
+                 "peak MiB"});
+    for (const std::string& file : files) {
+        try {
+            resetPeakMemory();
+            Stopwatch watch;
+            const model::Assembly assembly = model::importAssembly(QString::fromStdString(file), options);
+            const double seconds = watch.seconds();
+            const std::string name = file.substr(file.find_last_of('/') + 1);
+            if (!sceneFolder.empty())
+                writeSceneFile(sceneFolder + "/" + name + ".scene",
+                               {model::blockingScene(assembly), model::blockingSettings(assembly, {}).contactDelta});
+            table.addRow({name, std::to_string(assembly.parts.size()), std::to_string(assembly.geometries.size()),
+                          std::to_string(repairedGeometries(assembly)),
+                          formatCount(double(model::placedTriangleCount(assembly))),
+                          formatCount(double(placedBlockingTriangles(assembly))),
+                          formatCount(double(uniqueBlockingTriangles(assembly))), formatSeconds(seconds),
+                          formatCount(peakMemoryMiB())});
+            std::printf("%s", table.toString().c_str());  // after every model
+            std::fflush(stdout);
+        } catch (const model::ImportError& error) {
+            std::fprintf(stderr, "%s\n", error.what());
+        }
+    }
+    return 0;
+}
+
 int runLDraw(const std::vector<std::string>& arguments)
 {
     gpu::BlockingSettings settings;
+    model::ImportOptions importOptions;
     bool validate = true;
     std::filesystem::path snapshots;  // empty: preprocess every model here
     std::vector<std::string> files;
@@ -92,7 +161,7 @@ int runLDraw(const std::vector<std::string>& arguments)
             validate = false;
         } else if (arguments[i] == "--snapshots" && i + 1 < arguments.size()) {
             snapshots = arguments[++i];
-        } else {
+        } else if (!readSimplification(arguments, i, importOptions)) {
             files.push_back(arguments[i]);
         }
     }
@@ -102,12 +171,8 @@ int runLDraw(const std::vector<std::string>& arguments)
         const QString path = QString::fromStdString(file);
         try {
             Stopwatch watch;
-            const model::Assembly assembly = model::importAssembly(path);
+            const model::Assembly assembly = model::importAssembly(path, importOptions);
             const double importSeconds = watch.seconds();
-            // The geometries welding leaves open or in several shells get closed copies.
-            int repaired = 0;
-            for (const model::Geometry& g : assembly.geometries)
-                repaired += !g.blockingMesh.triangles.empty();
             std::fprintf(stderr, "%s: imported in %.1f s, preprocessing…\n", file.c_str(), importSeconds);
             const std::string name = file.substr(file.find_last_of('/') + 1);
             std::unique_ptr<planner_tests::PlannedExample> planned;
@@ -137,7 +202,7 @@ int runLDraw(const std::vector<std::string>& arguments)
             table.addRow(
                 {name, std::to_string(assembly.parts.size()), formatCount(double(model::placedTriangleCount(assembly))),
                  formatCount(double(placedBlockingTriangles(assembly))), std::to_string(assembly.geometries.size()),
-                 std::to_string(repaired), formatSeconds(importSeconds),
+                 std::to_string(repairedGeometries(assembly)), formatSeconds(importSeconds),
                  fromSnapshot ? std::string("-") : formatCount(double(s.catalogEntries)),
                  formatSeconds(s.secondsTotal) + (fromSnapshot ? " (snapshot)" : ""), formatSeconds(planSeconds),
                  std::to_string(result.steps.size()), std::to_string(result.stuck.size()), valid, agrees,
@@ -296,8 +361,11 @@ int runLDrawFit(const std::vector<std::string>& arguments)
 
 const bool registered = [] {
     benchmarks().push_back(
-        {"ldraw", "[--broad R] [--dense R] [--no-validate] [--snapshots DIR] FILE...  LDraw models end to end",
+        {"ldraw",
+         "[--broad R] [--dense R] [--no-validate] [--snapshots DIR] [--simplify V] FILE...  LDraw models end to end",
          &runLDraw});
+    benchmarks().push_back(
+        {"ldraw-closing", "[--simplify V] FILE...  LDraw import: the closed copies' triangles", &runLDrawClosing});
     benchmarks().push_back({"ldraw-fit",
                             "[--voxel V] [--erosion E] [--adaptivity A] FILE...  closed LDraw parts that "
                             "interpenetrate, before the engine's erosion",

@@ -1,10 +1,10 @@
 // Simplifying a closed mesh without letting it grow, for the closed copies of open parts
-// (open_part_closing.h): the volumetric repair tiles flat faces with one quad per voxel, and the
-// engine's work grows with the product of two parts' feature counts. Half-edge collapses keep a
-// vertex only where it lies on the inner side of every face around the vertex it replaces, so
-// each collapse cuts tetrahedra off the solid and never adds to it (the inner progressive hull of
-// Sander et al., "Silhouette clipping", 2000): a copy that did not reach into a neighbour still
-// does not.
+// (open_part_closing.h) and of LDraw parts (ldraw_import.cpp): the volumetric repair tiles flat
+// faces with one quad per voxel, and the engine's work grows with the product of two parts'
+// feature counts. Half-edge collapses keep a vertex only where it lies on the inner side of every
+// face around the vertex it replaces, so each collapse cuts tetrahedra off the solid and never
+// adds to it (the inner progressive hull of Sander et al., "Silhouette clipping", 2000): a copy
+// that did not reach into a neighbour still does not.
 #pragma once
 
 #include "unbolt/gpu/mesh.h"

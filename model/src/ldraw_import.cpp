@@ -2,10 +2,11 @@
 // file order; a reference to a model file is an assembly level, one to a part file a part. Each
 // part file (with its fold-in scale or mirror) is flattened once into a BFC-oriented triangle
 // soup and welded: that is the shown mesh. Where welding leaves it open, a volumetric repair
-// gives it a closed copy, eroded in the volume, for the blocking engine only.
+// gives it a closed copy, eroded in the volume and simplified inward, for the blocking engine only.
 #include "ldraw_import.h"
 
 #include "import_support.h"
+#include "inward_simplification.h"
 #include "ldraw_library.h"
 #include "volumetric_repair.h"
 
@@ -147,6 +148,23 @@ std::optional<Closing> closeAtVoxel(const gpu::TriangleMesh& mesh, double voxel,
     return std::nullopt;
 }
 
+// The closed copy simplified inward by `voxels` of its voxel, where that gives fewer triangles:
+// the repair tiles a brick's flat faces with one quad per voxel, which become a few big
+// triangles, and flat faces stay on their planes (within 1e-3 of the bound), so coplanar faces
+// of neighbouring bricks stay as far apart as the erosion put them. The simplified copy lies
+// inside the repaired one, so it is eroded by at least the repair's erosion everywhere: the
+// recorded Geometry::closingErosion stays a valid bound (convex edges and curved faces are cut
+// by up to the error bound more).
+void simplifyClosing(Closing& closing, double voxels)
+{
+    if (!(voxels > 0))
+        return;
+    std::optional<gpu::TriangleMesh> simplified =
+        simplifiedWithoutNewCrossings(closing.closed.mesh, voxels * closing.repair.voxelSize);
+    if (simplified && simplified->triangles.size() < closing.closed.mesh.triangles.size())
+        closing.closed.mesh = std::move(*simplified);
+}
+
 // Weld (the shown mesh); where that does not give one closed shell (LDraw parts are separate
 // surface pieces that meet in T-junctions or overlap), the volumetric repair gives the closed
 // copy for blocking. Returns why the part has no geometry, or an empty string.
@@ -172,6 +190,7 @@ QString closeGeometry(const gpu::TriangleMesh& soup, Geometry& geometry, const I
             closing = std::move(finer);
     if (!closing)
         return {};
+    simplifyClosing(*closing, options.repairSimplificationVoxels);
     geometry.blockingMesh = std::move(closing->closed.mesh);
     geometry.closingVoxel = closing->repair.voxelSize;
     geometry.closingErosion = closing->repair.erosion;

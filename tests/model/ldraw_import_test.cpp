@@ -4,6 +4,7 @@
 #include "ldraw_test_models.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
+#include "unbolt/gpu/triangle_bvh.h"
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/official_order.h"
 #include "unbolt/model/project_data.h"
@@ -12,6 +13,8 @@
 #include <QDir>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace unbolt::model {
 namespace {
@@ -196,16 +199,31 @@ TEST(LDrawImport, PartsComeFromTheLibraryFolderAndMissingOnesAreListed)
     EXPECT_TRUE(assembly.warnings.join(QLatin1Char('\n')).contains(QStringLiteral("nowhere.dat")));
 }
 
-TEST(LDrawImport, APartOfSeparatePiecesShowsItsFacesAndBlocksWithAClosedCopy)
+// A model of one 2 × 2 brick (test::ldrawBrick2x2), written into `dir`; returns its path.
+QString writeBrickModel(const QTemporaryDir& dir)
 {
-    if (!volumetricRepairAvailable())
-        GTEST_SKIP() << "built without OpenVDB";
-    QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("brick.mpd"));
     test::writeLDraw(path, QStringLiteral("0 FILE main.ldr\n0 !LDRAW_ORG Model\n") +
                                ldrawReference(4, {0, 0, 0}, I, QStringLiteral("brick2x2.dat")) +
                                QStringLiteral("0 NOFILE\n") + test::ldrawBrick2x2() + ldrawBoxPrimitive() +
                                test::ldrawStudPrimitive());
+    return path;
+}
+
+// The import's options with the closed copies as the volumetric repair gives them, not simplified.
+ImportOptions unsimplified()
+{
+    ImportOptions options;
+    options.repairSimplificationVoxels = 0;
+    return options;
+}
+
+TEST(LDrawImport, APartOfSeparatePiecesShowsItsFacesAndBlocksWithAClosedCopy)
+{
+    if (!volumetricRepairAvailable())
+        GTEST_SKIP() << "built without OpenVDB";
+    QTemporaryDir dir;
+    const QString path = writeBrickModel(dir);
     ImportOptions open;
     open.volumetricRepair = false;
     const Assembly soup = importAssembly(path, open);
@@ -213,7 +231,8 @@ TEST(LDrawImport, APartOfSeparatePiecesShowsItsFacesAndBlocksWithAClosedCopy)
     EXPECT_FALSE(soup.geometries[0].preparation.closed && soup.geometries[0].preparation.shells == 1);
     EXPECT_TRUE(soup.geometries[0].blockingMesh.triangles.empty());
 
-    const Assembly assembly = importAssembly(path);
+    // The repair's copy itself here; simplified (the default) in the next test.
+    const Assembly assembly = importAssembly(path, unsimplified());
     ASSERT_EQ(assembly.parts.size(), 1u);
     const Geometry& brick = assembly.geometries[0];
     // Shown (and exported): the welded faces, as without the closing.
@@ -243,6 +262,55 @@ TEST(LDrawImport, APartOfSeparatePiecesShowsItsFacesAndBlocksWithAClosedCopy)
     EXPECT_NEAR(box.max.y(), 24 - erosion, 0.05);
     EXPECT_NEAR(box.max.x(), 20 - erosion, 0.05);
     EXPECT_NEAR(worldBoundingBox(assembly).min.y(), -4, 1e-9) << "the shown faces are not eroded";
+}
+
+// How many of the points (the vertices and the face centres of `mesh`) lie outside the closed
+// `container`, farther than `tolerance` from its surface.
+int pointsOutside(const gpu::TriangleMesh& mesh, const gpu::TriangleMesh& container, double tolerance)
+{
+    const gpu::TriangleBvh tree(container);
+    std::vector<Eigen::Vector3d> points = mesh.vertices;
+    for (const gpu::Triangle& t : mesh.triangles)
+        points.push_back((mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3);
+    return int(std::count_if(points.begin(), points.end(), [&](const Eigen::Vector3d& p) {
+        return !gpu::isInsideClosedMesh(tree, p) && tree.distanceTo(p) > tolerance;
+    }));
+}
+
+TEST(LDrawImport, TheClosedCopyIsSimplifiedInwardToAFewBigFaces)
+{
+    if (!volumetricRepairAvailable())
+        GTEST_SKIP() << "built without OpenVDB";
+    QTemporaryDir dir;
+    const QString path = writeBrickModel(dir);
+    const Assembly repairedAssembly = importAssembly(path, unsimplified());
+    const Assembly assembly = importAssembly(path);
+    const Geometry& repaired = repairedAssembly.geometries[0];
+    const Geometry& brick = assembly.geometries[0];
+    const gpu::TriangleMesh& copy = brick.blockingMesh;
+    const gpu::MeshPreparationReport report = gpu::prepareMesh(copy).report;
+    EXPECT_TRUE(report.closed);
+    EXPECT_EQ(report.shells, 1u);
+    // The repair tiles the brick's flat faces with quads of a voxel (adaptivity merges some):
+    // 8,280 triangles; simplified 1,186, most of them around the studs.
+    EXPECT_GT(repaired.blockingMesh.triangles.size(), 6000u);
+    EXPECT_LT(copy.triangles.size(), repaired.blockingMesh.triangles.size() / 6);
+    EXPECT_LT(copy.triangles.size(), 1500u);
+    // Inside the repair's copy, so eroded at least as far: the same erosion is recorded.
+    const double bound = ImportOptions().repairSimplificationVoxels * brick.closingVoxel;
+    EXPECT_EQ(pointsOutside(copy, repaired.blockingMesh, 1e-3 * bound), 0);
+    EXPECT_DOUBLE_EQ(brick.closingVoxel, repaired.closingVoxel);
+    EXPECT_DOUBLE_EQ(brick.closingErosion, repaired.closingErosion);
+    EXPECT_DOUBLE_EQ(assembly.importErosion, repairedAssembly.importErosion);
+    // Flat faces stay where the erosion put them (the sides that touch a neighbouring brick, the
+    // top and bottom, the studs' tops): the repair's vertices on them scatter by a few hundredths
+    // of a voxel, which is as far as they move; only edges are cut, by up to the bound.
+    const gpu::BoundingBox before = gpu::boundingBox(repaired.blockingMesh), after = gpu::boundingBox(copy);
+    EXPECT_LT((after.min - before.min).cwiseAbs().maxCoeff(), 0.1 * brick.closingVoxel);
+    EXPECT_LT((after.max - before.max).cwiseAbs().maxCoeff(), 0.1 * brick.closingVoxel);
+    const double volume = gpu::signedVolume(repaired.blockingMesh);
+    EXPECT_LT(gpu::signedVolume(copy), volume);
+    EXPECT_GT(gpu::signedVolume(copy), volume - 0.02 * volume);
 }
 
 TEST(LDrawImport, AProjectOfAnLDrawModelReopensWithItsClosedCopies)

@@ -1,9 +1,9 @@
 // LDraw bricks through the whole pipeline (issue 18): imported from a file the test writes,
-// closed for blocking by the importer (eroded there, not again by the engine), sampled by the
-// engine, and checked with the exact oracle:
-// a brick may slide along the side it shares with its neighbour, a brick locked on studs comes
-// out only upward, a cap pressed on a stud does not overlap it and comes off only upward, and
-// the planned sequence passes the validator.
+// closed for blocking by the importer (eroded there, not again by the engine, and simplified
+// inward), sampled by the engine, and checked with the exact oracle: a brick may slide along
+// the side it shares with its neighbour, a brick locked on studs comes out only upward, a cap
+// pressed on a stud does not overlap it and comes off only upward, and the planned sequence
+// passes the validator.
 #include "agreement.h"
 #include "ldraw_test_models.h"
 #include "planned_example.h"
@@ -97,6 +97,7 @@ TEST_F(LDrawBricks, TheImportedBricksAreClosedAndEroded)
     const model::Geometry& brick = s_assembly->geometries[0];
     EXPECT_FALSE(brick.preparation.closed && brick.preparation.shells == 1) << "shown: the faces of the part file";
     EXPECT_TRUE(gpu::isClosedManifold(model::blockingMesh(brick))) << "blocking: the closed copy";
+    EXPECT_LT(model::blockingMesh(brick).triangles.size(), 1500u) << "simplified inward (8,280 triangles before)";
     // Eroded once, by the closing's erosion in the volume (more than the engine's ε), not again
     // by the engine, whose per-vertex offset folds on remeshed surfaces.
     EXPECT_GT(brick.closingErosion, s_planned->model.epsilon);

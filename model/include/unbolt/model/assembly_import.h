@@ -46,6 +46,10 @@ struct ImportOptions {
     double repairVoxelSize = 0.5;
     double repairAdaptivity = 0.5;
     double repairErosion = 0.1;
+    // The closed copy is then simplified inward by this error bound in voxels (0: not at all):
+    // the repair tiles flat faces with one quad per voxel, and the engine's work grows with the
+    // product of two parts' feature counts. The copy only shrinks (inward_simplification.h).
+    double repairSimplificationVoxels = 2.0;
     // Open geometries of the other formats (glTF, OBJ, STL, STEP, …) get a closed copy for the
     // blocking engine only (OpenVDB builds; the shown mesh stays as imported), where one within
     // the fidelity bound of open_part_closing.h exists: the engine otherwise keeps every feature
