@@ -24,6 +24,11 @@ constexpr double kMinimumNormalCosine = 0.5;
 constexpr double kMinimumSine = 1e-3;
 // Rounds of keeping the vertices around crossings that a simplification made.
 constexpr int kCrossingRounds = 4;
+// No collapse leaves a vertex with more faces than this: each check and each collapse sorts the
+// rings around the vertex, and on big copies (a LEGO Truck part closed at a voxel of 1/8 LDU,
+// 600k vertices) single vertices gathered thousands of faces, which made the simplification
+// quadratic (an import of 15 minutes).
+constexpr std::size_t kMaximumFacesAtVertex = 64;
 
 using Quadric = Eigen::Matrix4d;
 
@@ -190,7 +195,9 @@ private:
 
     bool canCollapse(std::uint32_t from, std::uint32_t to) const
     {
-        return keepsManifold(from, to) && staysInside(from, to);
+        // `to` keeps its faces and takes those of `from`, less the two on the edge (in both lists).
+        const bool fewFaces = m_trianglesOf[from].size() + m_trianglesOf[to].size() <= kMaximumFacesAtVertex + 4;
+        return fewFaces && keepsManifold(from, to) && staysInside(from, to);
     }
 
     void forget(std::uint32_t t, std::uint32_t v)
