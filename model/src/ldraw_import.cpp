@@ -150,11 +150,13 @@ std::optional<Closing> closeAtVoxel(const gpu::TriangleMesh& mesh, double voxel,
 
 // The closed copy simplified inward by `voxels` of its voxel, where that gives fewer triangles:
 // the repair tiles a brick's flat faces with one quad per voxel, which become a few big
-// triangles, and flat faces stay on their planes (within 1e-3 of the bound), so coplanar faces
-// of neighbouring bricks stay as far apart as the erosion put them. The simplified copy lies
+// triangles. Flat faces stay where they were (outward by at most 1e-3 of the bound, inward by
+// the repair's scatter of a few hundredths of a voxel), so coplanar faces of neighbouring bricks
+// stay as far apart as the erosion put them and their contact holds. The simplified copy lies
 // inside the repaired one, so it is eroded by at least the repair's erosion everywhere: the
-// recorded Geometry::closingErosion stays a valid bound (convex edges and curved faces are cut
-// by up to the error bound more).
+// recorded Geometry::closingErosion, which the engine and the contact tolerance rely on, stays
+// a valid bound (convex edges and curved faces are cut by up to the error bound more; a stud
+// 4 LDU high keeps its sides at a bound of 1 LDU).
 void simplifyClosing(Closing& closing, double voxels)
 {
     if (!(voxels > 0))
