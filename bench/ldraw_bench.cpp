@@ -364,8 +364,9 @@ const bool registered = [] {
         {"ldraw",
          "[--broad R] [--dense R] [--no-validate] [--snapshots DIR] [--simplify V] FILE...  LDraw models end to end",
          &runLDraw});
-    benchmarks().push_back(
-        {"ldraw-closing", "[--simplify V] FILE...  LDraw import: the closed copies' triangles", &runLDrawClosing});
+    benchmarks().push_back({"ldraw-closing",
+                            "[--simplify V] [--write-scenes DIR] FILE...  LDraw import: the closed copies' triangles",
+                            &runLDrawClosing});
     benchmarks().push_back({"ldraw-fit",
                             "[--voxel V] [--erosion E] [--adaptivity A] FILE...  closed LDraw parts that "
                             "interpenetrate, before the engine's erosion",
