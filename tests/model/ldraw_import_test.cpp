@@ -292,7 +292,7 @@ TEST(LDrawImport, TheClosedCopyIsSimplifiedInwardToAFewBigFaces)
     EXPECT_TRUE(report.closed);
     EXPECT_EQ(report.shells, 1u);
     // The repair tiles the brick's flat faces with quads of a voxel (adaptivity merges some):
-    // 8,280 triangles; simplified 1,186, most of them around the studs.
+    // 8,280 triangles; simplified 1,186.
     EXPECT_GT(repaired.blockingMesh.triangles.size(), 6000u);
     EXPECT_LT(copy.triangles.size(), repaired.blockingMesh.triangles.size() / 6);
     EXPECT_LT(copy.triangles.size(), 1500u);
