@@ -1,14 +1,15 @@
 // Simplifying a closed mesh without letting it grow, for the closed copies of open parts
-// (open_part_closing.h): the volumetric repair tiles flat faces with one quad per voxel, and the
-// engine's work grows with the product of two parts' feature counts. Half-edge collapses keep a
-// vertex only where it lies on the inner side of every face around the vertex it replaces, so
-// each collapse cuts tetrahedra off the solid and never adds to it (the inner progressive hull of
-// Sander et al., "Silhouette clipping", 2000): a copy that did not reach into a neighbour still
-// does not.
+// (open_part_closing.h) and of LDraw parts (ldraw_import.cpp): the volumetric repair tiles flat
+// faces with one quad per voxel, and the engine's work grows with the product of two parts'
+// feature counts. Half-edge collapses keep a vertex only where it lies on the inner side of every
+// face around the vertex it replaces, so each collapse cuts tetrahedra off the solid and never
+// adds to it (the inner progressive hull of Sander et al., "Silhouette clipping", 2000): a copy
+// that did not reach into a neighbour still does not.
 #pragma once
 
 #include "unbolt/gpu/mesh.h"
 
+#include <optional>
 #include <vector>
 
 namespace unbolt::model::detail {
@@ -25,5 +26,11 @@ gpu::TriangleMesh simplifyInward(const gpu::TriangleMesh& closed, double maximum
 // Boxes around the pairs of non-adjacent triangles of `mesh` that cross, leaving out pairs whose
 // two triangles (by their corners) are in `before` too: a simplification must not add any.
 std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, const gpu::TriangleMesh& before = {});
+
+// The inward simplification of `mesh` by `deviation`, without crossing faces that `mesh` does
+// not have: a collapse keeps the surface inside itself only locally, so across a wall thinner
+// than `deviation` it can cut through the other side. The vertices around such crossings stay,
+// and the rest is simplified again. Nothing where the result is not closed.
+std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation);
 
 }  // namespace unbolt::model::detail
