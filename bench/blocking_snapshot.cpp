@@ -2,7 +2,7 @@
 // the magic, the settings and ε, the geometry reports, then the contacts and the store as
 // length-prefixed byte blocks in their own serialized forms. Both directions stream the store
 // in pieces: a store of gigabytes is never held in memory a second time. Scene files: their
-// magic (version 02), the contact tolerance (a flag and the value), the geometries (counts, the
+// magic (version 03), the contact tolerance (a flag and the value), the geometries (counts, the
 // erosion they already had, vertices, triangles), then the parts.
 #include "blocking_snapshot.h"
 
@@ -21,9 +21,12 @@ namespace unbolt::bench {
 namespace {
 
 constexpr std::string_view kMagic = "UBSNAP01";
-constexpr std::string_view kSceneMagic = "UBSCEN02";
-// Version 01 had neither the geometries' erosion nor the contact tolerance.
+constexpr std::string_view kSceneMagic = "UBSCEN03";
+// Version 01 had neither the geometries' erosion nor the contact tolerance; version 02's
+// tolerance was already widened by twice the largest erosion, which the contact graph now adds
+// per pair (gpu::pairDelta), so it would count twice.
 constexpr std::string_view kSceneMagicVersion01 = "UBSCEN01";
+constexpr std::string_view kSceneMagicVersion02 = "UBSCEN02";
 
 // Writes straight into the file (beside the target, renamed when whole).
 class Writer {
@@ -237,6 +240,10 @@ SceneFile readSceneFile(const std::string& path)
                                  " is a scene file of an older version (01), without the geometries' erosion and "
                                  "the contact tolerance: write it again with `unbolt-bench blocking "
                                  "--write-scenes`");
+    if (magic == kSceneMagicVersion02)
+        throw std::runtime_error(path + " is a scene file of an older version (02), whose contact tolerance already "
+                                        "allows for the largest erosion: write it again with `unbolt-bench blocking "
+                                        "--write-scenes`");
     if (magic != kSceneMagic)
         throw std::runtime_error(path + " is not a scene file");
     SceneFile file;

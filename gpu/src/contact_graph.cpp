@@ -60,10 +60,9 @@ struct SideResult {
 
 // Looks at `mover`'s triangles against `other`'s BVH, everything in other's local frame.
 SideResult examineSide(const TriangleMesh& mover, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
-                       const TriangleBvh& other, const ContactOptions& options)
+                       const TriangleBvh& other, double delta, const ContactOptions& options)
 {
     SideResult side;
-    const double delta = options.delta;
     for (const Triangle& tri : mover.triangles) {
         const TriangleVertices t{rotation * mover.vertices[tri[0]] + translation,
                                  rotation * mover.vertices[tri[1]] + translation,
@@ -151,6 +150,12 @@ double defaultContactDelta(double epsilon, double assemblyDiagonal)
     return 2 * epsilon + 1e-4 * assemblyDiagonal;
 }
 
+double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b)
+{
+    return options.delta + scene.alreadyErodedBy(scene.parts[a].geometry) +
+           scene.alreadyErodedBy(scene.parts[b].geometry);
+}
+
 ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options, TaskControl* control)
 {
     ContactGraph graph;
@@ -159,7 +164,10 @@ ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options
     std::vector<BoundingBox> boxes(scene.parts.size());
     for (std::size_t p = 0; p < scene.parts.size(); ++p)
         boxes[p] = worldBoundingBox(scene, p);
-    const auto candidates = overlappingBoxes(boxes, options.delta);
+    double largestErosion = 0;
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g)
+        largestErosion = std::max(largestErosion, scene.alreadyErodedBy(g));
+    const auto candidates = overlappingBoxes(boxes, options.delta + 2 * largestErosion);
     std::vector<TriangleBvh> trees;
     trees.reserve(scene.geometries.size());
     for (const TriangleMesh& mesh : scene.geometries)
@@ -177,14 +185,15 @@ ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options
                 // a's triangles in b's frame, then b's triangles in a's frame.
                 const Eigen::Matrix3d aInB = pb.rotation.transpose() * pa.rotation;
                 const Eigen::Vector3d aInBt = pb.rotation.transpose() * (pa.translation - pb.translation);
+                const double delta = pairDelta(scene, options, a, b);
                 const SideResult fromA =
-                    examineSide(scene.geometries[pa.geometry], aInB, aInBt, trees[pb.geometry], options);
-                if (fromA.distance > options.delta)
+                    examineSide(scene.geometries[pa.geometry], aInB, aInBt, trees[pb.geometry], delta, options);
+                if (fromA.distance > delta)
                     continue;
                 const Eigen::Matrix3d bInA = aInB.transpose();
                 const Eigen::Vector3d bInAt = -(bInA * aInBt);
                 const SideResult fromB =
-                    examineSide(scene.geometries[pb.geometry], bInA, bInAt, trees[pa.geometry], options);
+                    examineSide(scene.geometries[pb.geometry], bInA, bInAt, trees[pa.geometry], delta, options);
                 std::vector<Eigen::Vector3d> normals;
                 for (const Eigen::Vector3d& n : fromA.normals)
                     normals.push_back(pb.rotation * n);  // b's outward normals

@@ -26,12 +26,11 @@ double blockingMeshErosion(const Geometry& geometry)
     return geometry.blockingMesh.triangles.empty() ? 0.0 : geometry.closingErosion;
 }
 
-double largestBlockingErosion(const Assembly& assembly)
+double legacyImportErosion(const Assembly& assembly)
 {
-    double largest = assembly.importErosion;
-    for (const Geometry& geometry : assembly.geometries)
-        largest = std::max(largest, blockingMeshErosion(geometry));
-    return largest;
+    const bool perGeometry = std::any_of(assembly.geometries.begin(), assembly.geometries.end(),
+                                         [](const Geometry& g) { return blockingMeshErosion(g) > 0; });
+    return perGeometry ? 0.0 : assembly.importErosion;
 }
 
 double contactDelta(const Assembly& assembly, std::optional<double> epsilon, const gpu::ErosionDefaults& erosion)
@@ -44,12 +43,12 @@ double contactDelta(const Assembly& assembly, std::optional<double> epsilon, con
             meshes.push_back(&mesh);
         epsilon = gpu::defaultEpsilon(diagonal, meshes, erosion);
     }
-    return gpu::defaultContactDelta(*epsilon, diagonal) + 2 * largestBlockingErosion(assembly);
+    return gpu::defaultContactDelta(*epsilon, diagonal) + 2 * legacyImportErosion(assembly);
 }
 
 gpu::BlockingSettings blockingSettings(const Assembly& assembly, gpu::BlockingSettings settings)
 {
-    if (!settings.contactDelta && largestBlockingErosion(assembly) > 0)
+    if (!settings.contactDelta && legacyImportErosion(assembly) > 0)
         settings.contactDelta = contactDelta(assembly, settings.epsilon, settings.erosion);
     return settings;
 }

@@ -91,6 +91,7 @@ OpenPartClosing repairAt(const gpu::TriangleMesh& open, double voxel)
         options.adaptivity = adaptivity;
         const VolumetricRepair repaired = repairVolumetrically(open, options);
         result.voxelSize = repaired.voxelSize;
+        result.erosion = repaired.erosion;
         if (repaired.mesh.triangles.empty())
             return result;
         gpu::PreparedMesh prepared = gpu::prepareMesh(repaired.mesh);
@@ -215,6 +216,9 @@ void closeOpenGeometries(Assembly& assembly, const ImportOptions& options)
         geometry.blockingMesh = std::move(closing.mesh);
         geometry.closingVoxel = closing.voxelSize;
         geometry.closingDeviation = closing.deviation;
+        // So that the engine takes the copy as eroded instead of eroding it again, and contacts
+        // of this part allow for it (blocking_scene.h).
+        geometry.closingErosion = closing.erosion;
         closedParts += instances[g];
         worstShare = std::max(worstShare, closing.deviation / gpu::boundingBox(geometry.mesh).diagonal());
     }

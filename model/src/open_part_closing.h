@@ -20,6 +20,7 @@ struct OpenPartClosing {
     double voxelSize = 0;    // the last voxel edge tried
     double deviation = 0;    // its sampled two-sided Hausdorff distance to the original
     double bound = 0;        // the deviation it had to stay within
+    double erosion = 0;      // how far the repair took the surface inside the original (0 for a skin)
     bool skinned = false;    // closed as a thin skin (holes too wide to tell inside from outside)
 };
 

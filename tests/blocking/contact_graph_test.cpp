@@ -88,6 +88,33 @@ TEST(ContactGraph, PinInHoleContactsAllAround)
     EXPECT_FALSE(graph.locallyBlocks(0, 1, Eigen::Vector3d::UnitZ()));
 }
 
+TEST(ContactGraph, AlreadyErodedCopiesAllowForTheirOwnErosion)
+{
+    // A 2-unit block's copy eroded by 0.2 (as the import closes open parts): stacked on the
+    // plate it lies 0.2 above it, two stacked copies 0.4 apart; a block that was not eroded and
+    // floats 0.2 above the plate is not in contact.
+    Scene scene;
+    scene.geometries.push_back(test::box({0, 0, 0}, {10, 10, 1}));
+    scene.geometries.push_back(test::box({0.2, 0.2, 0.2}, {1.8, 1.8, 1.8}));
+    scene.geometries.push_back(test::box({0, 0, 0}, {2, 2, 2}));
+    scene.alreadyEroded = {0, 0.2, 0};
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {1, 1, 1}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {1, 1, 3}});
+    scene.parts.push_back({2, Eigen::Matrix3d::Identity(), {5, 5, 1.2}});
+    const ContactOptions options{0.01};
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 0, 1), 0.21);
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 1, 2), 0.41);
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 0, 3), 0.01);
+    const ContactGraph graph = buildContactGraph(scene, options);
+    ASSERT_NE(graph.find(0, 1), nullptr);
+    EXPECT_NEAR(graph.find(0, 1)->distance, 0.2, 1e-9);
+    ASSERT_NE(graph.find(1, 2), nullptr);
+    EXPECT_NEAR(graph.find(1, 2)->distance, 0.4, 1e-9);
+    EXPECT_EQ(graph.find(0, 3), nullptr);
+    EXPECT_EQ(graph.contacts.size(), 2u);
+}
+
 TEST(ContactGraph, DefaultDelta)
 {
     EXPECT_DOUBLE_EQ(defaultContactDelta(0.001, 10.0), 0.002 + 0.001);

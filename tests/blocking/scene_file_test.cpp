@@ -69,21 +69,24 @@ TEST(SceneFile, WithoutAContactToleranceOrErodedGeometriesReadsAsNone)
     EXPECT_EQ(read.scene.alreadyEroded, std::vector<double>(2, 0.0));
 }
 
-TEST(SceneFile, AnOlderVersionIsRefusedWithAReason)
+TEST(SceneFile, OlderVersionsAreRefusedWithAReason)
 {
-    const std::string path = temporaryPath("version-01");
-    {
-        std::ofstream old(path, std::ios::binary);
-        old << "UBSCEN01" << std::string(16, '\0');
+    // 01 lacks the erosion and the tolerance; 02's tolerance already holds the largest erosion.
+    for (const std::string magic : {"UBSCEN01", "UBSCEN02"}) {
+        const std::string path = temporaryPath("old-" + magic);
+        {
+            std::ofstream old(path, std::ios::binary);
+            old << magic << std::string(16, '\0');
+        }
+        try {
+            readSceneFile(path);
+            ADD_FAILURE() << "an old scene file was read: " << magic;
+        } catch (const std::runtime_error& error) {
+            EXPECT_NE(std::string(error.what()).find("older version"), std::string::npos) << error.what();
+            EXPECT_NE(std::string(error.what()).find("--write-scenes"), std::string::npos) << error.what();
+        }
+        std::filesystem::remove(path);
     }
-    try {
-        readSceneFile(path);
-        ADD_FAILURE() << "an old scene file was read";
-    } catch (const std::runtime_error& error) {
-        EXPECT_NE(std::string(error.what()).find("older version"), std::string::npos) << error.what();
-        EXPECT_NE(std::string(error.what()).find("--write-scenes"), std::string::npos) << error.what();
-    }
-    std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -251,6 +251,7 @@ TEST(OpenPartClosing, AThinOpenShellGetsAClosedSkin)
     // A skin around the sheet: the axis (inside the half cylinder) stays free.
     EXPECT_FALSE(gpu::isInsideClosedMesh(skin, {0, 0.2, 1.5}));
     EXPECT_GT(gpu::signedVolume(skin), 0);
+    EXPECT_EQ(assembly.geometries[0].closingErosion, 0) << "a skin lies around the sheet, not inside it";
 }
 
 // A small slotted part beside a big closed block: the first voxel from the assembly would make
@@ -267,6 +268,10 @@ TEST(OpenPartClosing, ASmallPartKeepsItsSlotAndIsNotBiggerThanTheOriginal)
     ASSERT_EQ(assembly.geometries.size(), 2u);
     const gpu::TriangleMesh& closed = expectClosedWithinBound(assembly.geometries[0]);
     EXPECT_TRUE(assembly.geometries[1].blockingMesh.triangles.empty()) << "closed parts need no copy";
+    // The repair's erosion of half a voxel is recorded, so that the engine does not erode the
+    // copy again; the closed block has no copy and is eroded by the engine.
+    EXPECT_DOUBLE_EQ(assembly.geometries[0].closingErosion, 0.5 * assembly.geometries[0].closingVoxel);
+    EXPECT_EQ(blockingScene(assembly).alreadyEroded, (std::vector<double>{assembly.geometries[0].closingErosion, 0.0}));
     EXPECT_GT(closed.triangles.size(), 100u) << "not collapsed into a box";
     EXPECT_LT(assembly.geometries[0].closingVoxel, worldBoundingBox(assembly).diagonal() / 400)
         << "finer than the assembly allows";

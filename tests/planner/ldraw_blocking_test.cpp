@@ -151,10 +151,11 @@ TEST_F(LDrawBricks, ThePlanLiftsTheLockedBrickUpAndPassesTheValidator)
 TEST_F(LDrawBricks, TouchingRepairedBricksStayInContact)
 {
     // The closing erodes each brick by its closingErosion, so A and C are twice that apart; the
-    // contact tolerance allows for it, and the stability check finds B resting on A.
+    // pair's contact tolerance allows for it, and the stability check finds B resting on A.
     const double erosion = s_assembly->geometries[0].closingErosion;
     ASSERT_GT(erosion, 0);
-    EXPECT_GE(s_planned->model.contactDelta, 2 * erosion);
+    EXPECT_LT(s_planned->model.contactDelta, 2 * erosion) << "the tolerance is widened per pair, not for all";
+    EXPECT_GE(gpu::pairDelta(s_planned->scene, {s_planned->model.contactDelta}, A, C), 2 * erosion);
     auto touching = [&](std::uint32_t a, std::uint32_t b) {
         for (const gpu::Contact& c : s_planned->model.contacts.contacts)
             if ((c.a == a && c.b == b) || (c.a == b && c.b == a))

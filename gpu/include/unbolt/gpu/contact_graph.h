@@ -12,7 +12,10 @@
 namespace unbolt::gpu {
 
 struct ContactOptions {
-    double delta = 0;                  // contact tolerance (absolute)
+    // Contact tolerance (absolute) between the surfaces as modelled: a pair whose geometries
+    // came already eroded (Scene::alreadyEroded, e_A and e_B) is allowed δ + e_A + e_B, since
+    // their copies lie that much further apart than the parts they stand for (pairDelta()).
+    double delta = 0;
     double facingCosine = -0.5;        // triangle pairs count when n_A·n_B ≤ this
     double normalClusterAngle = 0.02;  // radians: normals closer than this merge
 };
@@ -45,6 +48,9 @@ std::vector<std::uint32_t> localBlockers(const ContactGraph& graph, std::span<co
 
 // The default δ: 2ε plus 1e-4 of the assembly diagonal.
 double defaultContactDelta(double epsilon, double assemblyDiagonal);
+
+// The tolerance the contact graph allows parts a and b (see ContactOptions::delta).
+double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b);
 
 ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options, TaskControl* control = nullptr);
 
