@@ -4,6 +4,7 @@
 #include "entry_sampling.h"
 #include "pair_sampling.h"
 
+#include "unbolt/gpu/contact_graph.h"
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/primitive_bvh.h"
 #include "unbolt/gpu/thread_pool.h"
@@ -44,8 +45,12 @@ std::optional<double> overlapDepth(const Scene& scene, const std::vector<Prepare
         box.extend(v.a);
         box.extend(v.b);
         box.extend(v.c);
-        treeB.forEachOverlapping(
-            box, [&](std::uint32_t o) { crossing = crossing || trianglesIntersect(v, treeB.triangle(o)); });
+        treeB.forEachOverlapping(box, [&](std::uint32_t o) {
+            if (crossing)
+                return;
+            const TriangleVertices u = treeB.triangle(o);
+            crossing = !fartherApartThan(v, u, 0) && trianglesIntersect(v, u);
+        });
         if (crossing)
             break;
     }

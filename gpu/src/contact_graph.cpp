@@ -13,6 +13,10 @@
 namespace unbolt::gpu {
 namespace {
 
+// A plane distance this much (relative to the coordinates) beyond the distance asked about is
+// beyond it for the exact tests too: their rounding is some ulps of the coordinates.
+constexpr double kApartRounding = 1e-9;
+
 // Candidate pairs whose δ-inflated world boxes overlap (sweep along x).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> overlappingBoxes(const std::vector<BoundingBox>& boxes,
                                                                       double delta)
@@ -52,6 +56,14 @@ std::array<Eigen::Vector3d, 10> samplePoints(const TriangleVertices& t)
             0.5 * (c + t.c)};
 }
 
+// True when the vertices of `other` all lie more than `gap` on one side of the plane of `t`.
+bool beyondPlaneOf(const TriangleVertices& t, const TriangleVertices& other, double gap)
+{
+    const Eigen::Vector3d n = (t.b - t.a).cross(t.c - t.a).normalized();  // NaN for a degenerate t: false
+    const double a = n.dot(other.a - t.a), b = n.dot(other.b - t.a), c = n.dot(other.c - t.a);
+    return std::min({a, b, c}) > gap || std::max({a, b, c}) < -gap;
+}
+
 struct SideResult {
     double distance = std::numeric_limits<double>::infinity();
     double area = 0;
@@ -77,6 +89,9 @@ SideResult examineSide(const TriangleMesh& mover, const Eigen::Matrix3d& rotatio
         bool touching = false;
         other.forEachOverlapping(box, [&](std::uint32_t o) {
             const TriangleVertices u = other.triangle(o);
+            // Only distances up to δ count (the side's distance matters only where it is ≤ δ).
+            if (fartherApartThan(t, u, delta))
+                return;
             Eigen::Vector3d p, q;
             const double d = triangleDistance(t, u, p, q);
             side.distance = std::min(side.distance, d);
@@ -148,6 +163,15 @@ bool ContactGraph::locallyBlocks(std::uint32_t moving, std::uint32_t blocker, co
 double defaultContactDelta(double epsilon, double assemblyDiagonal)
 {
     return 2 * epsilon + 1e-4 * assemblyDiagonal;
+}
+
+bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance)
+{
+    double scale = 0;
+    for (const Eigen::Vector3d* v : {&s.a, &s.b, &s.c, &t.a, &t.b, &t.c})
+        scale = std::max(scale, v->cwiseAbs().maxCoeff());
+    const double gap = distance + kApartRounding * scale;
+    return beyondPlaneOf(s, t, gap) || beyondPlaneOf(t, s, gap);
 }
 
 double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b)

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace unbolt::gpu {
 namespace {
 
@@ -113,6 +115,36 @@ TEST(ContactGraph, AlreadyErodedCopiesAllowForTheirOwnErosion)
     EXPECT_NEAR(graph.find(1, 2)->distance, 0.4, 1e-9);
     EXPECT_EQ(graph.find(0, 3), nullptr);
     EXPECT_EQ(graph.contacts.size(), 2u);
+}
+
+TEST(ContactGraph, FartherApartThanIsATrueLowerBoundOfTheDistance)
+{
+    const TriangleVertices floor{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
+    const TriangleVertices above{{0, 0, 1}, {4, 0, 1}, {0, 4, 1.5}};
+    EXPECT_TRUE(fartherApartThan(floor, above, 0.9));
+    EXPECT_FALSE(fartherApartThan(floor, above, 1.0)) << "no margin taken off the distance";
+    const TriangleVertices touching{{1, 1, 0}, {2, 1, 1}, {1, 2, 1}};
+    EXPECT_FALSE(fartherApartThan(floor, touching, 0));
+    const TriangleVertices needle{{0, 0, 2}, {1, 1, 2}, {2, 2, 2}};  // no plane of its own
+    EXPECT_TRUE(fartherApartThan(floor, needle, 1.5)) << "the floor's plane still separates";
+    EXPECT_FALSE(fartherApartThan(needle, needle, 0));
+    // Random pairs: whenever it says apart, the exact distance agrees.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    auto point = [&] { return Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random)); };
+    int apart = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const TriangleVertices s{point(), point(), point()};
+        const Eigen::Vector3d shift = 0.5 * point();
+        const TriangleVertices t{point() + shift, point() + shift, point() + shift};
+        const double distance = 0.1 * std::abs(coordinate(random));
+        Eigen::Vector3d p, q;
+        if (fartherApartThan(s, t, distance)) {
+            ++apart;
+            EXPECT_GT(triangleDistance(s, t, p, q), distance) << i;
+        }
+    }
+    EXPECT_GT(apart, 1000);
 }
 
 TEST(ContactGraph, DefaultDelta)

@@ -4,6 +4,7 @@
 
 #include "unbolt/gpu/scene.h"
 #include "unbolt/gpu/task_control.h"
+#include "unbolt/gpu/triangle_geometry.h"
 
 #include <cstdint>
 #include <span>
@@ -48,6 +49,12 @@ std::vector<std::uint32_t> localBlockers(const ContactGraph& graph, std::span<co
 
 // The default δ: 2ε plus 1e-4 of the assembly diagonal.
 double defaultContactDelta(double epsilon, double assemblyDiagonal);
+
+// True when one triangle's vertices all lie more than `distance` (and a margin for rounding) on
+// one side of the other's plane, so that the triangles are surely farther apart than that: a
+// cheap test that spares the exact distance or intersection test (triangle_geometry.h) for
+// most candidate pairs of the contact search and the overlap check, without changing them.
+bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance);
 
 // The tolerance the contact graph allows parts a and b (see ContactOptions::delta).
 double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b);
