@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <numeric>
 
@@ -56,12 +57,13 @@ std::array<Eigen::Vector3d, 10> samplePoints(const TriangleVertices& t)
             0.5 * (c + t.c)};
 }
 
-// True when the vertices of `other` all lie more than `gap` on one side of the plane of `t`.
-bool beyondPlaneOf(const TriangleVertices& t, const TriangleVertices& other, double gap)
+// How far the vertices of `other` all lie on one side of the plane of `t` (≤ 0: on both sides;
+// NaN for a degenerate t).
+double beyondPlaneOf(const TriangleVertices& t, const TriangleVertices& other)
 {
-    const Eigen::Vector3d n = (t.b - t.a).cross(t.c - t.a).normalized();  // NaN for a degenerate t: false
+    const Eigen::Vector3d n = (t.b - t.a).cross(t.c - t.a).normalized();
     const double a = n.dot(other.a - t.a), b = n.dot(other.b - t.a), c = n.dot(other.c - t.a);
-    return std::min({a, b, c}) > gap || std::max({a, b, c}) < -gap;
+    return std::max(std::min({a, b, c}), -std::max({a, b, c}));
 }
 
 struct SideResult {
@@ -89,11 +91,13 @@ SideResult examineSide(const TriangleMesh& mover, const Eigen::Matrix3d& rotatio
         bool touching = false;
         other.forEachOverlapping(box, [&](std::uint32_t o) {
             const TriangleVertices u = other.triangle(o);
-            // Only distances up to δ count (the side's distance matters only where it is ≤ δ).
-            if (fartherApartThan(t, u, delta))
+            // Only distances up to δ count (the side's distance matters only where it is ≤ δ), and
+            // triangles apart across a plane cannot intersect.
+            const double gap = planeGap(t, u);
+            if (gap > delta)
                 return;
             Eigen::Vector3d p, q;
-            const double d = triangleDistance(t, u, p, q);
+            const double d = gap > 0 ? disjointTriangleDistance(t, u, p, q) : triangleDistance(t, u, p, q);
             side.distance = std::min(side.distance, d);
             if (d > delta)
                 return;
@@ -165,13 +169,21 @@ double defaultContactDelta(double epsilon, double assemblyDiagonal)
     return 2 * epsilon + 1e-4 * assemblyDiagonal;
 }
 
-bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance)
+double planeGap(const TriangleVertices& s, const TriangleVertices& t)
 {
     double scale = 0;
     for (const Eigen::Vector3d* v : {&s.a, &s.b, &s.c, &t.a, &t.b, &t.c})
         scale = std::max(scale, v->cwiseAbs().maxCoeff());
-    const double gap = distance + kApartRounding * scale;
-    return beyondPlaneOf(s, t, gap) || beyondPlaneOf(t, s, gap);
+    double gap = -std::numeric_limits<double>::infinity();
+    for (const double across : {beyondPlaneOf(s, t), beyondPlaneOf(t, s)})
+        if (across > gap)  // false for NaN
+            gap = across;
+    return gap - kApartRounding * scale;
+}
+
+bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance)
+{
+    return planeGap(s, t) > distance;
 }
 
 double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b)

@@ -107,7 +107,13 @@ double triangleDistance(const TriangleVertices& s, const TriangleVertices& t, Ei
         onS = onT = closestPointOnTriangle(s.a, t);
         return 0;
     }
-    // Otherwise the minimum is attained at an edge pair or at a vertex against a face.
+    return disjointTriangleDistance(s, t, onS, onT);
+}
+
+double disjointTriangleDistance(const TriangleVertices& s, const TriangleVertices& t, Eigen::Vector3d& onS,
+                                Eigen::Vector3d& onT)
+{
+    // The minimum is attained at an edge pair or at a vertex against a face.
     double best = std::numeric_limits<double>::infinity();
     const std::array<const Eigen::Vector3d*, 3> vs{&s.a, &s.b, &s.c}, vt{&t.a, &t.b, &t.c};
     Eigen::Vector3d p, q;

@@ -55,6 +55,9 @@ double defaultContactDelta(double epsilon, double assemblyDiagonal);
 // cheap test that spares the exact distance or intersection test (triangle_geometry.h) for
 // most candidate pairs of the contact search and the overlap check, without changing them.
 bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance);
+// The distance fartherApartThan() proves, less its margin: > 0 also proves that they do not
+// intersect (−∞ where neither plane separates them).
+double planeGap(const TriangleVertices& s, const TriangleVertices& t);
 
 // The tolerance the contact graph allows parts a and b (see ContactOptions::delta).
 double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b);

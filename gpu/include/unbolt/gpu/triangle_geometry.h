@@ -20,6 +20,9 @@ double segmentSegmentDistanceSquared(const Eigen::Vector3d& p0, const Eigen::Vec
 // Distance between two triangles, with a closest point on each (onS on s, onT on t).
 double triangleDistance(const TriangleVertices& s, const TriangleVertices& t, Eigen::Vector3d& onS,
                         Eigen::Vector3d& onT);
+// The same for triangles known not to intersect, without testing that: the same value.
+double disjointTriangleDistance(const TriangleVertices& s, const TriangleVertices& t, Eigen::Vector3d& onS,
+                                Eigen::Vector3d& onT);
 
 // True when the segment [p, q] crosses the triangle's interior or boundary (non-coplanar case).
 bool segmentIntersectsTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const TriangleVertices& t);
