@@ -7,11 +7,16 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <numeric>
 
 namespace unbolt::gpu {
 namespace {
+
+// A plane distance this much (relative to the coordinates) beyond the distance asked about is
+// beyond it for the exact tests too: their rounding is some ulps of the coordinates.
+constexpr double kApartRounding = 1e-9;
 
 // Candidate pairs whose δ-inflated world boxes overlap (sweep along x).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> overlappingBoxes(const std::vector<BoundingBox>& boxes,
@@ -52,6 +57,15 @@ std::array<Eigen::Vector3d, 10> samplePoints(const TriangleVertices& t)
             0.5 * (c + t.c)};
 }
 
+// How far the vertices of `other` all lie on one side of the plane of `t` (≤ 0: on both sides;
+// NaN for a degenerate t).
+double beyondPlaneOf(const TriangleVertices& t, const TriangleVertices& other)
+{
+    const Eigen::Vector3d n = (t.b - t.a).cross(t.c - t.a).normalized();
+    const double a = n.dot(other.a - t.a), b = n.dot(other.b - t.a), c = n.dot(other.c - t.a);
+    return std::max(std::min({a, b, c}), -std::max({a, b, c}));
+}
+
 struct SideResult {
     double distance = std::numeric_limits<double>::infinity();
     double area = 0;
@@ -60,10 +74,9 @@ struct SideResult {
 
 // Looks at `mover`'s triangles against `other`'s BVH, everything in other's local frame.
 SideResult examineSide(const TriangleMesh& mover, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
-                       const TriangleBvh& other, const ContactOptions& options)
+                       const TriangleBvh& other, double delta, const ContactOptions& options)
 {
     SideResult side;
-    const double delta = options.delta;
     for (const Triangle& tri : mover.triangles) {
         const TriangleVertices t{rotation * mover.vertices[tri[0]] + translation,
                                  rotation * mover.vertices[tri[1]] + translation,
@@ -78,8 +91,13 @@ SideResult examineSide(const TriangleMesh& mover, const Eigen::Matrix3d& rotatio
         bool touching = false;
         other.forEachOverlapping(box, [&](std::uint32_t o) {
             const TriangleVertices u = other.triangle(o);
+            // Only distances up to δ count (the side's distance matters only where it is ≤ δ), and
+            // triangles apart across a plane cannot intersect.
+            const double gap = planeGap(t, u);
+            if (gap > delta)
+                return;
             Eigen::Vector3d p, q;
-            const double d = triangleDistance(t, u, p, q);
+            const double d = gap > 0 ? disjointTriangleDistance(t, u, p, q) : triangleDistance(t, u, p, q);
             side.distance = std::min(side.distance, d);
             if (d > delta)
                 return;
@@ -151,6 +169,29 @@ double defaultContactDelta(double epsilon, double assemblyDiagonal)
     return 2 * epsilon + 1e-4 * assemblyDiagonal;
 }
 
+double planeGap(const TriangleVertices& s, const TriangleVertices& t)
+{
+    double scale = 0;
+    for (const Eigen::Vector3d* v : {&s.a, &s.b, &s.c, &t.a, &t.b, &t.c})
+        scale = std::max(scale, v->cwiseAbs().maxCoeff());
+    double gap = -std::numeric_limits<double>::infinity();
+    for (const double across : {beyondPlaneOf(s, t), beyondPlaneOf(t, s)})
+        if (across > gap)  // false for NaN
+            gap = across;
+    return gap - kApartRounding * scale;
+}
+
+bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance)
+{
+    return planeGap(s, t) > distance;
+}
+
+double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b)
+{
+    return options.delta + scene.alreadyErodedBy(scene.parts[a].geometry) +
+           scene.alreadyErodedBy(scene.parts[b].geometry);
+}
+
 ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options, TaskControl* control)
 {
     ContactGraph graph;
@@ -159,7 +200,10 @@ ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options
     std::vector<BoundingBox> boxes(scene.parts.size());
     for (std::size_t p = 0; p < scene.parts.size(); ++p)
         boxes[p] = worldBoundingBox(scene, p);
-    const auto candidates = overlappingBoxes(boxes, options.delta);
+    double largestErosion = 0;
+    for (std::size_t g = 0; g < scene.geometries.size(); ++g)
+        largestErosion = std::max(largestErosion, scene.alreadyErodedBy(g));
+    const auto candidates = overlappingBoxes(boxes, options.delta + 2 * largestErosion);
     std::vector<TriangleBvh> trees;
     trees.reserve(scene.geometries.size());
     for (const TriangleMesh& mesh : scene.geometries)
@@ -177,14 +221,15 @@ ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options
                 // a's triangles in b's frame, then b's triangles in a's frame.
                 const Eigen::Matrix3d aInB = pb.rotation.transpose() * pa.rotation;
                 const Eigen::Vector3d aInBt = pb.rotation.transpose() * (pa.translation - pb.translation);
+                const double delta = pairDelta(scene, options, a, b);
                 const SideResult fromA =
-                    examineSide(scene.geometries[pa.geometry], aInB, aInBt, trees[pb.geometry], options);
-                if (fromA.distance > options.delta)
+                    examineSide(scene.geometries[pa.geometry], aInB, aInBt, trees[pb.geometry], delta, options);
+                if (fromA.distance > delta)
                     continue;
                 const Eigen::Matrix3d bInA = aInB.transpose();
                 const Eigen::Vector3d bInAt = -(bInA * aInBt);
                 const SideResult fromB =
-                    examineSide(scene.geometries[pb.geometry], bInA, bInAt, trees[pa.geometry], options);
+                    examineSide(scene.geometries[pb.geometry], bInA, bInAt, trees[pa.geometry], delta, options);
                 std::vector<Eigen::Vector3d> normals;
                 for (const Eigen::Vector3d& n : fromA.normals)
                     normals.push_back(pb.rotation * n);  // b's outward normals

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace unbolt::gpu {
 namespace {
 
@@ -86,6 +88,63 @@ TEST(ContactGraph, PinInHoleContactsAllAround)
     }
     EXPECT_TRUE(graph.locallyBlocks(0, 1, Eigen::Vector3d::UnitX()));
     EXPECT_FALSE(graph.locallyBlocks(0, 1, Eigen::Vector3d::UnitZ()));
+}
+
+TEST(ContactGraph, AlreadyErodedCopiesAllowForTheirOwnErosion)
+{
+    // A 2-unit block's copy eroded by 0.2 (as the import closes open parts): stacked on the
+    // plate it lies 0.2 above it, two stacked copies 0.4 apart; a block that was not eroded and
+    // floats 0.2 above the plate is not in contact.
+    Scene scene;
+    scene.geometries.push_back(test::box({0, 0, 0}, {10, 10, 1}));
+    scene.geometries.push_back(test::box({0.2, 0.2, 0.2}, {1.8, 1.8, 1.8}));
+    scene.geometries.push_back(test::box({0, 0, 0}, {2, 2, 2}));
+    scene.alreadyEroded = {0, 0.2, 0};
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {1, 1, 1}});
+    scene.parts.push_back({1, Eigen::Matrix3d::Identity(), {1, 1, 3}});
+    scene.parts.push_back({2, Eigen::Matrix3d::Identity(), {5, 5, 1.2}});
+    const ContactOptions options{0.01};
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 0, 1), 0.21);
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 1, 2), 0.41);
+    EXPECT_DOUBLE_EQ(pairDelta(scene, options, 0, 3), 0.01);
+    const ContactGraph graph = buildContactGraph(scene, options);
+    ASSERT_NE(graph.find(0, 1), nullptr);
+    EXPECT_NEAR(graph.find(0, 1)->distance, 0.2, 1e-9);
+    ASSERT_NE(graph.find(1, 2), nullptr);
+    EXPECT_NEAR(graph.find(1, 2)->distance, 0.4, 1e-9);
+    EXPECT_EQ(graph.find(0, 3), nullptr);
+    EXPECT_EQ(graph.contacts.size(), 2u);
+}
+
+TEST(ContactGraph, FartherApartThanIsATrueLowerBoundOfTheDistance)
+{
+    const TriangleVertices floor{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
+    const TriangleVertices above{{0, 0, 1}, {4, 0, 1}, {0, 4, 1.5}};
+    EXPECT_TRUE(fartherApartThan(floor, above, 0.9));
+    EXPECT_FALSE(fartherApartThan(floor, above, 1.0)) << "no margin taken off the distance";
+    const TriangleVertices touching{{1, 1, 0}, {2, 1, 1}, {1, 2, 1}};
+    EXPECT_FALSE(fartherApartThan(floor, touching, 0));
+    const TriangleVertices needle{{0, 0, 2}, {1, 1, 2}, {2, 2, 2}};  // no plane of its own
+    EXPECT_TRUE(fartherApartThan(floor, needle, 1.5)) << "the floor's plane still separates";
+    EXPECT_FALSE(fartherApartThan(needle, needle, 0));
+    // Random pairs: whenever it says apart, the exact distance agrees.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    auto point = [&] { return Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random)); };
+    int apart = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const TriangleVertices s{point(), point(), point()};
+        const Eigen::Vector3d shift = 0.5 * point();
+        const TriangleVertices t{point() + shift, point() + shift, point() + shift};
+        const double distance = 0.1 * std::abs(coordinate(random));
+        Eigen::Vector3d p, q;
+        if (fartherApartThan(s, t, distance)) {
+            ++apart;
+            EXPECT_GT(triangleDistance(s, t, p, q), distance) << i;
+        }
+    }
+    EXPECT_GT(apart, 1000);
 }
 
 TEST(ContactGraph, DefaultDelta)

@@ -4,6 +4,7 @@
 
 #include "unbolt/gpu/scene.h"
 #include "unbolt/gpu/task_control.h"
+#include "unbolt/gpu/triangle_geometry.h"
 
 #include <cstdint>
 #include <span>
@@ -12,7 +13,10 @@
 namespace unbolt::gpu {
 
 struct ContactOptions {
-    double delta = 0;                  // contact tolerance (absolute)
+    // Contact tolerance (absolute) between the surfaces as modelled: a pair whose geometries
+    // came already eroded (Scene::alreadyEroded, e_A and e_B) is allowed δ + e_A + e_B, since
+    // their copies lie that much further apart than the parts they stand for (pairDelta()).
+    double delta = 0;
     double facingCosine = -0.5;        // triangle pairs count when n_A·n_B ≤ this
     double normalClusterAngle = 0.02;  // radians: normals closer than this merge
 };
@@ -45,6 +49,18 @@ std::vector<std::uint32_t> localBlockers(const ContactGraph& graph, std::span<co
 
 // The default δ: 2ε plus 1e-4 of the assembly diagonal.
 double defaultContactDelta(double epsilon, double assemblyDiagonal);
+
+// True when one triangle's vertices all lie more than `distance` (and a margin for rounding) on
+// one side of the other's plane, so that the triangles are surely farther apart than that: a
+// cheap test that spares the exact distance or intersection test (triangle_geometry.h) for
+// most candidate pairs of the contact search and the overlap check, without changing them.
+bool fartherApartThan(const TriangleVertices& s, const TriangleVertices& t, double distance);
+// The distance fartherApartThan() proves, less its margin: > 0 also proves that they do not
+// intersect (−∞ where neither plane separates them).
+double planeGap(const TriangleVertices& s, const TriangleVertices& t);
+
+// The tolerance the contact graph allows parts a and b (see ContactOptions::delta).
+double pairDelta(const Scene& scene, const ContactOptions& options, std::uint32_t a, std::uint32_t b);
 
 ContactGraph buildContactGraph(const Scene& scene, const ContactOptions& options, TaskControl* control = nullptr);
 
