@@ -5,6 +5,8 @@
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/gpu/blocking_engine.h"
+#include "unbolt/gpu/large_buffer.h"
+#include "unbolt/gpu/thread_pool.h"
 
 #include <cmath>
 #include <cstdio>
@@ -239,11 +241,12 @@ int runBlocking(const std::vector<std::string>& arguments)
         const gpu::StoreSizes sizes = model.store.sizes();
         std::fprintf(stderr,
                      "done: %s (%.2f s: preparation %.2f, catalog %.2f, contacts %.2f, sampling %.2f, longest entry "
-                     "%.2f (%s primitives), memory waits %.1f thread-s; store: broad %sB in %zu pairs, dense %sB, "
-                     "depth %sB, dual %sB)\n",
+                     "%.2f (%s primitives), memory waits %.1f thread-s, %u cores, big buffers reused %zu times; store: "
+                     "broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
                      c.label.c_str(), s.secondsTotal, s.secondsPreparation, s.secondsCatalog, s.secondsContacts,
                      s.secondsSampling, s.longestEntrySeconds, formatCount(double(s.longestEntryPrimitives)).c_str(),
-                     s.threadSecondsMemoryWait, formatCount(double(sizes.broad)).c_str(), model.store.storedPairs(),
+                     s.threadSecondsMemoryWait, gpu::usableCores(), gpu::reusedBlocks().reuses,
+                     formatCount(double(sizes.broad)).c_str(), model.store.storedPairs(),
                      formatCount(double(sizes.dense)).c_str(), formatCount(double(sizes.depth)).c_str(),
                      formatCount(double(sizes.dual)).c_str());
     }

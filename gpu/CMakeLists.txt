@@ -32,6 +32,7 @@ add_library(unbolt_blocking STATIC
   src/entry_sampling.cpp
   src/erosion.cpp
   src/gauss_map_index.cpp
+  src/large_buffer.cpp
   src/mesh.cpp
   src/mesh_preparation.cpp
   src/motion_queries.cpp

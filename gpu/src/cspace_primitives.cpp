@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <optional>
-#include <thread>
 
 namespace unbolt::gpu {
 namespace {
@@ -356,7 +355,7 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const PairFilter filter(a, b, k, options);
     const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
-    const unsigned threads = generatesOnThreads(a, b, options) ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+    const unsigned threads = generatesOnThreads(a, b, options) ? usableCores() : 1;
 
     const bool grouping = options.groupCoplanar;
     const PlanarTies ties = grouping ? findTies(a.planarFaces, b.planarFaces, k) : PlanarTies{};

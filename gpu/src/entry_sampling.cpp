@@ -3,6 +3,7 @@
 
 #include "ray_executor.h"
 
+#include "unbolt/gpu/large_buffer.h"
 #include "unbolt/gpu/primitive_bvh.h"
 #include "unbolt/gpu/thread_pool.h"
 
@@ -427,6 +428,10 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
                            PreprocessStatistics& stats, TaskControl* control)
 {
     const std::vector<PairList> groups = inputs.catalog.pairsByEntry();
+    // The entries' big buffers are handed from one entry to the next, and go when sampling ends.
+    struct ReleaseBlocksAtEnd {
+        ~ReleaseBlocksAtEnd() { releaseReusedBlocks(); }
+    } releaseBlocksAtEnd;
     Stage stage(inputs, control, groups.size(), backend, store, stats);
     // The entries that take longest to generate first, so that they do not trail at the end.
     std::vector<std::uint32_t> order(groups.size());

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <thread>
 #include <utility>
 
 namespace unbolt::gpu {
@@ -235,7 +234,7 @@ struct BuildPlan {
     std::uint32_t subtreeItems;
 
     BuildPlan(std::size_t primitives, std::size_t parallelAbove)
-        : threads(primitives > parallelAbove ? std::max(1u, std::thread::hardware_concurrency()) : 1),
+        : threads(primitives > parallelAbove ? usableCores() : 1),
           subtreeItems(std::uint32_t(primitives > parallelAbove ? primitives / kSubtreesPerTree : primitives))
     {
     }

@@ -3,9 +3,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <exception>
+#include <fstream>
 #include <mutex>
+#include <string>
 #include <system_error>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace unbolt::gpu {
 
@@ -49,12 +56,79 @@ void runChunks(detail::ChunkJob& job)
     t_insideParallelFor = wasInside;
 }
 
+std::optional<unsigned long long> parsedNumber(std::string_view text)
+{
+    unsigned long long value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size())
+        return std::nullopt;
+    return value;
+}
+
+std::string firstLineOf(const std::string& path)
+{
+    std::ifstream file(path);
+    std::string line;
+    std::getline(file, line);
+    return line;
+}
+
+#ifdef __linux__
+// The cgroup v2 quota of this process's own group, else of the root the container sees, else the
+// cgroup v1 CFS quota.
+std::optional<unsigned> coresAllowedByCgroup()
+{
+    std::ifstream groups("/proc/self/cgroup");
+    for (std::string line; std::getline(groups, line);) {
+        if (line.rfind("0::", 0) == 0) {
+            if (const auto cores = coresAllowedByQuota(firstLineOf("/sys/fs/cgroup" + line.substr(3) + "/cpu.max")))
+                return cores;
+        }
+    }
+    if (const auto cores = coresAllowedByQuota(firstLineOf("/sys/fs/cgroup/cpu.max")))
+        return cores;
+    const std::string quota = firstLineOf("/sys/fs/cgroup/cpu/cpu.cfs_quota_us");
+    const std::string period = firstLineOf("/sys/fs/cgroup/cpu/cpu.cfs_period_us");
+    if (quota.empty() || quota[0] == '-')  // -1: no quota
+        return std::nullopt;
+    return coresAllowedByQuota(quota + " " + period);
+}
+#endif
+
 }  // namespace
+
+std::optional<unsigned> coresAllowedByQuota(std::string_view cpuMax)
+{
+    const std::size_t space = cpuMax.find(' ');
+    if (space == std::string_view::npos)
+        return std::nullopt;
+    const auto quota = parsedNumber(cpuMax.substr(0, space));
+    const auto period = parsedNumber(cpuMax.substr(space + 1));
+    if (!quota || !period || *quota == 0 || *period == 0)
+        return std::nullopt;  // "max": no quota
+    return unsigned(std::min<unsigned long long>((*quota + *period - 1) / *period, 1u << 16));
+}
+
+unsigned usableCores()
+{
+    static const unsigned cores = [] {
+        unsigned count = std::max(1u, std::thread::hardware_concurrency());
+#ifdef __linux__
+        cpu_set_t mask;
+        if (sched_getaffinity(0, sizeof mask, &mask) == 0)
+            count = std::min(count, unsigned(std::max(1, CPU_COUNT(&mask))));
+        if (const auto quota = coresAllowedByCgroup())
+            count = std::min(count, std::max(1u, *quota));
+#endif
+        return count;
+    }();
+    return cores;
+}
 
 ThreadPool::ThreadPool(unsigned threads)
 {
     if (threads == 0)
-        threads = std::max(1u, std::thread::hardware_concurrency());
+        threads = usableCores();
     for (unsigned i = 1; i < threads; ++i)
         m_workers.emplace_back([this] { workerLoop(); });
 }

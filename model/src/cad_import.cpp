@@ -5,6 +5,8 @@
 
 #include "import_support.h"
 
+#include "unbolt/gpu/thread_pool.h"
+
 #include <BRepBndLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
@@ -641,7 +643,7 @@ void tessellateAll(std::vector<Prototype>& prototypes, const QString& path, cons
             done.notify_one();
         }
     };
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned cores = gpu::usableCores();
     const std::size_t threadCount =
         std::min<std::size_t>(parallel.size(), options.threads > 0 ? std::size_t(options.threads) : cores);
     report();

@@ -6,6 +6,7 @@ add_executable(unbolt_blocking_tests
   contact_graph_test.cpp
   erosion_test.cpp
   mesh_preparation_test.cpp
+  large_buffer_test.cpp
   thread_pool_test.cpp
   principal_frame_test.cpp
   test_meshes.h

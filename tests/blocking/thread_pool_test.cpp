@@ -90,6 +90,20 @@ TEST(ThreadPool, CancellationStopsAndThrows)
     EXPECT_LT(done.load(), 100000);
 }
 
+TEST(UsableCores, ReadsTheCgroupQuota)
+{
+    EXPECT_EQ(coresAllowedByQuota("max 100000"), std::nullopt);
+    EXPECT_EQ(coresAllowedByQuota("1000000 100000"), 10u);
+    EXPECT_EQ(coresAllowedByQuota("150000 100000"), 2u);  // a part of a core counts as one
+    EXPECT_EQ(coresAllowedByQuota("50000 100000"), 1u);
+    EXPECT_EQ(coresAllowedByQuota(""), std::nullopt);
+    EXPECT_EQ(coresAllowedByQuota("12x 100000"), std::nullopt);
+    EXPECT_EQ(coresAllowedByQuota("100000 0"), std::nullopt);
+    EXPECT_GE(usableCores(), 1u);
+    EXPECT_LE(usableCores(), std::max(1u, std::thread::hardware_concurrency()));
+    EXPECT_EQ(ThreadPool().size(), usableCores());
+}
+
 TEST(TaskControl, ReportsProgress)
 {
     TaskControl control;

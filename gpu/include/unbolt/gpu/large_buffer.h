@@ -1,6 +1,9 @@
 // Vectors of tens of millions of primitives: on Linux their storage asks for transparent huge
 // pages, so that filling a fresh buffer takes one page fault per 2 MiB instead of one per 4 KiB
 // (on a VM the faults of an entry's primitives and tree cost a quarter of its generation time).
+// Freed big buffers are kept for the next entry up to a cap (reusedBlocks()), so that its
+// buffers need no faults at all: the kernel zeroes every fresh page, and with sixteen threads
+// filling fresh buffers at once that zeroing competes for the memory bandwidth the work needs.
 // Small buffers come from the ordinary allocator.
 #pragma once
 
@@ -11,11 +14,25 @@
 #include <utility>
 #include <vector>
 
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
-
 namespace unbolt::gpu {
+
+namespace detail {
+// A block of at least `bytes` (a multiple of 2 MiB), aligned to 2 MiB: a kept one if one fits
+// (at most twice as big), else a fresh one; nullptr if none can be had.
+void* takeHugeBlock(std::size_t bytes);
+// Keeps the block of `bytes` for reuse, or frees it when the kept blocks would exceed the cap.
+void giveHugeBlock(void* block, std::size_t bytes);
+}  // namespace detail
+
+// What the kept blocks hold now and may hold at most (an eighth of the physical memory).
+struct ReusedBlocks {
+    std::size_t keptBytes = 0;
+    std::size_t capBytes = 0;
+    std::size_t reuses = 0;  // blocks handed out again since the start
+};
+ReusedBlocks reusedBlocks();
+// Frees every kept block (the engine calls it when preprocessing ends).
+void releaseReusedBlocks();
 
 template <typename T>
 class HugePageAllocator {
@@ -35,12 +52,9 @@ public:
         const std::size_t bytes = n * sizeof(T);
         if (bytes < kHugeBytes)
             return static_cast<T*>(::operator new(bytes));
-        void* p = std::aligned_alloc(kPageBytes, roundedUp(bytes));
+        void* p = detail::takeHugeBlock(roundedUp(bytes));
         if (!p)
             throw std::bad_alloc();
-#ifdef __linux__
-        madvise(p, roundedUp(bytes), MADV_HUGEPAGE);  // advice only: without it, ordinary pages
-#endif
         return static_cast<T*>(p);
     }
 
@@ -49,7 +63,7 @@ public:
         if (n * sizeof(T) < kHugeBytes)
             ::operator delete(p);
         else
-            std::free(p);
+            detail::giveHugeBlock(p, roundedUp(n * sizeof(T)));
     }
 
     // resize() default-initialises the new elements instead of value-initialising them: the big
@@ -75,10 +89,7 @@ public:
 private:
     static constexpr std::size_t kPageBytes = std::size_t(2) << 20;
     static constexpr std::size_t kHugeBytes = 4 * kPageBytes;
-    static std::size_t roundedUp(std::size_t bytes)
-    {
-        return (bytes + kPageBytes - 1) / kPageBytes * kPageBytes;
-    }
+    static std::size_t roundedUp(std::size_t bytes) { return (bytes + kPageBytes - 1) / kPageBytes * kPageBytes; }
 };
 
 template <typename T>

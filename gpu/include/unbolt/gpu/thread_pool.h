@@ -7,6 +7,8 @@
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -16,9 +18,18 @@ namespace detail {
 struct ChunkJob;  // chunks claimed by the threads that run them
 }
 
+// The cores this process may use: the hardware threads, fewer where the CPU affinity mask or a
+// cgroup CPU quota (a container's `--cpus`) allows fewer. A pool with more threads than its quota
+// is throttled in bursts, which stalls every chunk in flight.
+unsigned usableCores();
+
+// The whole cores a cgroup quota allows, rounded up, from a cgroup v2 `cpu.max` line ("quota
+// period", or "max period" for none); nothing for no quota or a line it cannot read.
+std::optional<unsigned> coresAllowedByQuota(std::string_view cpuMax);
+
 class ThreadPool {
 public:
-    // threads = 0: one per hardware thread.
+    // threads = 0: one per usable core (usableCores()).
     explicit ThreadPool(unsigned threads = 0);
     ~ThreadPool();
     ThreadPool(const ThreadPool&) = delete;
@@ -33,7 +44,7 @@ public:
     void parallelFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body,
                      std::size_t grain = 1, TaskControl* control = nullptr);
 
-    // The process-wide pool (hardware concurrency), created on first use.
+    // The process-wide pool (usable cores), created on first use.
     static ThreadPool& shared();
 
 private:
