@@ -291,8 +291,8 @@ int runPlan(const std::vector<std::string>& arguments)
                     std::fprintf(stderr, " %u", p);
                 std::fprintf(stderr, "\n");
             }
-            for (const std::string& note : full.notes)
-                std::fprintf(stderr, "  note: %s\n", note.c_str());
+            for (const model::PlannerNote& note : full.notes)
+                std::fprintf(stderr, "  note: %s\n", note.text.c_str());
         }
         std::vector<double> fullTimes, replanTimes;
         for (int r = 0; r < repeats; ++r) {

@@ -171,8 +171,8 @@ int runStuck(const std::vector<std::string>& arguments)
     printErosionAttempts(planned->scene, planned->model);
     for (const model::PlanStep& step : result.steps)
         std::printf("step: %s\n", planner_tests::partList(step.parts).c_str());
-    for (const std::string& note : result.notes)
-        std::printf("note: %s\n", note.c_str());
+    for (const model::PlannerNote& note : result.notes)
+        std::printf("note: %s\n", note.text.c_str());
 
     Table stuck({"stuck unit", "reason", "blocked by (least-blocked motion)"});
     for (const model::StuckUnit& s : result.stuck) {

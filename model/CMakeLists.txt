@@ -67,6 +67,8 @@ add_library(unbolt_model STATIC
   src/recurrences.cpp
   src/reimport.cpp
   include/unbolt/model/reimport.h
+  src/planner_note_text.cpp
+  include/unbolt/model/planner_note_text.h
   src/sequence_json.cpp
   src/sequence_step_model.cpp
   src/split_stack.cpp

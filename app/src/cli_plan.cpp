@@ -4,6 +4,7 @@
 #include "unbolt/model/assembly_import.h"
 #include "unbolt/model/blocking_scene.h"
 #include "unbolt/model/planner.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/planning_context.h"
 #include "unbolt/model/project_statistics.h"
 #include "unbolt/model/sequence_json.h"
@@ -186,6 +187,8 @@ int runPlanCommand(const QStringList& arguments)
                             partNames(assembly, s.blockedBy));
         if (result.interlocking)
             out << tr("Interlocking group (fuse it): %1\n").arg(partNames(assembly, result.interlocking->parts));
+        for (const model::PlannerNote& note : result.notes)
+            out << tr("Note: %1\n").arg(model::plannerNoteText(note, assembly));
         out << tr("%1 steps, %2 peel rounds, %3 blocking, T_plan %4 ms\n")
                    .arg(result.steps.size())
                    .arg(result.peelRounds)

@@ -275,8 +275,8 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
     }
     for (const PartList& members : units)
         if (members.size() >= 2)
-            if (std::string notice = m_motions->limitation(members); !notice.empty())
-                result.notes.push_back(std::move(notice));
+            if (std::optional<PlannerNote> notice = m_motions->limitation(members))
+                result.notes.push_back(std::move(*notice));
     // Units with directions of their own to avoid: the common ones and theirs.
     std::vector<std::vector<ExcludedDirection>> ownExcluded(units.size());
     for (const PartExclusion& x : constraints.partExcluded) {
@@ -338,8 +338,12 @@ void Planner::planLevel(const PartList& parts, std::optional<std::uint32_t> base
     }
     if (baseUnit >= 0 && target[std::size_t(baseUnit)]) {
         target[std::size_t(baseUnit)] = 0;
-        result.notes.push_back("target part " + std::to_string(units[std::size_t(baseUnit)].front()) +
-                               " is (in the unit of) the base part and stays in place");
+        const PartList& members = units[std::size_t(baseUnit)];
+        result.notes.push_back(
+            {NoteKind::TargetIsBase,
+             "target part " + std::to_string(members.front()) + " is (in the unit of) the base part and stays in place",
+             members,
+             {}});
     }
 
     // Potential blockers: who must leave before a unit's answer can change. The cache keeps,

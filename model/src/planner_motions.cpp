@@ -595,16 +595,21 @@ std::vector<std::uint32_t> StoreUnitMotions::blockers(std::span<const std::uint3
     return list;
 }
 
-std::string StoreUnitMotions::limitation(std::span<const std::uint32_t> unit) const
+std::optional<PlannerNote> StoreUnitMotions::limitation(std::span<const std::uint32_t> unit) const
 {
     if (unit.size() < 2 || m_onDemand || !m_store->hasMotionSamples())
-        return {};
+        return std::nullopt;
     std::string parts;
     for (std::uint32_t p : unit)
         parts += (parts.empty() ? "" : ", ") + std::to_string(p);
-    return "fused group {" + parts + "} has no dense or dual samples of its own (no prepared geometry was given)" +
-           (m_store->broadSampler().sampleCount() > 0 ? ": only its members' broad samples are used"
-                                                      : " and the store has no broad samples: it cannot move");
+    const bool broad = m_store->broadSampler().sampleCount() > 0;
+    PlannerNote note;
+    note.kind = broad ? NoteKind::FusedOnlyBroad : NoteKind::FusedCannotMove;
+    note.text =
+        "fused group {" + parts + "} has no dense or dual samples of its own (no prepared geometry was given)" +
+        (broad ? ": only its members' broad samples are used" : " and the store has no broad samples: it cannot move");
+    note.parts.assign(unit.begin(), unit.end());
+    return note;
 }
 
 std::vector<gpu::PreparedGeometry> preparedGeometries(const gpu::Scene& scene,

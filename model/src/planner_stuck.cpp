@@ -7,21 +7,24 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace unbolt::model {
 namespace {
 
-constexpr std::size_t kPairsNamed = 12;  // the note names this many pairs, then counts the rest
+constexpr std::size_t kPairsNamed = 12;  // the note's text names this many pairs, then counts the rest
 
 // The note on stuck units that no sampled motion separates from one of their blockers even with
 // only the two present: they interlock, or their surfaces overlap or touch where a part could
 // not be eroded, so every direction reads blocked (the motions cannot tell these apart; the
 // preprocessing's overlap and erosion reports can). Designated motions and excluded directions
-// do not count: a pair kept together only by them is the user's doing. Empty when there are none.
-std::string inseparablePairsNote(const UnitMotions& motions, const std::vector<std::vector<std::uint32_t>>& units,
-                                 const std::vector<int>& stuckTargets, const std::map<int, std::vector<int>>& edges,
-                                 bool dual, std::size_t partCount)
+// do not count: a pair kept together only by them is the user's doing. None when there are none.
+std::optional<PlannerNote> inseparablePairsNote(const UnitMotions& motions,
+                                                const std::vector<std::vector<std::uint32_t>>& units,
+                                                const std::vector<int>& stuckTargets,
+                                                const std::map<int, std::vector<int>>& edges, bool dual,
+                                                std::size_t partCount)
 {
     const MotionRules anyMotion{nullptr, {}, dual};  // the geometry's verdict, not the constraints'
 
@@ -48,17 +51,25 @@ std::string inseparablePairsNote(const UnitMotions& motions, const std::vector<s
         }
     }
     if (pairs.empty())
-        return {};
-    std::string note = std::to_string(pairs.size()) +
-                       " pair(s) of parts cannot be separated by any sampled motion even with only the two present: "
-                       "they interlock, overlap, or touch where a part could not be eroded (see the overlapping "
-                       "pairs and the un-eroded parts); fuse them or correct the geometry:";
-    std::size_t named = 0;
-    for (auto it = pairs.begin(); it != pairs.end() && named < kPairsNamed; ++it, ++named)
-        note += " " + std::to_string(units[std::size_t(it->first)].front()) + "–" +
-                std::to_string(units[std::size_t(it->second)].front());
+        return std::nullopt;
+    PlannerNote note;
+    note.kind = NoteKind::InseparablePairs;
+    note.text = std::to_string(pairs.size()) +
+                " pair(s) of parts cannot be separated by any sampled motion even with only the two present: "
+                "they interlock, overlap, or touch where a part could not be eroded (see the overlapping "
+                "pairs and the un-eroded parts); fuse them or correct the geometry:";
+    for (const auto& [u, v] : pairs) {
+        const std::vector<std::uint32_t>&first = units[std::size_t(u)], &second = units[std::size_t(v)];
+        if (note.pairs.size() < kPairsNamed)
+            note.text += " " + std::to_string(first.front()) + "–" + std::to_string(second.front());
+        note.pairs.push_back({first, second});
+        note.parts.insert(note.parts.end(), first.begin(), first.end());
+        note.parts.insert(note.parts.end(), second.begin(), second.end());
+    }
     if (pairs.size() > kPairsNamed)
-        note += " and " + std::to_string(pairs.size() - kPairsNamed) + " more";
+        note.text += " and " + std::to_string(pairs.size() - kPairsNamed) + " more";
+    std::sort(note.parts.begin(), note.parts.end());
+    note.parts.erase(std::unique(note.parts.begin(), note.parts.end()), note.parts.end());
     return note;
 }
 
@@ -104,9 +115,9 @@ void reportStuck(const UnitMotions& motions, const std::vector<std::vector<std::
         s.parent = parent;
         result.stuck.push_back(std::move(s));
     }
-    if (std::string note = inseparablePairsNote(motions, units, stuckTargets, edges, dual, present.size());
-        !note.empty())
-        result.notes.push_back(std::move(note));
+    if (std::optional<PlannerNote> note =
+            inseparablePairsNote(motions, units, stuckTargets, edges, dual, present.size()))
+        result.notes.push_back(std::move(*note));
 
     // Tarjan's strongly connected components over the explored units.
     std::map<int, int> index, low;

@@ -153,9 +153,20 @@ std::vector<std::uint8_t> encodePlan(const PlanResult& plan)
     }
     w.putParts(plan.addedForStability);
     w.put(std::uint32_t(plan.notes.size()));
-    for (const std::string& note : plan.notes)
-        w.putString(note);
+    for (const PlannerNote& note : plan.notes)
+        w.putString(note.text);
     w.put(std::int32_t(plan.peelRounds));
+    // The notes' kinds and parts follow the rest, so that a plan saved before they were kept
+    // still reads (its notes are text only).
+    for (const PlannerNote& note : plan.notes) {
+        w.put(std::uint8_t(note.kind));
+        w.putParts(note.parts);
+        w.put(std::uint32_t(note.pairs.size()));
+        for (const InseparablePair& pair : note.pairs) {
+            w.putParts(pair.first);
+            w.putParts(pair.second);
+        }
+    }
     return w.bytes();
 }
 
@@ -203,9 +214,23 @@ PlanResult decodePlan(std::span<const std::uint8_t> bytes, std::size_t partCount
     }
     plan.addedForStability = parts(false);
     plan.notes.resize(r.takeCount(4));
-    for (std::string& note : plan.notes)
-        note = r.takeString();
+    for (PlannerNote& note : plan.notes)
+        note.text = r.takeString();
     plan.peelRounds = r.take<std::int32_t>();
+    for (PlannerNote& note : plan.notes) {
+        if (r.atEnd())
+            break;
+        const auto kind = r.take<std::uint8_t>();
+        if (kind > std::uint8_t(NoteKind::InseparablePairs))
+            throw CodecError("bad note kind");
+        note.kind = NoteKind(kind);
+        note.parts = parts(true);
+        note.pairs.resize(r.takeCount(8));
+        for (InseparablePair& pair : note.pairs) {
+            pair.first = parts(true);
+            pair.second = parts(true);
+        }
+    }
     r.expectEnd();
     return plan;
 }

@@ -53,6 +53,7 @@ public:
     std::vector<std::uint32_t> takeParts();
     std::string takeString();
     Motion takeMotion();
+    bool atEnd() const { return m_offset == m_bytes.size(); }
     void expectEnd() const;
 
 private:

@@ -3,6 +3,7 @@
 
 #include "json_values.h"
 
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/project_file.h"
 
 #include <QJsonArray>
@@ -36,6 +37,43 @@ QJsonObject motionJson(const Motion& motion)
     if (motion.sample >= 0)
         m[QStringLiteral("sample")] = qint64(motion.sample);
     return m;
+}
+
+QString noteKindName(NoteKind kind)
+{
+    switch (kind) {
+    case NoteKind::FusedOnlyBroad:
+        return QStringLiteral("fused-only-broad");
+    case NoteKind::FusedCannotMove:
+        return QStringLiteral("fused-cannot-move");
+    case NoteKind::TargetIsBase:
+        return QStringLiteral("target-is-base");
+    case NoteKind::InseparablePairs:
+        return QStringLiteral("inseparable-pairs");
+    case NoteKind::Other:
+        break;
+    }
+    return QStringLiteral("other");
+}
+
+// Each note: its kind, the sentence with the parts' names, the parts it concerns and, for
+// inseparable pairs, each pair as its two units' parts.
+QJsonArray notesJson(const Assembly& assembly, const std::vector<PlannerNote>& notes)
+{
+    QJsonArray array;
+    for (const PlannerNote& note : notes) {
+        QJsonObject n{{QStringLiteral("kind"), noteKindName(note.kind)},
+                      {QStringLiteral("text"), plannerNoteText(note, assembly)},
+                      {QStringLiteral("parts"), partsJson(note.parts)}};
+        if (!note.pairs.empty()) {
+            QJsonArray pairs;
+            for (const InseparablePair& pair : note.pairs)
+                pairs.append(QJsonArray{partsJson(pair.first), partsJson(pair.second)});
+            n[QStringLiteral("pairs")] = pairs;
+        }
+        array.append(n);
+    }
+    return array;
 }
 
 }  // namespace
@@ -94,6 +132,8 @@ QJsonObject sequenceJson(const Assembly& assembly, const PlanResult& result)
     }
     if (!result.addedForStability.empty())
         json[QStringLiteral("added_for_stability")] = partsJson(result.addedForStability);
+    if (!result.notes.empty())
+        json[QStringLiteral("notes")] = notesJson(assembly, result.notes);
     return json;
 }
 

@@ -164,6 +164,33 @@ TEST(Cli, PreprocessBlockersAndStatsOnTheContainer)
               2);
 }
 
+// plan on two interlocked links: the note that they never separate is printed and is in the
+// JSON, naming the links by name, with the pair as part indices.
+TEST(Cli, PlanPrintsAndWritesTheNotes)
+{
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("interlock.glb"));
+    const QString json = dir.filePath(QStringLiteral("sequence.json"));
+    ASSERT_EQ(cli({QStringLiteral("generate"), QStringLiteral("interlock"), QStringLiteral("-o"), model}).status, 0);
+    const CliRun plan = cli({QStringLiteral("plan"), model, QStringLiteral("--backend"), QStringLiteral("cpu"),
+                             QStringLiteral("--json"), json});
+    ASSERT_EQ(plan.status, 3) << plan.err.toStdString();  // the links are stuck
+    const QRegularExpression printed(QStringLiteral("^Note: 1 pair.*cannot be separated.*: link\\.001 – link\\.002$"),
+                                     QRegularExpression::MultilineOption);
+    EXPECT_TRUE(plan.out.contains(printed)) << plan.out.toStdString();
+
+    QFile file(json);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonArray notes = QJsonDocument::fromJson(file.readAll()).object()[QStringLiteral("notes")].toArray();
+    ASSERT_EQ(notes.size(), 1);
+    const QJsonObject note = notes[0].toObject();
+    EXPECT_EQ(note[QStringLiteral("kind")].toString(), QStringLiteral("inseparable-pairs"));
+    EXPECT_TRUE(note[QStringLiteral("text")].toString().endsWith(QStringLiteral("link.001 – link.002")))
+        << note[QStringLiteral("text")].toString().toStdString();
+    EXPECT_EQ(note[QStringLiteral("parts")].toArray(), (QJsonArray{0, 1}));
+    EXPECT_EQ(note[QStringLiteral("pairs")].toArray(), (QJsonArray{QJsonArray{QJsonArray{0}, QJsonArray{1}}}));
+}
+
 // The index of the part named `name` in the imported file (the CLI's numbering).
 QString indexOf(const unbolt::model::Assembly& assembly, const QString& name)
 {

@@ -11,6 +11,7 @@
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_list_model.h"
 #include "unbolt/model/document_commands.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/sequence_step_model.h"
 #include "unbolt/model/step_authoring.h"
 #include "unbolt/views/action_diagram_panel.h"
@@ -29,6 +30,7 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -39,6 +41,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTableView>
 #include <QTest>
 #include <QToolButton>
@@ -379,6 +382,61 @@ private Q_SLOTS:
         QVERIFY(unbolt::test::waitForPlan(*window));
         QVERIFY(!window->project()->data().sequence->interlocking ||
                 window->project()->data().sequence->interlocking->parts != group);
+    }
+
+    // The planner's note on the interlocked links reads in full, wrapped at the panel's width
+    // (a wider panel makes it shorter), names the links by name, and its "Select" selects the
+    // parts it names; the pair has a row of its own.
+    void diagnosticsWrapTheNotesAndSelectTheirParts()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "interlock");
+        QVERIFY(window);
+        const auto& notes = window->project()->data().sequence->notes;
+        const auto note = std::find_if(notes.begin(), notes.end(), [](const unbolt::model::PlannerNote& n) {
+            return n.kind == unbolt::model::NoteKind::InseparablePairs;
+        });
+        QVERIFY(note != notes.end());
+        const QString text = unbolt::model::plannerNoteText(*note, *window->assembly());
+        QVERIFY2(text.endsWith(QStringLiteral("link.001 – link.002")), qPrintable(text));
+        auto* panel = window->findChild<unbolt::views::DiagnosticsPanel*>();
+        QTreeWidget* tree = panel->treeWidget();
+        showDock(*window, "diagnosticsDock");
+        const QList<QTreeWidgetItem*> rows =
+            tree->findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
+        QCOMPARE(rows.size(), 1);
+        QTreeWidgetItem* item = rows[0];
+        QCOMPARE(item->text(1), QStringLiteral("link.001, link.002"));
+        QCOMPARE(item->childCount(), 1 + int(note->pairs.size()));
+        QTreeWidgetItem* sentence = item->child(0);
+        QCOMPARE(sentence->text(0), text);
+        QVERIFY(sentence->isFirstColumnSpanned());
+        QCOMPARE(item->child(1)->text(0), QStringLiteral("link.001 – link.002"));
+        tree->scrollToItem(sentence);
+
+        // Wrapped: the row holds every line the text needs across the panel.
+        auto rowHoldsTheText = [&] {
+            QCoreApplication::processEvents();  // the queued re-layout after a resize
+            const int margin = tree->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, tree) + 1;
+            const int width = tree->header()->length() - 3 * tree->indentation() - 2 * margin;
+            const int needed =
+                tree->fontMetrics().boundingRect(QRect(0, 0, width, 100000), Qt::TextWordWrap, text).height();
+            return needed > 2 * tree->fontMetrics().height() && tree->visualItemRect(sentence).height() >= needed;
+        };
+        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock"));
+        QVERIFY(rowHoldsTheText());
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-notes"));
+        const int tall = tree->visualItemRect(sentence).height();
+        window->resizeDocks({dock}, {dock->width() * 3 / 2}, Qt::Horizontal);
+        QTRY_VERIFY(tree->visualItemRect(sentence).height() < tall);
+        QVERIFY(rowHoldsTheText());
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-notes-wide"));
+
+        window->partSelection()->clear();
+        auto* select = tree->itemWidget(item, 2)->findChild<QToolButton*>();
+        QVERIFY(select);
+        select->click();
+        QCOMPARE(window->partSelection()->selected(), note->parts);
     }
 
     void statisticsShowTheTableOneColumns()

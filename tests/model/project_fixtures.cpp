@@ -66,7 +66,8 @@ ProjectData richContainer()
     plan.stuck.push_back({{n - 2}, {0, 1}, StuckReason::Blocked, CandidateMotion{up, {0}}, -1});
     plan.interlocking = InterlockingGroup{{n - 2, 0}, true};
     plan.addedForStability = {3};
-    plan.notes = {"a note", ""};
+    plan.notes = {{NoteKind::Other, "a note", {}, {}},
+                  {NoteKind::InseparablePairs, "", {0, 1, n - 1}, {{{0}, {n - 1}}, {{1}, {n - 1}}}}};
     plan.peelRounds = 4;
     d.sequence = plan;
     d.annotations[{n - 1}] = {QStringLiteral("Lift the lid"), QStringLiteral("Mind the hinge.\nTwo hands.")};

@@ -5,6 +5,7 @@
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/model/example_assembly.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/sequence_json.h"
 
 #include <QJsonArray>
@@ -152,6 +153,38 @@ TEST(Planner, CanBeCancelled)
     gpu::TaskControl control;
     control.requestCancel();
     EXPECT_THROW(e.planner->plan({}, &control), gpu::Cancelled);
+}
+
+// The note on pairs that never separate names the parts by name, the first twelve pairs and
+// then a count; the JSON carries it with the pairs as part lists.
+TEST(SequenceJson, NotesNameThePartsByName)
+{
+    model::Assembly assembly;
+    for (int p = 0; p < 30; ++p) {
+        model::Part part;
+        part.name = QStringLiteral("link %1").arg(p);
+        assembly.parts.push_back(part);
+    }
+    model::PlannerNote note{model::NoteKind::InseparablePairs, "14 pair(s) …", {}, {}};
+    for (std::uint32_t p = 0; p < 28; p += 2)
+        note.pairs.push_back({{p}, {p + 1}});
+    note.pairs.back().second.push_back(29);  // a fused unit: named "link 27 + link 29"
+    const QString text = model::plannerNoteText(note, assembly);
+    EXPECT_TRUE(text.startsWith(QStringLiteral("14 pair"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral(": link 0 – link 1; link 2 – link 3;"))) << text.toStdString();
+    EXPECT_TRUE(text.endsWith(QStringLiteral("link 22 – link 23 and 2 more"))) << text.toStdString();
+    EXPECT_EQ(model::pairNames(note.pairs.back(), assembly), QStringLiteral("link 26 – link 27 + link 29"));
+
+    model::PlanResult r;
+    r.notes = {note, {model::NoteKind::Other, "an old note", {}, {}}};
+    const QJsonArray notes = model::sequenceJson(assembly, r)[QStringLiteral("notes")].toArray();
+    ASSERT_EQ(notes.size(), 2);
+    EXPECT_EQ(notes[0].toObject()[QStringLiteral("text")].toString(), text);
+    const QJsonArray pairs = notes[0].toObject()[QStringLiteral("pairs")].toArray();
+    ASSERT_EQ(pairs.size(), 14);
+    EXPECT_EQ(pairs[13].toArray(), (QJsonArray{QJsonArray{26}, QJsonArray{27, 29}}));
+    EXPECT_EQ(notes[1].toObject()[QStringLiteral("kind")].toString(), QStringLiteral("other"));
+    EXPECT_EQ(notes[1].toObject()[QStringLiteral("text")].toString(), QStringLiteral("an old note"));
 }
 
 TEST(SequenceJson, FollowsTheContract)

@@ -157,12 +157,15 @@ TEST(PlannerExamples, OverlappingPairIsNamedInTheNotes)
     ASSERT_EQ(r.stuck.size(), 1u) << describe(r);
     EXPECT_EQ(r.stuck[0].parts, std::vector<std::uint32_t>{1});
     EXPECT_EQ(movedParts(r), std::vector<std::uint32_t>{2});
-    const auto note = std::find_if(r.notes.begin(), r.notes.end(), [](const std::string& n) {
-        return n.find("cannot be separated by any sampled motion") != std::string::npos;
+    const auto note = std::find_if(r.notes.begin(), r.notes.end(), [](const model::PlannerNote& n) {
+        return n.kind == model::NoteKind::InseparablePairs;
     });
     ASSERT_NE(note, r.notes.end()) << describe(r);
-    EXPECT_EQ(note->substr(0, note->find(' ')), "1");
-    EXPECT_NE(note->find(" 0–1"), std::string::npos) << *note;
+    ASSERT_EQ(note->pairs.size(), 1u) << note->text;
+    EXPECT_EQ(note->pairs[0], (model::InseparablePair{{0}, {1}}));
+    EXPECT_EQ(note->parts, (std::vector<std::uint32_t>{0, 1}));
+    EXPECT_EQ(note->text.substr(0, note->text.find(' ')), "1");
+    EXPECT_NE(note->text.find(" 0–1"), std::string::npos) << note->text;
     expectValid(*e, r);
 }
 
@@ -171,8 +174,8 @@ TEST(PlannerExamples, OverlappingPairIsNamedInTheNotes)
 TEST(PlannerExamples, OnlyPairsThatNeverSeparateAreNamed)
 {
     auto named = [](const model::PlanResult& r) {
-        return std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
-            return n.find("cannot be separated by any sampled motion") != std::string::npos;
+        return std::any_of(r.notes.begin(), r.notes.end(), [](const model::PlannerNote& n) {
+            return n.kind == model::NoteKind::InseparablePairs && !n.pairs.empty();
         });
     };
     EXPECT_TRUE(named(planExample(examples::generate("interlock"))->plan()));

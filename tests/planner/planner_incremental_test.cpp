@@ -37,8 +37,8 @@ std::string fingerprint(const model::PlanResult& r)
     for (const model::KeptTogether& k : r.keptTogether)
         out << "together " << k.parent << ':' << partList(k.parts) << '\n';
     out << "added:" << partList(r.addedForStability) << "\nnotes:";
-    for (const std::string& note : r.notes)
-        out << ' ' << note;
+    for (const model::PlannerNote& note : r.notes)
+        out << ' ' << note.text;
     return out.str();
 }
 
@@ -308,7 +308,10 @@ TEST(PlannerOnDemand, ReopenedProjectsPrepareTheirGeometryAgain)
     const model::Planner limited(bare, e->model.contacts, model::partMasses(e->scene));
     const model::PlanResult r = limited.plan(c);
     ASSERT_FALSE(r.notes.empty());
-    EXPECT_NE(r.notes.front().find("no dense or dual samples of its own"), std::string::npos) << r.notes.front();
+    EXPECT_NE(r.notes.front().text.find("no dense or dual samples of its own"), std::string::npos)
+        << r.notes.front().text;
+    EXPECT_EQ(r.notes.front().kind, model::NoteKind::FusedOnlyBroad);
+    EXPECT_EQ(r.notes.front().parts, c.partitions.front());
     model::PlanConstraints path;
     model::Motion up;
     up.source = model::MotionSource::Path;

@@ -5,6 +5,7 @@
 #include "part_names.h"
 
 #include "unbolt/model/constraint_commands.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/views/part_selection.h"
 
 #include <QEvent>
@@ -12,7 +13,9 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QMessageBox>
+#include <QResizeEvent>
 #include <QStackedWidget>
+#include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -21,6 +24,54 @@
 #include <map>
 
 namespace unbolt::views {
+namespace {
+
+constexpr int kWrapRole = Qt::UserRole + 1;  // true on a spanned row whose text wraps (a planner note)
+
+// Wraps the text of the rows marked with kWrapRole at the columns' width, so that a long note
+// reads in full, and lays the rows out again when that width changes (the tree's own word
+// wrap would not know a spanned row's width).
+class WrappingDelegate : public QStyledItemDelegate {
+public:
+    explicit WrappingDelegate(QTreeWidget* tree) : QStyledItemDelegate(tree), m_tree(tree)
+    {
+        // Queued: a scroll bar that comes or goes with the new heights resizes the sections again.
+        connect(tree->header(), &QHeaderView::sectionResized, tree, &QTreeWidget::doItemsLayout, Qt::QueuedConnection);
+    }
+
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
+    {
+        if (!index.data(kWrapRole).toBool())
+            return QStyledItemDelegate::sizeHint(option, index);
+        QStyleOptionViewItem wrapped = option;
+        wrapped.rect = QRect(0, 0, std::max(1, textWidth(index)), 1);
+        return QStyledItemDelegate::sizeHint(wrapped, index);
+    }
+
+protected:
+    void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override
+    {
+        QStyledItemDelegate::initStyleOption(option, index);
+        if (index.data(kWrapRole).toBool())
+            option->features |= QStyleOptionViewItem::WrapText;
+    }
+
+private:
+    // A spanned row is as wide as the header (wider than the viewport when the panel is
+    // narrower than its columns); its text, less the indentation of its depth (the root is
+    // decorated).
+    int textWidth(const QModelIndex& index) const
+    {
+        int depth = 1;
+        for (QModelIndex up = index.parent(); up.isValid(); up = up.parent())
+            ++depth;
+        return m_tree->header()->length() - depth * m_tree->indentation();
+    }
+
+    QTreeWidget* m_tree;
+};
+
+}  // namespace
 
 DiagnosticsPanel::DiagnosticsPanel(model::Project* project, PartSelection* selection, QWidget* parent)
     : QWidget(parent), m_project(project), m_selection(selection)
@@ -39,6 +90,8 @@ DiagnosticsPanel::DiagnosticsPanel(model::Project* project, PartSelection* selec
     header->setSectionResizeMode(1, QHeaderView::Stretch);
     header->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     header->resizeSection(0, 220);
+    m_tree->setItemDelegate(new WrappingDelegate(m_tree));
+    m_tree->setVerticalScrollMode(QAbstractItemView::ScrollPerPixel);  // a wrapped note may be taller than the view
     // Double-click is the keyboard-free "Select".
     connect(m_tree, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
         std::vector<std::uint32_t> parts;
@@ -129,6 +182,45 @@ QTreeWidgetItem* DiagnosticsPanel::addEntry(QTreeWidgetItem* section, const QStr
     return item;
 }
 
+QString DiagnosticsPanel::noteTitle(model::NoteKind kind)
+{
+    switch (kind) {
+    case model::NoteKind::FusedOnlyBroad:
+        return tr("Fused group without samples");
+    case model::NoteKind::FusedCannotMove:
+        return tr("Fused group cannot move");
+    case model::NoteKind::TargetIsBase:
+        return tr("Target is the base part");
+    case model::NoteKind::InseparablePairs:
+        return tr("Inseparable pairs");
+    case model::NoteKind::Other:
+        break;
+    }
+    return QString();
+}
+
+// A note that names parts: a row with its kind, the parts and "Select", the whole sentence
+// beneath it across the panel (wrapped), and a row with "Select" for each inseparable pair.
+void DiagnosticsPanel::addNote(QTreeWidgetItem* section, const model::PlannerNote& note)
+{
+    const model::Assembly& assembly = m_project->assembly();
+    auto addSentence = [&](QTreeWidgetItem* parent) {
+        addEntry(parent, model::plannerNoteText(note, assembly), QString(), {})->setData(0, kWrapRole, true);
+    };
+    if (note.parts.empty()) {
+        addSentence(section);
+        return;
+    }
+    QTreeWidgetItem* item = addEntry(section, noteTitle(note.kind), names(note.parts), note.parts);
+    addSentence(item);
+    for (const model::InseparablePair& pair : note.pairs) {
+        std::vector<std::uint32_t> both = pair.first;
+        both.insert(both.end(), pair.second.begin(), pair.second.end());
+        addEntry(item, model::pairNames(pair, assembly), tr("no sampled motion separates them, even alone"), both);
+    }
+    item->setExpanded(true);
+}
+
 void DiagnosticsPanel::rebuild()
 {
     m_tree->clear();
@@ -201,8 +293,8 @@ void DiagnosticsPanel::rebuild()
     }
     if (d.sequence && !d.sequence->notes.empty()) {
         QTreeWidgetItem* s = addSection(tr("Planner notes"), int(d.sequence->notes.size()));
-        for (const std::string& n : d.sequence->notes)
-            addEntry(s, QString::fromStdString(n), QString(), {});
+        for (const model::PlannerNote& n : d.sequence->notes)
+            addNote(s, n);
     }
     if (m_tree->topLevelItemCount() == 0) {
         m_placeholder->setText(!d.blocking   ? tr("Nothing found at import.\nPreprocess the model to check for "

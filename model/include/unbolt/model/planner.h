@@ -114,7 +114,7 @@ struct PlanResult {
     std::vector<KeptTogether> keptTogether;         // sub-assemblies that stay whole
     std::optional<InterlockingGroup> interlocking;  // the smallest found among the stuck
     std::vector<std::uint32_t> addedForStability;   // parts the stability fixed point made targets
-    std::vector<std::string> notes;                 // constraints that were ignored, and why; pairs that never separate
+    std::vector<PlannerNote> notes;                 // constraints that were ignored, and why; pairs that never separate
     int peelRounds = 0;
     PlanStatistics statistics;
 

@@ -9,6 +9,7 @@
 #include "unbolt/gpu/blocking_store.h"
 #include "unbolt/gpu/contact_graph.h"
 #include "unbolt/gpu/motion_sampling.h"
+#include "unbolt/model/planner_note.h"
 
 #include <Eigen/Core>
 
@@ -106,12 +107,12 @@ public:
     // (sorted): the planner asks about a unit again only after one of them has left.
     virtual std::vector<std::uint32_t> potentialBlockers(std::span<const std::uint32_t> unit,
                                                          const MotionRules& rules) const = 0;
-    // One sentence when the answers about `unit` are weaker than they should be (a fused group
-    // without prepared geometry has no samples of its own), else empty.
-    virtual std::string limitation(std::span<const std::uint32_t> unit) const
+    // A note when the answers about `unit` are weaker than they should be (a fused group
+    // without prepared geometry has no samples of its own), else none.
+    virtual std::optional<PlannerNote> limitation(std::span<const std::uint32_t> unit) const
     {
         (void)unit;
-        return {};
+        return std::nullopt;
     }
 };
 
@@ -151,7 +152,7 @@ public:
                                         const std::vector<char>& present) const override;
     std::vector<std::uint32_t> potentialBlockers(std::span<const std::uint32_t> unit,
                                                  const MotionRules& rules) const override;
-    std::string limitation(std::span<const std::uint32_t> unit) const override;
+    std::optional<PlannerNote> limitation(std::span<const std::uint32_t> unit) const override;
 
     // Broad sample ids of the world axes, the most upward first (−up last).
     const std::vector<std::uint32_t>& worldAxes() const { return m_worldAxes; }

@@ -1,6 +1,6 @@
 // The sequence JSON of DESIGN.md §7 (`plan --json`): format unbolt-sequence, version 1. Fields
 // beyond the contract (motion source and sample, blockers, sub-assembly nesting, interlocking
-// group, sub-assemblies kept together) are additions that readers may ignore.
+// group, sub-assemblies kept together, the planner's notes) are additions that readers may ignore.
 #pragma once
 
 #include "unbolt/model/assembly.h"

@@ -1,9 +1,11 @@
 // The Diagnostics panel: what keeps the plan from reaching its targets and what the import
 // and preprocessing found wrong: stuck targets with their blockers, the smallest interlocking
 // group (with "Fuse these"), overlapping part pairs, thin or un-eroded parts, parts dropped
-// at import. Every entry that names parts has "Select".
+// at import, the planner's notes (in full, wrapped; inseparable pairs one by one). Every entry
+// that names parts has "Select".
 #pragma once
 
+#include "unbolt/model/planner_note.h"
 #include "unbolt/model/project.h"
 
 #include <QWidget>
@@ -37,6 +39,8 @@ private:
     QTreeWidgetItem* addEntry(QTreeWidgetItem* section, const QString& what, const QString& details,
                               const std::vector<std::uint32_t>& parts, bool fuseButton = false);
     QString names(const std::vector<std::uint32_t>& parts) const;
+    static QString noteTitle(model::NoteKind kind);
+    void addNote(QTreeWidgetItem* section, const model::PlannerNote& note);
 
     model::Project* m_project;
     PartSelection* m_selection;
