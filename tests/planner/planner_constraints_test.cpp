@@ -160,9 +160,11 @@ TEST(Planner, CanBeCancelled)
 TEST(SequenceJson, NotesNameThePartsByName)
 {
     model::Assembly assembly;
+    assembly.geometries.resize(1);  // empty: the JSON's bounding boxes need one
     for (int p = 0; p < 30; ++p) {
         model::Part part;
         part.name = QStringLiteral("link %1").arg(p);
+        part.geometry = 0;
         assembly.parts.push_back(part);
     }
     model::PlannerNote note{model::NoteKind::InseparablePairs, "14 pair(s) …", {}, {}};
