@@ -439,6 +439,49 @@ private Q_SLOTS:
         QCOMPARE(window->partSelection()->selected(), note->parts);
     }
 
+    // A note on many pairs names the first twelve by name and counts the rest; each pair has a
+    // row with "Select" for its two parts.
+    void diagnosticsListEveryInseparablePair()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        unbolt::model::Project* project = window->project();
+        unbolt::model::PlanResult plan = *project->data().sequence;
+        unbolt::model::PlannerNote note{unbolt::model::NoteKind::InseparablePairs, "14 pairs", {}, {}};
+        const auto parts = std::uint32_t(project->assembly().parts.size());
+        for (std::uint32_t a = 0; a < parts && note.pairs.size() < 14; ++a)
+            for (std::uint32_t b = a + 1; b < parts && note.pairs.size() < 14; ++b)
+                note.pairs.push_back({{a}, {b}});
+        QCOMPARE(note.pairs.size(), std::size_t(14));
+        for (const unbolt::model::InseparablePair& pair : note.pairs)
+            for (std::uint32_t p : {pair.first[0], pair.second[0]})
+                if (std::find(note.parts.begin(), note.parts.end(), p) == note.parts.end())
+                    note.parts.push_back(p);
+        std::sort(note.parts.begin(), note.parts.end());
+        plan.notes = {note};
+        project->undoStack()->push(new unbolt::model::SetSequenceCommand(project, plan));
+
+        auto* panel = window->findChild<unbolt::views::DiagnosticsPanel*>();
+        QTreeWidget* tree = panel->treeWidget();
+        showDock(*window, "diagnosticsDock");
+        const QList<QTreeWidgetItem*> rows =
+            tree->findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
+        QCOMPARE(rows.size(), 1);
+        QCOMPARE(rows[0]->childCount(), 1 + 14);
+        QVERIFY2(rows[0]->child(0)->text(0).endsWith(QStringLiteral(" and 2 more")),
+                 qPrintable(rows[0]->child(0)->text(0)));
+        tree->scrollToItem(rows[0]);
+        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock"));
+        window->resizeDocks({dock}, {500}, Qt::Vertical);
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-many-pairs"));
+
+        QTreeWidgetItem* last = rows[0]->child(14);
+        tree->itemWidget(last, 2)->findChild<QToolButton*>()->click();
+        QCOMPARE(window->partSelection()->selected(),
+                 (std::vector<std::uint32_t>{note.pairs.back().first[0], note.pairs.back().second[0]}));
+    }
+
     void statisticsShowTheTableOneColumns()
     {
         QTemporaryDir dir;
