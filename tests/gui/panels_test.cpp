@@ -78,6 +78,21 @@ void showDock(MainWindow& window, const char* name)
     QCoreApplication::processEvents();
 }
 
+// The Diagnostics panel's tree, its dock shown.
+QTreeWidget* showDiagnostics(MainWindow& window)
+{
+    showDock(window, "diagnosticsDock");
+    return window.findChild<unbolt::views::DiagnosticsPanel*>()->treeWidget();
+}
+
+// The row of the note on inseparable pairs, if there is one (and only one).
+QTreeWidgetItem* inseparablePairsRow(QTreeWidget& tree)
+{
+    const QList<QTreeWidgetItem*> rows =
+        tree.findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
+    return rows.size() == 1 ? rows[0] : nullptr;
+}
+
 class PanelsTest : public QObject {
     Q_OBJECT
 private Q_SLOTS:
@@ -399,13 +414,9 @@ private Q_SLOTS:
         QVERIFY(note != notes.end());
         const QString text = unbolt::model::plannerNoteText(*note, *window->assembly());
         QVERIFY2(text.endsWith(QStringLiteral("link.001 – link.002")), qPrintable(text));
-        auto* panel = window->findChild<unbolt::views::DiagnosticsPanel*>();
-        QTreeWidget* tree = panel->treeWidget();
-        showDock(*window, "diagnosticsDock");
-        const QList<QTreeWidgetItem*> rows =
-            tree->findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
-        QCOMPARE(rows.size(), 1);
-        QTreeWidgetItem* item = rows[0];
+        QTreeWidget* tree = showDiagnostics(*window);
+        QTreeWidgetItem* item = inseparablePairsRow(*tree);
+        QVERIFY(item);
         QCOMPARE(item->text(1), QStringLiteral("link.001, link.002"));
         QCOMPARE(item->childCount(), 1 + int(note->pairs.size()));
         QTreeWidgetItem* sentence = item->child(0);
@@ -462,21 +473,17 @@ private Q_SLOTS:
         plan.notes = {note};
         project->undoStack()->push(new unbolt::model::SetSequenceCommand(project, plan));
 
-        auto* panel = window->findChild<unbolt::views::DiagnosticsPanel*>();
-        QTreeWidget* tree = panel->treeWidget();
-        showDock(*window, "diagnosticsDock");
-        const QList<QTreeWidgetItem*> rows =
-            tree->findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
-        QCOMPARE(rows.size(), 1);
-        QCOMPARE(rows[0]->childCount(), 1 + 14);
-        QVERIFY2(rows[0]->child(0)->text(0).endsWith(QStringLiteral(" and 2 more")),
-                 qPrintable(rows[0]->child(0)->text(0)));
-        tree->scrollToItem(rows[0]);
+        QTreeWidget* tree = showDiagnostics(*window);
+        QTreeWidgetItem* item = inseparablePairsRow(*tree);
+        QVERIFY(item);
+        QCOMPARE(item->childCount(), 1 + 14);
+        QVERIFY2(item->child(0)->text(0).endsWith(QStringLiteral(" and 2 more")), qPrintable(item->child(0)->text(0)));
+        tree->scrollToItem(item);
         auto* dock = window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock"));
         window->resizeDocks({dock}, {500}, Qt::Vertical);
         saveScreenshot(*dock, QStringLiteral("panel-diagnostics-many-pairs"));
 
-        QTreeWidgetItem* last = rows[0]->child(14);
+        QTreeWidgetItem* last = item->child(14);
         tree->itemWidget(last, 2)->findChild<QToolButton*>()->click();
         QCOMPARE(window->partSelection()->selected(),
                  (std::vector<std::uint32_t>{note.pairs.back().first[0], note.pairs.back().second[0]}));
