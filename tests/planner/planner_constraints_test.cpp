@@ -2,6 +2,7 @@
 // fused group moves together and is then taken apart), the planner is deterministic and
 // cancellable, and the sequence JSON follows DESIGN.md §7.
 #include "planned_example.h"
+#include "project_codec.h"
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/model/example_assembly.h"
@@ -187,6 +188,33 @@ TEST(SequenceJson, NotesNameThePartsByName)
     EXPECT_EQ(pairs[13].toArray(), (QJsonArray{QJsonArray{26}, QJsonArray{27, 29}}));
     EXPECT_EQ(notes[1].toObject()[QStringLiteral("kind")].toString(), QStringLiteral("other"));
     EXPECT_EQ(notes[1].toObject()[QStringLiteral("text")].toString(), QStringLiteral("an old note"));
+}
+
+// The project file keeps a plan's notes whole (kinds, parts, pairs); a plan saved before notes
+// had kinds (its notes' texts and nothing after the peel rounds) reads with notes of text only.
+TEST(PlanCodec, NotesKeepTheirPartsAndOlderPlansReadAsText)
+{
+    model::PlanResult plan;
+    plan.notes = {{model::NoteKind::InseparablePairs, "2 pair(s)", {0, 1, 2, 3}, {{{0}, {1, 2}}, {{1, 2}, {3}}}},
+                  {model::NoteKind::TargetIsBase, "target part 4", {4}, {}}};
+    plan.peelRounds = 3;
+    const std::vector<std::uint8_t> bytes = model::codec::encodePlan(plan);
+    EXPECT_EQ(model::codec::decodePlan(bytes, 5).notes, plan.notes);
+
+    // What the kinds and parts add at the end: per note its kind, parts and pairs.
+    std::size_t added = 0;
+    for (const model::PlannerNote& note : plan.notes) {
+        added += 1 + 4 + 4 * note.parts.size() + 4;
+        for (const model::InseparablePair& pair : note.pairs)
+            added += 8 + 4 * (pair.first.size() + pair.second.size());
+    }
+    const std::vector<std::uint8_t> older(bytes.begin(), bytes.end() - std::ptrdiff_t(added));
+    const model::PlanResult read = model::codec::decodePlan(older, 5);
+    ASSERT_EQ(read.notes.size(), 2u);
+    EXPECT_EQ(read.notes[0], (model::PlannerNote{model::NoteKind::Other, "2 pair(s)", {}, {}}));
+    EXPECT_EQ(read.notes[1].text, "target part 4");
+    EXPECT_EQ(read.peelRounds, 3);
+    EXPECT_THROW(model::codec::decodePlan(bytes, 4), model::codec::CodecError);  // part 4 out of range
 }
 
 TEST(SequenceJson, FollowsTheContract)
