@@ -11,6 +11,7 @@
 #include "unbolt/model/constraint_commands.h"
 #include "unbolt/model/constraint_list_model.h"
 #include "unbolt/model/document_commands.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/sequence_step_model.h"
 #include "unbolt/model/step_authoring.h"
 #include "unbolt/views/action_diagram_panel.h"
@@ -29,6 +30,7 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -39,6 +41,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTableView>
 #include <QTest>
 #include <QToolButton>
@@ -73,6 +76,21 @@ void showDock(MainWindow& window, const char* name)
     dock->show();
     dock->raise();
     QCoreApplication::processEvents();
+}
+
+// The Diagnostics panel's tree, its dock shown.
+QTreeWidget* showDiagnostics(MainWindow& window)
+{
+    showDock(window, "diagnosticsDock");
+    return window.findChild<unbolt::views::DiagnosticsPanel*>()->treeWidget();
+}
+
+// The row of the note on inseparable pairs, if there is one (and only one).
+QTreeWidgetItem* inseparablePairsRow(QTreeWidget& tree)
+{
+    const QList<QTreeWidgetItem*> rows =
+        tree.findItems(QStringLiteral("Inseparable pairs"), Qt::MatchExactly | Qt::MatchRecursive);
+    return rows.size() == 1 ? rows[0] : nullptr;
 }
 
 class PanelsTest : public QObject {
@@ -379,6 +397,96 @@ private Q_SLOTS:
         QVERIFY(unbolt::test::waitForPlan(*window));
         QVERIFY(!window->project()->data().sequence->interlocking ||
                 window->project()->data().sequence->interlocking->parts != group);
+    }
+
+    // The planner's note on the interlocked links reads in full, wrapped at the panel's width
+    // (a wider panel makes it shorter), names the links by name, and its "Select" selects the
+    // parts it names; the pair has a row of its own.
+    void diagnosticsWrapTheNotesAndSelectTheirParts()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "interlock");
+        QVERIFY(window);
+        const auto& notes = window->project()->data().sequence->notes;
+        const auto note = std::find_if(notes.begin(), notes.end(), [](const unbolt::model::PlannerNote& n) {
+            return n.kind == unbolt::model::NoteKind::InseparablePairs;
+        });
+        QVERIFY(note != notes.end());
+        const QString text = unbolt::model::plannerNoteText(*note, *window->assembly());
+        QVERIFY2(text.endsWith(QStringLiteral("link.001 – link.002")), qPrintable(text));
+        QTreeWidget* tree = showDiagnostics(*window);
+        QTreeWidgetItem* item = inseparablePairsRow(*tree);
+        QVERIFY(item);
+        QCOMPARE(item->text(1), QStringLiteral("link.001, link.002"));
+        QCOMPARE(item->childCount(), 1 + int(note->pairs.size()));
+        QTreeWidgetItem* sentence = item->child(0);
+        QCOMPARE(sentence->text(0), text);
+        QVERIFY(sentence->isFirstColumnSpanned());
+        QCOMPARE(item->child(1)->text(0), QStringLiteral("link.001 – link.002"));
+        tree->scrollToItem(sentence);
+
+        // Wrapped: the row holds every line the text needs across the panel.
+        auto rowHoldsTheText = [&] {
+            QCoreApplication::processEvents();  // the queued re-layout after a resize
+            const int margin = tree->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, tree) + 1;
+            const int width = tree->header()->length() - 3 * tree->indentation() - 2 * margin;
+            const int needed =
+                tree->fontMetrics().boundingRect(QRect(0, 0, width, 100000), Qt::TextWordWrap, text).height();
+            return needed > 2 * tree->fontMetrics().height() && tree->visualItemRect(sentence).height() >= needed;
+        };
+        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock"));
+        QVERIFY(rowHoldsTheText());
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-notes"));
+        const int tall = tree->visualItemRect(sentence).height();
+        window->resizeDocks({dock}, {dock->width() * 3 / 2}, Qt::Horizontal);
+        QTRY_VERIFY(tree->visualItemRect(sentence).height() < tall);
+        QVERIFY(rowHoldsTheText());
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-notes-wide"));
+
+        window->partSelection()->clear();
+        auto* select = tree->itemWidget(item, 2)->findChild<QToolButton*>();
+        QVERIFY(select);
+        select->click();
+        QCOMPARE(window->partSelection()->selected(), note->parts);
+    }
+
+    // A note on many pairs names the first twelve by name and counts the rest; each pair has a
+    // row with "Select" for its two parts.
+    void diagnosticsListEveryInseparablePair()
+    {
+        QTemporaryDir dir;
+        auto window = plannedWindow(dir, "press");
+        QVERIFY(window);
+        unbolt::model::Project* project = window->project();
+        unbolt::model::PlanResult plan = *project->data().sequence;
+        unbolt::model::PlannerNote note{unbolt::model::NoteKind::InseparablePairs, "14 pairs", {}, {}};
+        const auto parts = std::uint32_t(project->assembly().parts.size());
+        for (std::uint32_t a = 0; a < parts && note.pairs.size() < 14; ++a)
+            for (std::uint32_t b = a + 1; b < parts && note.pairs.size() < 14; ++b)
+                note.pairs.push_back({{a}, {b}});
+        QCOMPARE(note.pairs.size(), std::size_t(14));
+        for (const unbolt::model::InseparablePair& pair : note.pairs)
+            for (std::uint32_t p : {pair.first[0], pair.second[0]})
+                if (std::find(note.parts.begin(), note.parts.end(), p) == note.parts.end())
+                    note.parts.push_back(p);
+        std::sort(note.parts.begin(), note.parts.end());
+        plan.notes = {note};
+        project->undoStack()->push(new unbolt::model::SetSequenceCommand(project, plan));
+
+        QTreeWidget* tree = showDiagnostics(*window);
+        QTreeWidgetItem* item = inseparablePairsRow(*tree);
+        QVERIFY(item);
+        QCOMPARE(item->childCount(), 1 + 14);
+        QVERIFY2(item->child(0)->text(0).endsWith(QStringLiteral(" and 2 more")), qPrintable(item->child(0)->text(0)));
+        tree->scrollToItem(item);
+        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("diagnosticsDock"));
+        window->resizeDocks({dock}, {500}, Qt::Vertical);
+        saveScreenshot(*dock, QStringLiteral("panel-diagnostics-many-pairs"));
+
+        QTreeWidgetItem* last = item->child(14);
+        tree->itemWidget(last, 2)->findChild<QToolButton*>()->click();
+        QCOMPARE(window->partSelection()->selected(),
+                 (std::vector<std::uint32_t>{note.pairs.back().first[0], note.pairs.back().second[0]}));
     }
 
     void statisticsShowTheTableOneColumns()

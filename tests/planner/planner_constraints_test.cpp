@@ -2,9 +2,11 @@
 // fused group moves together and is then taken apart), the planner is deterministic and
 // cancellable, and the sequence JSON follows DESIGN.md §7.
 #include "planned_example.h"
+#include "project_codec.h"
 
 #include "unbolt/examples/generators.h"
 #include "unbolt/model/example_assembly.h"
+#include "unbolt/model/planner_note_text.h"
 #include "unbolt/model/sequence_json.h"
 
 #include <QJsonArray>
@@ -152,6 +154,67 @@ TEST(Planner, CanBeCancelled)
     gpu::TaskControl control;
     control.requestCancel();
     EXPECT_THROW(e.planner->plan({}, &control), gpu::Cancelled);
+}
+
+// The note on pairs that never separate names the parts by name, the first twelve pairs and
+// then a count; the JSON carries it with the pairs as part lists.
+TEST(SequenceJson, NotesNameThePartsByName)
+{
+    model::Assembly assembly;
+    assembly.geometries.resize(1);  // empty: the JSON's bounding boxes need one
+    for (int p = 0; p < 30; ++p) {
+        model::Part part;
+        part.name = QStringLiteral("link %1").arg(p);
+        part.geometry = 0;
+        assembly.parts.push_back(part);
+    }
+    model::PlannerNote note{model::NoteKind::InseparablePairs, "14 pair(s) …", {}, {}};
+    for (std::uint32_t p = 0; p < 28; p += 2)
+        note.pairs.push_back({{p}, {p + 1}});
+    note.pairs.back().second.push_back(29);  // a fused unit: named "link 27 + link 29"
+    const QString text = model::plannerNoteText(note, assembly);
+    EXPECT_TRUE(text.startsWith(QStringLiteral("14 pair"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral(": link 0 – link 1; link 2 – link 3;"))) << text.toStdString();
+    EXPECT_TRUE(text.endsWith(QStringLiteral("link 22 – link 23 and 2 more"))) << text.toStdString();
+    EXPECT_EQ(model::pairNames(note.pairs.back(), assembly), QStringLiteral("link 26 – link 27 + link 29"));
+
+    model::PlanResult r;
+    r.notes = {note, {model::NoteKind::Other, "an old note", {}, {}}};
+    const QJsonArray notes = model::sequenceJson(assembly, r)[QStringLiteral("notes")].toArray();
+    ASSERT_EQ(notes.size(), 2);
+    EXPECT_EQ(notes[0].toObject()[QStringLiteral("text")].toString(), text);
+    const QJsonArray pairs = notes[0].toObject()[QStringLiteral("pairs")].toArray();
+    ASSERT_EQ(pairs.size(), 14);
+    EXPECT_EQ(pairs[13].toArray(), (QJsonArray{QJsonArray{26}, QJsonArray{27, 29}}));
+    EXPECT_EQ(notes[1].toObject()[QStringLiteral("kind")].toString(), QStringLiteral("other"));
+    EXPECT_EQ(notes[1].toObject()[QStringLiteral("text")].toString(), QStringLiteral("an old note"));
+}
+
+// The project file keeps a plan's notes whole (kinds, parts, pairs); a plan saved before notes
+// had kinds (its notes' texts and nothing after the peel rounds) reads with notes of text only.
+TEST(PlanCodec, NotesKeepTheirPartsAndOlderPlansReadAsText)
+{
+    model::PlanResult plan;
+    plan.notes = {{model::NoteKind::InseparablePairs, "2 pair(s)", {0, 1, 2, 3}, {{{0}, {1, 2}}, {{1, 2}, {3}}}},
+                  {model::NoteKind::TargetIsBase, "target part 4", {4}, {}}};
+    plan.peelRounds = 3;
+    const std::vector<std::uint8_t> bytes = model::codec::encodePlan(plan);
+    EXPECT_EQ(model::codec::decodePlan(bytes, 5).notes, plan.notes);
+
+    // What the kinds and parts add at the end: per note its kind, parts and pairs.
+    std::size_t added = 0;
+    for (const model::PlannerNote& note : plan.notes) {
+        added += 1 + 4 + 4 * note.parts.size() + 4;
+        for (const model::InseparablePair& pair : note.pairs)
+            added += 8 + 4 * (pair.first.size() + pair.second.size());
+    }
+    const std::vector<std::uint8_t> older(bytes.begin(), bytes.end() - std::ptrdiff_t(added));
+    const model::PlanResult read = model::codec::decodePlan(older, 5);
+    ASSERT_EQ(read.notes.size(), 2u);
+    EXPECT_EQ(read.notes[0], (model::PlannerNote{model::NoteKind::Other, "2 pair(s)", {}, {}}));
+    EXPECT_EQ(read.notes[1].text, "target part 4");
+    EXPECT_EQ(read.peelRounds, 3);
+    EXPECT_THROW(model::codec::decodePlan(bytes, 4), model::codec::CodecError);  // part 4 out of range
 }
 
 TEST(SequenceJson, FollowsTheContract)
