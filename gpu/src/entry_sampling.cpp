@@ -34,6 +34,12 @@ constexpr std::size_t kBatchConeSamples = std::size_t(1) << 24;
 // Pairs per chunk of an entry: enough for several full batches, few enough that a tower of
 // identical parts still spreads over every worker.
 constexpr std::size_t kPairsPerChunk = 2048;
+// An entry of several chunks is built by the first of them while the workers holding the others
+// wait for its tree: above this many feature pairs it generates, and builds a tree above this
+// many primitives, on threads of its own, onto the cores of those waiting workers (the same
+// primitives, and trees that answer the same, as one thread builds).
+constexpr double kSharedEntryParallelCandidates = 1e6;
+constexpr std::size_t kSharedEntryParallelPrimitives = std::size_t(1) << 16;
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -310,12 +316,16 @@ private:
                 m_in.settings.bigEntriesAtOnce > 0 && generatesOnThreads(m_ga, m_gb, m_in.settings.primitives);
             if (big)
                 m_stage.bigGenerations.take(1, m_stage.control);
+            const bool othersWait = m_pairCount > kPairsPerChunk;
+            PrimitiveOptions options = m_in.settings.primitives;
+            if (othersWait)
+                options.parallelCandidates = std::min(options.parallelCandidates, kSharedEntryParallelCandidates);
             EntryPrimitives primitives;
             try {
-                primitives =
-                    generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, m_in.settings.primitives, takeShare);
+                primitives = generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, options, takeShare);
                 const BvhBuild build = treeFor(primitives.primitives.size(), m_pairCount);
-                work.bvh.emplace(std::move(primitives.primitives), build);
+                work.bvh.emplace(std::move(primitives.primitives), build,
+                                 othersWait ? kSharedEntryParallelPrimitives : PrimitiveBvh::kParallelAbove);
             } catch (...) {
                 if (work.memoryShare > 0)
                     m_stage.largeEntries.give(work.memoryShare);
