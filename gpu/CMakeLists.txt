@@ -31,6 +31,7 @@ add_library(unbolt_blocking STATIC
   src/direction_samplers.cpp
   src/entry_sampling.cpp
   src/erosion.cpp
+  src/inward_simplification.cpp
   src/gauss_map_index.cpp
   src/mesh.cpp
   src/mesh_preparation.cpp

@@ -49,8 +49,6 @@ add_library(unbolt_model STATIC
   src/official_order.cpp
   src/open_part_closing.cpp
   src/open_part_closing.h
-  src/inward_simplification.cpp
-  src/inward_simplification.h
   include/unbolt/model/official_order.h
   src/volumetric_repair.h
   src/json_values.h

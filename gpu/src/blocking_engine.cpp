@@ -5,6 +5,7 @@
 #include "pair_sampling.h"
 
 #include "unbolt/gpu/contact_graph.h"
+#include "unbolt/gpu/inward_simplification.h"
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/primitive_bvh.h"
 #include "unbolt/gpu/thread_pool.h"
@@ -69,6 +70,33 @@ std::optional<double> overlapDepth(const Scene& scene, const std::vector<Prepare
     return depth + 2 * epsilon;
 }
 
+// The ε steps erodeGeometry tries, largest first.
+std::vector<double> erosionSteps(const TriangleMesh& mesh, double epsilon, const ErosionDefaults& defaults)
+{
+    std::vector<double> steps;
+    for (double e = std::min(epsilon, epsilonCap(mesh, defaults)); steps.size() < 4; e *= 0.5)
+        steps.push_back(e);
+    const double own = ownEpsilon(mesh, defaults);
+    if (own > 0 && own < steps.back())
+        steps.push_back(own);
+    return steps;
+}
+
+// The mesh the per-vertex offset is applied to: the geometry, or its inward simplification.
+std::optional<TriangleMesh> erosionInput(const TriangleMesh& mesh, double simplification)
+{
+    if (simplification <= 0)
+        return mesh;
+    return simplifiedWithoutNewCrossings(mesh, simplification);
+}
+
+PreparedGeometry prepareEroded(const TriangleMesh& mesh, const TriangleMesh& input, double epsilon)
+{
+    PreparedGeometry prepared = prepareGeometry(input, true, epsilon);
+    prepared.frame = principalFrame(mesh);  // the part's axes, not its simplification's
+    return prepared;
+}
+
 }  // namespace
 
 PreparedGeometry prepareAsReported(const Scene& scene, const GeometryReport& report)
@@ -78,9 +106,14 @@ PreparedGeometry prepareAsReported(const Scene& scene, const GeometryReport& rep
     PreparedGeometry prepared;
     switch (report.status) {
     case ErosionStatus::Eroded:
-        prepared = prepareGeometry(mesh, true, alreadyEroded > 0 ? 0.0 : report.epsilon);
-        if (alreadyEroded > 0)
+        if (alreadyEroded > 0) {
+            prepared = prepareGeometry(mesh, true, 0.0);
             prepared.erosion.epsilon = alreadyEroded;
+        } else if (const std::optional<TriangleMesh> input = erosionInput(mesh, report.simplification)) {
+            prepared = prepareEroded(mesh, *input, report.epsilon);
+        } else {  // a report from elsewhere: what it stands for cannot be rebuilt
+            prepared = prepareGeometry(mesh, true, 0.0);
+        }
         break;
     case ErosionStatus::NeedsVolumetricRepair:
         prepared = prepareGeometry(mesh, false, 0);
@@ -109,23 +142,39 @@ GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double 
         prepared = prepareAsReported(scene, report);
         return report;
     }
-    double e = std::min(epsilon, epsilonCap(mesh, defaults));
-    for (int attempt = 0; attempt < 4; ++attempt, e *= 0.5) {
-        prepared = prepareGeometry(mesh, true, e);
-        if (prepared.erosion.status == ErosionStatus::Eroded)
-            break;
+    const std::vector<double> steps = erosionSteps(mesh, epsilon, defaults);
+    // The offset folds where fillets and tessellation are finer than ε: at each ε, largest first
+    // (it absorbs the most modelling overlap), the part itself, then its inward simplification by
+    // the largest step, which removes that detail and adds at most its bound to the deviation.
+    const double simplification = steps.front();
+    std::optional<std::optional<TriangleMesh>> simplified;  // made once, when first needed
+    for (const double e : steps) {
+        prepared = prepareEroded(mesh, mesh, e);
+        if (prepared.erosion.status == ErosionStatus::Eroded) {
+            report.epsilon = e;
+            if (report.thin)
+                report.problem = "thinner than 2ε: eroded by " + std::to_string(e) + " instead";
+            return report;
+        }
         report.thin = report.thin || prepared.erosion.thinnerThanTwoEpsilon;
         report.problem = prepared.erosion.problem;
+        if (!simplified)
+            simplified = erosionInput(mesh, simplification);
+        if (!*simplified)
+            continue;
+        PreparedGeometry fallback = prepareEroded(mesh, **simplified, e);
+        if (fallback.erosion.status == ErosionStatus::Eroded) {
+            prepared = std::move(fallback);
+            report.epsilon = e;
+            report.simplification = simplification;
+            report.problem = "the offset folds on the part itself: eroded by " + std::to_string(e) +
+                             " after an inward simplification by " + std::to_string(simplification);
+            return report;
+        }
     }
-    report.epsilon = e;
-    report.status = prepared.erosion.status;
-    if (report.status != ErosionStatus::Eroded) {
-        report.status = ErosionStatus::Failed;
-        report.epsilon = 0;
-        prepared = prepareAsReported(scene, report);
-    } else if (report.thin) {
-        report.problem = "thinner than 2ε: eroded by " + std::to_string(e) + " instead";
-    }
+    report.status = ErosionStatus::Failed;
+    report.epsilon = 0;
+    prepared = prepareAsReported(scene, report);
     return report;
 }
 

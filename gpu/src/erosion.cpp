@@ -40,6 +40,17 @@ bool feasible(const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d
     return true;
 }
 
+// Faces within the plane tolerance of a vertex's plane share its offset only approximately: a
+// long miter moves them a hair less than ε. Lengthening d by that hair keeps every face ≥ ε.
+Eigen::Vector3d scaledToEveryFace(const Eigen::Vector3d& d, const std::vector<Eigen::Vector3d>& normals,
+                                  const std::vector<std::uint32_t>& faces, double epsilon)
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t t : faces)
+        least = std::min(least, -normals[t].dot(d));
+    return least > 0 && least < epsilon * (1 - 1e-9) ? Eigen::Vector3d(d * (epsilon / least)) : d;
+}
+
 }  // namespace
 
 bool miteredDisplacement(const std::vector<Eigen::Vector3d>& normals, double epsilon, Eigen::Vector3d& d)
@@ -197,8 +208,8 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
                 average += p;
             d = average.norm() > 0 ? Eigen::Vector3d(-epsilon * average.normalized()) : Eigen::Vector3d::Zero();
         }
-        displacement[v] = d;
-        result.mesh.vertices[v] += d;
+        displacement[v] = scaledToEveryFace(d, normals, incident[v], epsilon);
+        result.mesh.vertices[v] += displacement[v];
     }
 
     // Verify: each face plane moved at least ε at each of its vertices, nothing turned over.
@@ -311,10 +322,51 @@ double defaultEpsilon(double assemblyDiagonal, const std::vector<const TriangleM
     return std::max(defaults.relativeToDiagonal * assemblyDiagonal, defaults.sagittaFactor * sagitta);
 }
 
+double wallThickness(const TriangleMesh& closed, double percentile)
+{
+    // Enough rays for a robust percentile; big meshes are sampled evenly by index.
+    constexpr std::size_t kMaximumRays = 4096;
+    const std::size_t stride = std::max<std::size_t>(1, closed.triangles.size() / kMaximumRays);
+    const TriangleBvh bvh(closed);
+    const double diagonal = boundingBox(closed).diagonal();
+    std::vector<std::pair<double, double>> samples;  // distance across, face area
+    double totalArea = 0;
+    for (std::size_t t = 0; t < closed.triangles.size(); t += stride) {
+        const Eigen::Vector3d area = triangleAreaVector(closed, closed.triangles[t]);
+        if (!(area.norm() > 0))
+            continue;
+        const TriangleVertices v = bvh.triangle(std::uint32_t(t));
+        const Eigen::Vector3d inward = -area.normalized();
+        // Start a hair inside so that the face itself is not the hit.
+        const Eigen::Vector3d origin = (v.a + v.b + v.c) / 3 + 1e-9 * diagonal * inward;
+        const double across = bvh.raycast(origin, inward, 2 * diagonal);
+        if (across > 0) {
+            samples.emplace_back(across + 1e-9 * diagonal, area.norm());
+            totalArea += area.norm();
+        }
+    }
+    if (samples.empty())
+        return std::numeric_limits<double>::infinity();
+    std::sort(samples.begin(), samples.end());
+    double below = 0;
+    for (const auto& [across, area] : samples) {
+        below += area;
+        if (below >= percentile * totalArea)
+            return across;
+    }
+    return samples.back().first;
+}
+
 double epsilonCap(const TriangleMesh& mesh, const ErosionDefaults& defaults)
 {
     const PrincipalFrame frame = principalFrame(mesh);
-    return defaults.partCapFraction * frame.extent().minCoeff();
+    return std::min(defaults.partCapFraction * frame.extent().minCoeff(),
+                    defaults.wallCapFraction * wallThickness(mesh, defaults.wallPercentile));
+}
+
+double ownEpsilon(const TriangleMesh& mesh, const ErosionDefaults& defaults)
+{
+    return defaults.sagittaFactor * tessellationSagitta(mesh, defaults.curvedAngleLimit);
 }
 
 }  // namespace unbolt::gpu

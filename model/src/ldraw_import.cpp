@@ -6,8 +6,8 @@
 #include "ldraw_import.h"
 
 #include "import_support.h"
-#include "inward_simplification.h"
 #include "ldraw_library.h"
+#include "unbolt/gpu/inward_simplification.h"
 #include "volumetric_repair.h"
 
 #include <Eigen/Geometry>
@@ -162,7 +162,7 @@ void simplifyClosing(Closing& closing, double voxels)
     if (!(voxels > 0))
         return;
     std::optional<gpu::TriangleMesh> simplified =
-        simplifiedWithoutNewCrossings(closing.closed.mesh, voxels * closing.repair.voxelSize);
+        gpu::simplifiedWithoutNewCrossings(closing.closed.mesh, voxels * closing.repair.voxelSize);
     if (simplified && simplified->triangles.size() < closing.closed.mesh.triangles.size())
         closing.closed.mesh = std::move(*simplified);
 }

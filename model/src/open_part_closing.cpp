@@ -3,7 +3,7 @@
 #include "open_part_closing.h"
 
 #include "import_support.h"
-#include "inward_simplification.h"
+#include "unbolt/gpu/inward_simplification.h"
 #include "volumetric_repair.h"
 
 #include "unbolt/gpu/triangle_bvh.h"
@@ -109,7 +109,7 @@ void simplifyWithinBound(const gpu::TriangleMesh& open, OpenPartClosing& closing
     const gpu::TriangleMesh repaired = closing.mesh;
     for (const double voxels : kSimplificationVoxels) {
         std::optional<gpu::TriangleMesh> simplified =
-            simplifiedWithoutNewCrossings(repaired, voxels * closing.voxelSize);
+            gpu::simplifiedWithoutNewCrossings(repaired, voxels * closing.voxelSize);
         if (!simplified || simplified->triangles.size() >= closing.mesh.triangles.size())
             continue;
         const double deviation = sampledHausdorffDistance(open, *simplified, closing.voxelSize / 2);

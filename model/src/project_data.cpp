@@ -165,7 +165,7 @@ bool sameBlocking(const BlockingData& a, const BlockingData& b)
     for (std::size_t i = 0; i < a.geometryReports.size(); ++i) {
         const gpu::GeometryReport &x = a.geometryReports[i], &y = b.geometryReports[i];
         if (x.geometry != y.geometry || x.epsilon != y.epsilon || x.status != y.status || x.thin != y.thin ||
-            x.problem != y.problem)
+            x.problem != y.problem || x.simplification != y.simplification)
             return false;
     }
     return true;

@@ -505,7 +505,8 @@ void writeBlocking(Database& db, const ProjectData& data, std::size_t storeChunk
                                        {QStringLiteral("epsilon"), number(r.epsilon)},
                                        {QStringLiteral("status"), int(r.status)},
                                        {QStringLiteral("thin"), r.thin},
-                                       {QStringLiteral("problem"), QString::fromStdString(r.problem)}});
+                                       {QStringLiteral("problem"), QString::fromStdString(r.problem)},
+                                       {QStringLiteral("simplification"), number(r.simplification)}});
         QJsonArray overlaps;
         for (const gpu::OverlapReport& o : b.overlaps)
             overlaps.append(QJsonArray{qint64(o.a), qint64(o.b), number(o.depth)});
@@ -871,7 +872,9 @@ void readBlocking(Database& db, ProjectData& data)
                                      r[QStringLiteral("epsilon")].toString().toDouble(),
                                      gpu::ErosionStatus(r[QStringLiteral("status")].toInt()),
                                      r[QStringLiteral("thin")].toBool(),
-                                     r[QStringLiteral("problem")].toString().toStdString()});
+                                     r[QStringLiteral("problem")].toString().toStdString(),
+                                     // absent in projects saved before the fallback: 0
+                                     r[QStringLiteral("simplification")].toString().toDouble()});
     }
     for (const QJsonValue& v : reports[QStringLiteral("overlaps")].toArray()) {
         const QJsonArray o = v.toArray();

@@ -5,6 +5,7 @@ add_executable(unbolt_blocking_tests
   catalog_test.cpp
   contact_graph_test.cpp
   erosion_test.cpp
+  part_erosion_test.cpp
   mesh_preparation_test.cpp
   thread_pool_test.cpp
   principal_frame_test.cpp

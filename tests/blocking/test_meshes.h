@@ -4,6 +4,7 @@
 
 #include "unbolt/gpu/blocking_engine.h"
 #include "unbolt/gpu/mesh.h"
+#include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/scene.h"
 
 #include <cmath>
@@ -84,6 +85,33 @@ inline TriangleMesh unwelded(const TriangleMesh& mesh)
         out.triangles.push_back({base, base + 1, base + 2});
     }
     return out;
+}
+
+// The box [0, 10] × [0, 10] × [0, 2] with a rivet head on its +x side: a pyramid 0.02 wide and
+// 0.01 high, much finer than ε, as CAD tessellation of small features is.
+inline TriangleMesh boxWithARivet()
+{
+    TriangleMesh mesh = box({0, 0, 0}, {10, 10, 2});
+    // The +x face (vertices 1, 3, 5, 7 of test::box) as a ring around the rivet's base.
+    std::erase_if(mesh.triangles, [&](const Triangle& t) {
+        return mesh.vertices[t[0]].x() == 10 && mesh.vertices[t[1]].x() == 10 && mesh.vertices[t[2]].x() == 10;
+    });
+    const auto add = [&](double x, double y, double z) {
+        mesh.vertices.emplace_back(x, y, z);
+        return std::uint32_t(mesh.vertices.size() - 1);
+    };
+    const double w = 0.01;
+    const std::uint32_t base[4] = {add(10, 5 - w, 1 - w), add(10, 5 + w, 1 - w), add(10, 5 + w, 1 + w),
+                                   add(10, 5 - w, 1 + w)};
+    const std::uint32_t apex = add(10.01, 5, 1);
+    const std::uint32_t corners[4] = {1, 3, 7, 5};  // (10,0,0) (10,10,0) (10,10,2) (10,0,2)
+    for (int k = 0; k < 4; ++k) {
+        const std::uint32_t a = corners[k], b = corners[(k + 1) % 4], p = base[k], q = base[(k + 1) % 4];
+        mesh.triangles.push_back({a, b, q});
+        mesh.triangles.push_back({a, q, p});
+        mesh.triangles.push_back({p, q, apex});
+    }
+    return prepareMesh(mesh).mesh;
 }
 
 }  // namespace unbolt::gpu::test

@@ -6,8 +6,8 @@
 #include "test_files.h"
 #include "test_meshes.h"
 
-#include "../../model/src/inward_simplification.h"
 #include "../../model/src/open_part_closing.h"
+#include "unbolt/gpu/inward_simplification.h"
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/triangle_bvh.h"
 #include "unbolt/model/assembly_import.h"
@@ -178,7 +178,7 @@ TEST(InwardSimplification, ATiledBoxKeepsItsShapeWithFewTriangles)
 {
     const gpu::TriangleMesh tiled = gpu::prepareMesh(tiledBox({6, 4, 2}, 16)).mesh;
     ASSERT_TRUE(gpu::isClosedManifold(tiled));
-    const gpu::TriangleMesh simplified = detail::simplifyInward(tiled, 0.01);
+    const gpu::TriangleMesh simplified = gpu::simplifyInward(tiled, 0.01);
     EXPECT_TRUE(gpu::isClosedManifold(simplified));
     EXPECT_LE(simplified.triangles.size(), 60u) << "of " << tiled.triangles.size();
     EXPECT_NEAR(gpu::signedVolume(simplified), 48, 1e-9);
@@ -193,9 +193,9 @@ TEST(InwardSimplification, ATorusOnlyShrinks)
     const gpu::TriangleMesh original = torus();
     ASSERT_TRUE(gpu::isClosedManifold(original));
     ASSERT_GT(gpu::signedVolume(original), 0) << "outward";
-    const gpu::TriangleMesh simplified = detail::simplifyInward(original, 0.1);
+    const gpu::TriangleMesh simplified = gpu::simplifyInward(original, 0.1);
     EXPECT_TRUE(gpu::isClosedManifold(simplified));
-    EXPECT_TRUE(detail::selfIntersections(simplified).empty());
+    EXPECT_TRUE(gpu::selfIntersections(simplified).empty());
     EXPECT_LT(simplified.triangles.size(), original.triangles.size() / 2) << simplified.triangles.size();
     EXPECT_LT(gpu::signedVolume(simplified), gpu::signedVolume(original));
     const gpu::TriangleBvh tree(original);
@@ -300,7 +300,7 @@ TEST(OpenPartClosing, AnOpenTiledBoxGetsACheaperCopyInsideItsBox)
     const Assembly assembly = importedGltf(dir, {tiled, housing()});
     const Geometry& geometry = assembly.geometries[0];
     const gpu::TriangleMesh& closed = expectClosedWithinBound(geometry);
-    EXPECT_TRUE(detail::selfIntersections(closed).empty());
+    EXPECT_TRUE(gpu::selfIntersections(closed).empty());
     EXPECT_LT(closed.triangles.size(), geometry.mesh.triangles.size() / 4)
         << closed.triangles.size() << " of " << geometry.mesh.triangles.size();
     const gpu::BoundingBox box = gpu::boundingBox(closed), original = gpu::boundingBox(geometry.mesh);

@@ -87,6 +87,19 @@ TEST(ProjectFile, SaveAndReopenGiveTheSameProject)
     EXPECT_TRUE(sameProject(bare, readProjectFile(path)));
 }
 
+TEST(ProjectFile, AnErosionAfterAnInwardSimplificationIsKept)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.unbolt"));
+    ProjectData original = test::richContainer();
+    ASSERT_FALSE(original.blocking->geometryReports.empty());
+    original.blocking->geometryReports[0].simplification = 0.25;  // how erodeGeometry rebuilds it
+    writeProjectFile(path, original);
+    const ProjectData reopened = readProjectFile(path);
+    EXPECT_EQ(reopened.blocking->geometryReports[0].simplification, 0.25);
+    EXPECT_TRUE(sameProject(original, reopened));
+}
+
 TEST(ProjectFile, AnOrdinarySaveKeepsTheStoredBlockingData)
 {
     QTemporaryDir dir;

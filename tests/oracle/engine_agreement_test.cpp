@@ -1,6 +1,7 @@
 // The engine's broad blocking against the exact oracle (issue 5, DESIGN.md §3–§4): random rigid
 // placements of non-convex parts, nearly touching pairs (2ε gaps after erosion), sub-assemblies
 // of the press example; filtered = unfiltered primitives; catalog on = off.
+#include "../blocking/test_meshes.h"
 #include "agreement.h"
 #include "shapes.h"
 
@@ -276,6 +277,29 @@ TEST(EngineAgreesWithOracle, PressSubassemblies)
     if (scenes.empty())
         GTEST_SKIP() << "press example not available: " << unavailable;
     expectAllKindsOfSamples(scenes, false);
+}
+
+// Two parts whose detail is finer than ε (the per-vertex offset folds on their rivets), one on
+// the other: eroded after their inward simplification, they slide apart along the face they
+// touch on, and the store agrees with the oracle on the eroded solids.
+TEST(EngineAgreesWithOracle, PartsErodedAfterSimplificationSlideApart)
+{
+    gpu::Scene scene;
+    scene.geometries.push_back(gpu::test::boxWithARivet());
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 0}});
+    scene.parts.push_back({0, Eigen::Matrix3d::Identity(), {0, 0, 2}});  // resting on the first
+    const NamedScene named{"riveted boxes", scene, settingsFor(11, 0.1)};
+    expectAgreement(named);
+    const gpu::BlockingModel model = gpu::preprocess(scene, named.settings);
+    ASSERT_EQ(model.geometryReports.size(), 1u);
+    EXPECT_EQ(model.geometryReports[0].status, gpu::ErosionStatus::Eroded);
+    EXPECT_GT(model.geometryReports[0].simplification, 0.0);
+    const gpu::CubeMapSampler& sampler = model.store.broadSampler();
+    EXPECT_TRUE(model.store.broadBlocked(1, 0, sampler.nearest({0, 0, -1})));
+    for (const Eigen::Vector3d& along : {Eigen::Vector3d(1, 0.05, 0.02), Eigen::Vector3d(-0.05, 1, 0.02)}) {
+        EXPECT_FALSE(model.store.broadBlocked(1, 0, sampler.nearest(along)));
+        EXPECT_FALSE(model.store.broadBlocked(0, 1, sampler.nearest(-along)));
+    }
 }
 
 // The press as generated, less its two largest meshes (head, long cap screws) to keep the time

@@ -68,6 +68,10 @@ struct GeometryReport {
     ErosionStatus status = ErosionStatus::Eroded;
     bool thin = false;  // thinner than 2ε at the assembly's ε
     std::string problem;
+    // > 0: the per-vertex offset folded on the geometry itself, so it was eroded after an inward
+    // simplification within this bound (simplifiedWithoutNewCrossings): the eroded mesh lies at
+    // least `epsilon` inside the part and within about `epsilon + simplification` of it.
+    double simplification = 0;
 };
 
 struct PreprocessStatistics {
@@ -118,9 +122,11 @@ struct BlockingModel {
 BlockingModel preprocess(const Scene& scene, const BlockingSettings& settings, TaskControl* control = nullptr);
 
 // Preprocessing's preparation of geometry `geometry` of `scene` (DESIGN.md §2): a closed one is
-// eroded by ε (capped per part, halved up to three times where the offset fails, left uneroded
-// where it still does); one the scene says is already eroded is taken as it is, with that
-// erosion recorded and no attempt; an open one is not eroded.
+// eroded per vertex by the largest ε that works of ε (capped per part by epsilonCap), halved up
+// to three times, and the part's own need (ownEpsilon) where that is smaller still; where the
+// offset folds at all of them, its inward simplification is eroded at the same steps; where that
+// fails too it is left uneroded. One the scene says is already eroded is taken as it is, with
+// that erosion recorded and no attempt; an open one is not eroded.
 GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double epsilon,
                              const ErosionDefaults& defaults, PreparedGeometry& prepared);
 

@@ -64,6 +64,8 @@ struct ErosionDefaults {
     double sagittaFactor = 1.5;
     double curvedAngleLimit = 0.6;  // radians: sharper edges are features, not tessellation
     double partCapFraction = 0.1;   // ε of a part ≤ this fraction of its smallest extent
+    double wallCapFraction = 0.25;  // … and ≤ this fraction of its wall thickness
+    double wallPercentile = 0.05;   // the share of the surface (by area) allowed to be thinner
 };
 
 // Largest sagitta estimate chord·θ/8 over edges whose dihedral angle θ is below the limit,
@@ -74,7 +76,18 @@ double tessellationSagitta(const TriangleMesh& mesh, double curvedAngleLimit);
 double defaultEpsilon(double assemblyDiagonal, const std::vector<const TriangleMesh*>& geometries,
                       const ErosionDefaults& defaults = {});
 
-// The per-part cap: the fraction of the geometry's smallest principal extent.
+// The distance across the solid below which `percentile` of the surface lies (by area),
+// measured from face centres along the inward normal to the surface beyond: the thickness of a
+// housing's walls, which its principal extents do not see. Infinity when no ray meets the mesh.
+// `closed`: a closed, outward-oriented mesh (prepareMesh).
+double wallThickness(const TriangleMesh& closed, double percentile);
+
+// The per-part cap: the fractions of the geometry's smallest principal extent and of its wall
+// thickness, whichever is smaller (so that the eroded walls keep half their thickness).
 double epsilonCap(const TriangleMesh& mesh, const ErosionDefaults& defaults = {});
+
+// The ε a part's own tessellation needs (factor × its sagitta): a pin and a hole of equal nominal
+// size overlap by the concave side's sagitta, which that side's erosion must cover.
+double ownEpsilon(const TriangleMesh& mesh, const ErosionDefaults& defaults = {});
 
 }  // namespace unbolt::gpu

@@ -1,5 +1,5 @@
 // Inward simplification by half-edge collapses (inward_simplification.h).
-#include "inward_simplification.h"
+#include "unbolt/gpu/inward_simplification.h"
 
 #include "unbolt/gpu/mesh_preparation.h"
 #include "unbolt/gpu/triangle_bvh.h"
@@ -11,7 +11,7 @@
 #include <queue>
 #include <set>
 
-namespace unbolt::model::detail {
+namespace unbolt::gpu {
 namespace {
 
 // A collapse may move the surface outward by this share of the deviation bound: the repair's
@@ -38,7 +38,7 @@ double quadricError(const Quadric& q, const Eigen::Vector3d& p)
     return h.dot(q * h);
 }
 
-bool contains(const gpu::Triangle& t, std::uint32_t v)
+bool contains(const Triangle& t, std::uint32_t v)
 {
     return t[0] == v || t[1] == v || t[2] == v;
 }
@@ -46,7 +46,7 @@ bool contains(const gpu::Triangle& t, std::uint32_t v)
 // A triangle by its corners in a fixed order, to find it in another mesh.
 using Corners = std::array<double, 9>;
 
-Corners corners(const gpu::TriangleMesh& mesh, const gpu::Triangle& t)
+Corners corners(const TriangleMesh& mesh, const Triangle& t)
 {
     std::array<std::array<double, 3>, 3> points;
     for (int k = 0; k < 3; ++k)
@@ -58,9 +58,9 @@ Corners corners(const gpu::TriangleMesh& mesh, const gpu::Triangle& t)
     return out;
 }
 
-gpu::BoundingBox triangleBox(const gpu::TriangleVertices& t)
+BoundingBox triangleBox(const TriangleVertices& t)
 {
-    gpu::BoundingBox box;
+    BoundingBox box;
     box.extend(t.a);
     box.extend(t.b);
     box.extend(t.c);
@@ -69,7 +69,7 @@ gpu::BoundingBox triangleBox(const gpu::TriangleVertices& t)
 
 class InwardSimplifier {
 public:
-    InwardSimplifier(const gpu::TriangleMesh& mesh, double maximumDeviation, const std::vector<char>& locked)
+    InwardSimplifier(const TriangleMesh& mesh, double maximumDeviation, const std::vector<char>& locked)
         : m_points(mesh.vertices), m_locked(locked), m_triangles(mesh.triangles), m_trianglesOf(mesh.vertices.size()),
           m_quadrics(mesh.vertices.size(), Quadric::Zero()), m_stamps(mesh.vertices.size(), 0),
           m_limit(maximumDeviation * maximumDeviation), m_tolerance(kOutwardTolerance * maximumDeviation),
@@ -100,9 +100,9 @@ public:
         }
     }
 
-    gpu::TriangleMesh result() const
+    TriangleMesh result() const
     {
-        gpu::TriangleMesh mesh;
+        TriangleMesh mesh;
         std::vector<std::uint32_t> index(m_points.size(), 0);
         for (std::uint32_t v = 0; v < m_points.size(); ++v)
             if (!m_trianglesOf[v].empty()) {
@@ -114,7 +114,7 @@ public:
             for (const std::uint32_t t : around)
                 if (!seen[t]) {
                     seen[t] = 1;
-                    const gpu::Triangle& tri = m_triangles[t];
+                    const Triangle& tri = m_triangles[t];
                     mesh.triangles.push_back({index[tri[0]], index[tri[1]], index[tri[2]]});
                 }
         return mesh;
@@ -128,7 +128,7 @@ private:
         bool operator>(const Collapse& other) const { return cost > other.cost; }
     };
 
-    Eigen::Vector3d faceNormal(const gpu::Triangle& t) const
+    Eigen::Vector3d faceNormal(const Triangle& t) const
     {
         return (m_points[t[1]] - m_points[t[0]]).cross(m_points[t[2]] - m_points[t[0]]).normalized();
     }
@@ -176,7 +176,7 @@ private:
     {
         const Eigen::Vector3d& target = m_points[to];
         for (const std::uint32_t t : m_trianglesOf[from]) {
-            gpu::Triangle moved = m_triangles[t];
+            Triangle moved = m_triangles[t];
             if (contains(moved, to))
                 continue;
             const Eigen::Vector3d before = faceNormal(moved);
@@ -209,7 +209,7 @@ private:
     void collapse(std::uint32_t from, std::uint32_t to)
     {
         for (const std::uint32_t t : m_trianglesOf[from]) {
-            gpu::Triangle& tri = m_triangles[t];
+            Triangle& tri = m_triangles[t];
             if (contains(tri, to)) {
                 for (const std::uint32_t v : tri)
                     if (v != from)
@@ -236,7 +236,7 @@ private:
 
     std::vector<Eigen::Vector3d> m_points;
     const std::vector<char>& m_locked;
-    std::vector<gpu::Triangle> m_triangles;
+    std::vector<Triangle> m_triangles;
     std::vector<std::vector<std::uint32_t>> m_trianglesOf;  // vertex → its live faces
     std::vector<Quadric> m_quadrics;
     std::vector<std::uint32_t> m_stamps;  // bumped when a vertex's faces change
@@ -248,34 +248,33 @@ private:
 
 }  // namespace
 
-gpu::TriangleMesh simplifyInward(const gpu::TriangleMesh& closed, double maximumDeviation,
-                                 const std::vector<char>& locked)
+TriangleMesh simplifyInward(const TriangleMesh& closed, double maximumDeviation, const std::vector<char>& locked)
 {
     InwardSimplifier simplifier(closed, maximumDeviation, locked);
     simplifier.run();
     return simplifier.result();
 }
 
-std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, const gpu::TriangleMesh& before)
+std::vector<BoundingBox> selfIntersections(const TriangleMesh& mesh, const TriangleMesh& before)
 {
     std::set<Corners> earlier;
-    for (const gpu::Triangle& t : before.triangles)
+    for (const Triangle& t : before.triangles)
         earlier.insert(corners(before, t));
-    const auto isEarlier = [&](const gpu::Triangle& t) { return earlier.count(corners(mesh, t)) > 0; };
-    const gpu::TriangleBvh bvh(mesh);
-    std::vector<gpu::BoundingBox> crossings;
+    const auto isEarlier = [&](const Triangle& t) { return earlier.count(corners(mesh, t)) > 0; };
+    const TriangleBvh bvh(mesh);
+    std::vector<BoundingBox> crossings;
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-        const gpu::TriangleVertices a = bvh.triangle(t);
-        const gpu::BoundingBox box = triangleBox(a);
+        const TriangleVertices a = bvh.triangle(t);
+        const BoundingBox box = triangleBox(a);
         bvh.forEachOverlapping(box, [&](std::uint32_t other) {
             if (other <= t)
                 return;
             for (const std::uint32_t x : mesh.triangles[t])
                 if (contains(mesh.triangles[other], x))
                     return;  // neighbours meet by construction
-            const gpu::TriangleVertices b = bvh.triangle(other);
-            if (gpu::trianglesIntersect(a, b) && !(isEarlier(mesh.triangles[t]) && isEarlier(mesh.triangles[other]))) {
-                gpu::BoundingBox both = box;
+            const TriangleVertices b = bvh.triangle(other);
+            if (trianglesIntersect(a, b) && !(isEarlier(mesh.triangles[t]) && isEarlier(mesh.triangles[other]))) {
+                BoundingBox both = box;
                 both.extend(triangleBox(b).min);
                 both.extend(triangleBox(b).max);
                 crossings.push_back(both);
@@ -285,18 +284,18 @@ std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, c
     return crossings;
 }
 
-std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation)
+std::optional<TriangleMesh> simplifiedWithoutNewCrossings(const TriangleMesh& mesh, double deviation)
 {
     std::vector<char> locked(mesh.vertices.size(), 0);
     for (int round = 1; round <= kCrossingRounds; ++round) {
-        gpu::PreparedMesh simplified = gpu::prepareMesh(simplifyInward(mesh, deviation, locked));
+        PreparedMesh simplified = prepareMesh(simplifyInward(mesh, deviation, locked));
         if (!simplified.report.closed)
             return std::nullopt;
-        const std::vector<gpu::BoundingBox> crossings = selfIntersections(simplified.mesh, mesh);
+        const std::vector<BoundingBox> crossings = selfIntersections(simplified.mesh, mesh);
         if (crossings.empty())
             return std::move(simplified.mesh);
         const Eigen::Vector3d margin = Eigen::Vector3d::Constant((round - 1) * deviation);
-        for (const gpu::BoundingBox& box : crossings)
+        for (const BoundingBox& box : crossings)
             for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
                 if ((mesh.vertices[v].array() >= (box.min - margin).array()).all() &&
                     (mesh.vertices[v].array() <= (box.max + margin).array()).all())
@@ -305,4 +304,4 @@ std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::Triang
     return std::nullopt;
 }
 
-}  // namespace unbolt::model::detail
+}  // namespace unbolt::gpu

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace unbolt::model::detail {
+namespace unbolt::gpu {
 
 // `closed`: a closed, outward-oriented, manifold mesh. Collapses in the order of their quadric
 // error (unweighted planes of the faces merged into a vertex) while it stays within
@@ -20,17 +20,16 @@ namespace unbolt::model::detail {
 // collapse turns a face by more than 60° or breaks the manifold. Flat regions become a few
 // big triangles, concave edges keep their vertices. `locked` (empty, or a flag per vertex): the
 // vertices that stay.
-gpu::TriangleMesh simplifyInward(const gpu::TriangleMesh& closed, double maximumDeviation,
-                                 const std::vector<char>& locked = {});
+TriangleMesh simplifyInward(const TriangleMesh& closed, double maximumDeviation, const std::vector<char>& locked = {});
 
 // Boxes around the pairs of non-adjacent triangles of `mesh` that cross, leaving out pairs whose
 // two triangles (by their corners) are in `before` too: a simplification must not add any.
-std::vector<gpu::BoundingBox> selfIntersections(const gpu::TriangleMesh& mesh, const gpu::TriangleMesh& before = {});
+std::vector<BoundingBox> selfIntersections(const TriangleMesh& mesh, const TriangleMesh& before = {});
 
 // The inward simplification of `mesh` by `deviation`, without crossing faces that `mesh` does
 // not have: a collapse keeps the surface inside itself only locally, so across a wall thinner
 // than `deviation` it can cut through the other side. The vertices around such crossings stay,
 // and the rest is simplified again. Nothing where the result is not closed.
-std::optional<gpu::TriangleMesh> simplifiedWithoutNewCrossings(const gpu::TriangleMesh& mesh, double deviation);
+std::optional<TriangleMesh> simplifiedWithoutNewCrossings(const TriangleMesh& mesh, double deviation);
 
-}  // namespace unbolt::model::detail
+}  // namespace unbolt::gpu
