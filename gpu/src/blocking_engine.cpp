@@ -154,6 +154,9 @@ GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double 
             report.epsilon = e;
             if (report.thin)
                 report.problem = "thinner than 2ε: eroded by " + std::to_string(e) + " instead";
+            if (const std::size_t kept = prepared.erosion.infeasibleVertices; kept > 0)
+                report.problem = std::to_string(kept) + " vertices with no inward offset kept in place (eroded by " +
+                                 std::to_string(e) + " elsewhere)";
             return report;
         }
         report.thin = report.thin || prepared.erosion.thinnerThanTwoEpsilon;

@@ -191,6 +191,7 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
     const double cosTolerance = std::cos(options.planeAngleTolerance);
     std::vector<Eigen::Vector3d> displacement(mesh.vertices.size(), Eigen::Vector3d::Zero());
     std::vector<Eigen::Vector3d> planes;
+    std::vector<char> kept(mesh.vertices.size(), 0);
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
         planes.clear();
         for (std::uint32_t t : incident[v]) {
@@ -202,11 +203,11 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
         }
         Eigen::Vector3d d;
         if (!miteredDisplacement(planes, epsilon, d)) {
+            // A saddle with no inward move: any move would go outward of one of its faces, so
+            // it stays, and its faces move less than ε there (but never outward).
             ++report.infeasibleVertices;
-            Eigen::Vector3d average = Eigen::Vector3d::Zero();
-            for (const Eigen::Vector3d& p : planes)
-                average += p;
-            d = average.norm() > 0 ? Eigen::Vector3d(-epsilon * average.normalized()) : Eigen::Vector3d::Zero();
+            kept[v] = 1;
+            continue;
         }
         displacement[v] = scaledToEveryFace(d, normals, incident[v], epsilon);
         result.mesh.vertices[v] += displacement[v];
@@ -216,10 +217,13 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
     report.minimumFaceOffset = std::numeric_limits<double>::infinity();
     for (std::uint32_t t = 0; t < triangleCount; ++t) {
         double least = std::numeric_limits<double>::infinity();
-        for (std::uint32_t v : mesh.triangles[t])
+        bool atKeptVertex = false;
+        for (std::uint32_t v : mesh.triangles[t]) {
             least = std::min(least, -normals[t].dot(displacement[v]));
+            atKeptVertex = atKeptVertex || kept[v];
+        }
         report.minimumFaceOffset = std::min(report.minimumFaceOffset, least);
-        if (least < epsilon * (1 - 1e-6))
+        if (least < epsilon * (1 - 1e-6) && !atKeptVertex)
             ++report.facesBelowEpsilon;
         if (triangleAreaVector(result.mesh, mesh.triangles[t]).dot(normals[t]) <= 0)
             ++report.invertedTriangles;
@@ -267,15 +271,14 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
         }
     }
     report.thinnerThanTwoEpsilon = report.invertedTriangles > 0 || report.selfIntersections > 0;
-    if (report.infeasibleVertices > 0 || report.facesBelowEpsilon > 0 || report.thinnerThanTwoEpsilon) {
+    if (report.facesBelowEpsilon > 0 || report.thinnerThanTwoEpsilon) {
         report.status = ErosionStatus::Failed;
         if (report.thinnerThanTwoEpsilon)
             report.problem = "thinner than 2ε: the offset folds over (" + std::to_string(report.invertedTriangles) +
                              " inverted triangles, " + std::to_string(report.selfIntersections) +
                              " self-intersections)";
         else
-            report.problem = std::to_string(report.infeasibleVertices) + " vertices cannot be offset, " +
-                             std::to_string(report.facesBelowEpsilon) + " faces moved less than ε";
+            report.problem = std::to_string(report.facesBelowEpsilon) + " faces moved less than ε";
     }
     return result;
 }

@@ -1,5 +1,6 @@
 // Erosion by ε (DESIGN.md §2): every vertex moves inward so that each of its distinct face
-// planes moves by at least ε (a mitered offset), then the result is verified.
+// planes moves by at least ε (a mitered offset), then the result is verified. A vertex that no
+// inward move exists for stays where it is.
 #pragma once
 
 #include "unbolt/gpu/mesh.h"
@@ -17,7 +18,7 @@ struct ErosionOptions {
 };
 
 enum class ErosionStatus {
-    Eroded,                 // verified: every face moved ≥ ε, nothing inverted or crossing
+    Eroded,                 // verified: every face moved ≥ ε (but at kept vertices), nothing inverted or crossing
     NeedsVolumetricRepair,  // open or non-manifold input: model/ repairs it volumetrically
     Failed,                 // the offset does not exist or folds over (thinner than 2ε)
 };
@@ -25,12 +26,14 @@ enum class ErosionStatus {
 struct ErosionReport {
     ErosionStatus status = ErosionStatus::Eroded;
     double epsilon = 0;
-    std::size_t infeasibleVertices = 0;  // no inward move satisfies all their planes
-    std::size_t facesBelowEpsilon = 0;   // triangles whose plane moved less than ε somewhere
-    std::size_t bentPlanarFaces = 0;     // multi-triangle flat faces that did not stay flat
-    std::size_t invertedTriangles = 0;   // normal turned around: locally thinner than 2ε
-    std::size_t selfIntersections = 0;   // pairs of non-adjacent triangles that cross
-    double minimumFaceOffset = 0;        // smallest inward move of a face plane at a vertex
+    // No inward move satisfies all their planes (saddles): kept in place, so their faces move
+    // less than ε there, never outward; the result still lies inside the part.
+    std::size_t infeasibleVertices = 0;
+    std::size_t facesBelowEpsilon = 0;  // triangles whose plane moved less than ε somewhere
+    std::size_t bentPlanarFaces = 0;    // multi-triangle flat faces that did not stay flat
+    std::size_t invertedTriangles = 0;  // normal turned around: locally thinner than 2ε
+    std::size_t selfIntersections = 0;  // pairs of non-adjacent triangles that cross
+    double minimumFaceOffset = 0;       // smallest inward move of a face plane at a vertex
     bool thinnerThanTwoEpsilon = false;
     std::string problem;  // one line when status is not Eroded
 };
