@@ -40,6 +40,17 @@ bool feasible(const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d
     return true;
 }
 
+// Faces within the plane tolerance of a vertex's plane share its offset only approximately: a
+// long miter moves them a hair less than ε. Lengthening d by that hair keeps every face ≥ ε.
+Eigen::Vector3d scaledToEveryFace(const Eigen::Vector3d& d, const std::vector<Eigen::Vector3d>& normals,
+                                  const std::vector<std::uint32_t>& faces, double epsilon)
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t t : faces)
+        least = std::min(least, -normals[t].dot(d));
+    return least > 0 && least < epsilon * (1 - 1e-9) ? Eigen::Vector3d(d * (epsilon / least)) : d;
+}
+
 }  // namespace
 
 bool miteredDisplacement(const std::vector<Eigen::Vector3d>& normals, double epsilon, Eigen::Vector3d& d)
@@ -180,6 +191,7 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
     const double cosTolerance = std::cos(options.planeAngleTolerance);
     std::vector<Eigen::Vector3d> displacement(mesh.vertices.size(), Eigen::Vector3d::Zero());
     std::vector<Eigen::Vector3d> planes;
+    std::vector<char> kept(mesh.vertices.size(), 0);
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
         planes.clear();
         for (std::uint32_t t : incident[v]) {
@@ -191,24 +203,27 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
         }
         Eigen::Vector3d d;
         if (!miteredDisplacement(planes, epsilon, d)) {
+            // A saddle with no inward move: any move would go outward of one of its faces, so
+            // it stays, and its faces move less than ε there (but never outward).
             ++report.infeasibleVertices;
-            Eigen::Vector3d average = Eigen::Vector3d::Zero();
-            for (const Eigen::Vector3d& p : planes)
-                average += p;
-            d = average.norm() > 0 ? Eigen::Vector3d(-epsilon * average.normalized()) : Eigen::Vector3d::Zero();
+            kept[v] = 1;
+            continue;
         }
-        displacement[v] = d;
-        result.mesh.vertices[v] += d;
+        displacement[v] = scaledToEveryFace(d, normals, incident[v], epsilon);
+        result.mesh.vertices[v] += displacement[v];
     }
 
     // Verify: each face plane moved at least ε at each of its vertices, nothing turned over.
     report.minimumFaceOffset = std::numeric_limits<double>::infinity();
     for (std::uint32_t t = 0; t < triangleCount; ++t) {
         double least = std::numeric_limits<double>::infinity();
-        for (std::uint32_t v : mesh.triangles[t])
+        bool atKeptVertex = false;
+        for (std::uint32_t v : mesh.triangles[t]) {
             least = std::min(least, -normals[t].dot(displacement[v]));
+            atKeptVertex = atKeptVertex || kept[v];
+        }
         report.minimumFaceOffset = std::min(report.minimumFaceOffset, least);
-        if (least < epsilon * (1 - 1e-6))
+        if (least < epsilon * (1 - 1e-6) && !atKeptVertex)
             ++report.facesBelowEpsilon;
         if (triangleAreaVector(result.mesh, mesh.triangles[t]).dot(normals[t]) <= 0)
             ++report.invertedTriangles;
@@ -256,15 +271,14 @@ ErodedMesh erodeMesh(const TriangleMesh& mesh, bool closed, const ErosionOptions
         }
     }
     report.thinnerThanTwoEpsilon = report.invertedTriangles > 0 || report.selfIntersections > 0;
-    if (report.infeasibleVertices > 0 || report.facesBelowEpsilon > 0 || report.thinnerThanTwoEpsilon) {
+    if (report.facesBelowEpsilon > 0 || report.thinnerThanTwoEpsilon) {
         report.status = ErosionStatus::Failed;
         if (report.thinnerThanTwoEpsilon)
             report.problem = "thinner than 2ε: the offset folds over (" + std::to_string(report.invertedTriangles) +
                              " inverted triangles, " + std::to_string(report.selfIntersections) +
                              " self-intersections)";
         else
-            report.problem = std::to_string(report.infeasibleVertices) + " vertices cannot be offset, " +
-                             std::to_string(report.facesBelowEpsilon) + " faces moved less than ε";
+            report.problem = std::to_string(report.facesBelowEpsilon) + " faces moved less than ε";
     }
     return result;
 }
@@ -311,10 +325,51 @@ double defaultEpsilon(double assemblyDiagonal, const std::vector<const TriangleM
     return std::max(defaults.relativeToDiagonal * assemblyDiagonal, defaults.sagittaFactor * sagitta);
 }
 
+double wallThickness(const TriangleMesh& closed, double percentile)
+{
+    // Enough rays for a robust percentile; big meshes are sampled evenly by index.
+    constexpr std::size_t kMaximumRays = 4096;
+    const std::size_t stride = std::max<std::size_t>(1, closed.triangles.size() / kMaximumRays);
+    const TriangleBvh bvh(closed);
+    const double diagonal = boundingBox(closed).diagonal();
+    std::vector<std::pair<double, double>> samples;  // distance across, face area
+    double totalArea = 0;
+    for (std::size_t t = 0; t < closed.triangles.size(); t += stride) {
+        const Eigen::Vector3d area = triangleAreaVector(closed, closed.triangles[t]);
+        if (!(area.norm() > 0))
+            continue;
+        const TriangleVertices v = bvh.triangle(std::uint32_t(t));
+        const Eigen::Vector3d inward = -area.normalized();
+        // Start a hair inside so that the face itself is not the hit.
+        const Eigen::Vector3d origin = (v.a + v.b + v.c) / 3 + 1e-9 * diagonal * inward;
+        const double across = bvh.raycast(origin, inward, 2 * diagonal);
+        if (across > 0) {
+            samples.emplace_back(across + 1e-9 * diagonal, area.norm());
+            totalArea += area.norm();
+        }
+    }
+    if (samples.empty())
+        return std::numeric_limits<double>::infinity();
+    std::sort(samples.begin(), samples.end());
+    double below = 0;
+    for (const auto& [across, area] : samples) {
+        below += area;
+        if (below >= percentile * totalArea)
+            return across;
+    }
+    return samples.back().first;
+}
+
 double epsilonCap(const TriangleMesh& mesh, const ErosionDefaults& defaults)
 {
     const PrincipalFrame frame = principalFrame(mesh);
-    return defaults.partCapFraction * frame.extent().minCoeff();
+    return std::min(defaults.partCapFraction * frame.extent().minCoeff(),
+                    defaults.wallCapFraction * wallThickness(mesh, defaults.wallPercentile));
+}
+
+double ownEpsilon(const TriangleMesh& mesh, const ErosionDefaults& defaults)
+{
+    return defaults.sagittaFactor * tessellationSagitta(mesh, defaults.curvedAngleLimit);
 }
 
 }  // namespace unbolt::gpu
