@@ -55,6 +55,8 @@ void usage()
         "unbolt-bench blocking [--backend auto|cpu|cuda] [--broad R|off] [--dense R] [--alpha DEG]\n"
         "                      [--dual N|off] [--no-grouping] [--no-cores] [--catalog-only] [--memory-budget GB]\n"
         "                      [--big-entries N]  (entries generating on threads of their own at once; 0: all)\n"
+        "                      [--device-trees-above N]  (CUDA: Morton trees of N primitives or more built on the "
+        "card)\n"
         "                      [--case KIND[:NAME=VALUE,...]]... [--model FILE]... [--scene FILE]...\n"
         "                      [--write-scenes DIR]  (write the cases' scenes for another machine)\n"
         "                      [--write-snapshots DIR]  (and their preprocessing, for planning elsewhere)\n"
@@ -128,6 +130,8 @@ int runBlocking(const std::vector<std::string>& arguments)
             options.settings.memoryBudget = std::atof(value().c_str()) * 1e9;
         } else if (a == "--big-entries") {
             options.settings.bigEntriesAtOnce = std::atoi(value().c_str());
+        } else if (a == "--device-trees-above") {
+            options.settings.deviceTreesAbove = std::size_t(std::atoll(value().c_str()));
         } else if (a == "--write-stores") {
             options.storeFolder = value();
         } else if (a == "--catalog-only") {
@@ -173,7 +177,7 @@ int runBlocking(const std::vector<std::string>& arguments)
     }
     Table table({"case", "parts", "triangles", "entries", "exhaustion", "prims before", "prims after", "reduction",
                  "tied faces", "T_prep", "gen / rays (thread-s)", "rays cast / core / bounds",
-                 "GPU kernels / copies (batches kept on CPU)", "T_prep no catalog", "ratio", "store", "peak MiB"});
+                 "GPU generation / kernels / copies", "T_prep no catalog", "ratio", "store", "peak MiB"});
     for (const Case& c : options.cases) {
         CaseScene caseScene;
         try {
@@ -219,10 +223,11 @@ int runBlocking(const std::vector<std::string>& arguments)
             if (!uncatalogued.store.equivalent(model.store))
                 std::fprintf(stderr, "%s: catalog on and off disagree!\n", c.label.c_str());
         }
-        char exhaustion[32], reduction[32], split[64], gpuSplit[64] = "-";
+        char exhaustion[32], reduction[32], split[64], gpuSplit[96] = "-";
         if (s.backend == gpu::Backend::Cuda)
-            std::snprintf(gpuSplit, sizeof gpuSplit, "%.2f / %.2f s (%zu on CPU)", s.gpuSecondsKernels,
-                          s.gpuSecondsTransfer, s.gpuBatchesBeforeCopying);
+            std::snprintf(gpuSplit, sizeof gpuSplit, "%.2f / %.2f / %.2f s (%zu trees, %zu batches on CPU)",
+                          s.gpuSecondsGeneration, s.gpuSecondsKernels, s.gpuSecondsTransfer, s.gpuTrees,
+                          s.gpuBatchesBeforeCopying);
         std::snprintf(split, sizeof split, "%.1f / %.1f", s.threadSecondsGeneration, s.threadSecondsRays);
         std::snprintf(exhaustion, sizeof exhaustion, "%.3f%%", 100 * s.exhaustion);
         std::snprintf(
@@ -239,16 +244,18 @@ int runBlocking(const std::vector<std::string>& arguments)
         if (!options.storeFolder.empty())
             writeStore(options.storeFolder + "/" + c.label + ".store", model.store);
         const gpu::StoreSizes sizes = model.store.sizes();
-        std::fprintf(stderr,
-                     "done: %s (%.2f s: preparation %.2f, catalog %.2f, contacts %.2f, sampling %.2f, longest entry "
-                     "%.2f (%s primitives), memory waits %.1f thread-s, %u cores, big buffers reused %zu times; store: "
-                     "broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
-                     c.label.c_str(), s.secondsTotal, s.secondsPreparation, s.secondsCatalog, s.secondsContacts,
-                     s.secondsSampling, s.longestEntrySeconds, formatCount(double(s.longestEntryPrimitives)).c_str(),
-                     s.threadSecondsMemoryWait, gpu::usableCores(), gpu::reusedBlocks().reuses,
-                     formatCount(double(sizes.broad)).c_str(), model.store.storedPairs(),
-                     formatCount(double(sizes.dense)).c_str(), formatCount(double(sizes.depth)).c_str(),
-                     formatCount(double(sizes.dual)).c_str());
+        std::fprintf(
+            stderr,
+            "done: %s (%.2f s: preparation %.2f, catalog %.2f, contacts %.2f, sampling %.2f, longest entry "
+            "%.2f (%s primitives), memory waits %.1f thread-s, %u cores, big buffers reused %zu times, %zu trees "
+            "of %s primitives on the device; store: "
+            "broad %sB in %zu pairs, dense %sB, depth %sB, dual %sB)\n",
+            c.label.c_str(), s.secondsTotal, s.secondsPreparation, s.secondsCatalog, s.secondsContacts,
+            s.secondsSampling, s.longestEntrySeconds, formatCount(double(s.longestEntryPrimitives)).c_str(),
+            s.threadSecondsMemoryWait, gpu::usableCores(), gpu::reusedBlocks().reuses, s.gpuTrees,
+            formatCount(double(s.gpuTreePrimitives)).c_str(), formatCount(double(sizes.broad)).c_str(),
+            model.store.storedPairs(), formatCount(double(sizes.dense)).c_str(),
+            formatCount(double(sizes.depth)).c_str(), formatCount(double(sizes.dual)).c_str());
     }
     std::printf("%s", table.toString().c_str());
     return 0;

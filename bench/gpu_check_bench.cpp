@@ -90,14 +90,15 @@ int runGpuCheck(const std::vector<std::string>& arguments)
         std::fprintf(stderr, "unbolt-bench gpu-check takes no arguments\n");
         return 2;
     }
-    Table table({"case", "parts", "samples compared", "differing", "T_cpu", "T_cuda", "cpu/cuda", "GPU rays", "kernels",
-                 "transfers"});
+    Table table({"case", "parts", "samples compared", "differing", "T_cpu", "T_cuda", "cpu/cuda", "GPU rays",
+                 "trees built", "generation", "kernels", "transfers"});
     std::size_t differing = 0;
     for (const CheckCase& c : checkCases()) {
         gpu::BlockingSettings cpu = settings, cuda = settings;
         cpu.backend = gpu::BackendRequest::Cpu;
         cuda.backend = gpu::BackendRequest::Cuda;
         cuda.cpuBeforeCopying = false;  // every batch on the card
+        cuda.deviceTreesAbove = 0;      // every Morton tree built there
         const gpu::BlockingModel a = gpu::preprocess(c.scene, cpu);
         const gpu::BlockingModel b = gpu::preprocess(c.scene, cuda);
         if (!b.backendNotice.empty())
@@ -113,6 +114,7 @@ int runGpuCheck(const std::vector<std::string>& arguments)
         table.addRow({c.label, std::to_string(c.scene.parts.size()), formatCount(double(d.compared)),
                       std::to_string(d.total()), formatSeconds(a.statistics.secondsTotal),
                       formatSeconds(b.statistics.secondsTotal), ratio, formatCount(double(b.statistics.gpuRays)),
+                      std::to_string(b.statistics.gpuTrees), formatSeconds(b.statistics.gpuSecondsGeneration),
                       formatSeconds(b.statistics.gpuSecondsKernels), formatSeconds(b.statistics.gpuSecondsTransfer)});
         std::fprintf(stderr, "checked %s: %zu differing (broad %zu, dense %zu, depth %zu, dual %zu)\n", c.label.c_str(),
                      d.total(), d.broad, d.dense, d.depth, d.dual);

@@ -57,7 +57,7 @@ target_link_libraries(unbolt_blocking PUBLIC Eigen3::Eigen Threads::Threads)
 unbolt_target_defaults(unbolt_blocking)
 
 if(UNBOLT_HAVE_CUDA)
-  target_sources(unbolt_blocking PRIVATE cuda/cuda_device.cu cuda/cuda_rays.cu)
+  target_sources(unbolt_blocking PRIVATE cuda/cuda_device.cu cuda/cuda_rays.cu cuda/cuda_trees.cu)
   target_compile_definitions(unbolt_blocking PUBLIC UNBOLT_HAVE_CUDA=1)
   target_compile_options(unbolt_blocking PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false -Werror all-warnings>)
   target_link_libraries(unbolt_blocking PRIVATE CUDA::cudart_static)

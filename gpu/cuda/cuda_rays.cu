@@ -1,8 +1,6 @@
 // Ray batches on the device (see cuda_rays.h): one thread per ray runs the very traversal the
 // CPU runs (bvh_traversal.h), built with --fmad=false, so answers agree bit for bit.
-#include "cuda_rays.h"
-
-#include <cuda_runtime.h>
+#include "cuda_context.h"
 
 #include <algorithm>
 #include <atomic>
@@ -13,63 +11,6 @@ namespace unbolt::gpu::cuda {
 namespace {
 
 std::atomic<std::size_t> g_deviceBytes{0};
-
-// Smallest allocation of a buffer: most BVHs and batches fit, so few buffers ever grow.
-constexpr std::size_t kMinimumBufferBytes = std::size_t(16) << 20;
-
-// A device buffer that grows (at least doubling), counted against the process's budget.
-// Allocated and freed in its stream's order (cudaMallocAsync), so that growing one worker's
-// buffer never waits for the other streams the way cudaFree does.
-struct DeviceBuffer {
-    void* data = nullptr;
-    std::size_t capacity = 0;
-
-    bool reserve(std::size_t bytes, cudaStream_t stream, std::string& problem)
-    {
-        if (bytes <= capacity)
-            return true;
-        release(stream);
-        const std::size_t wanted = std::max({bytes + bytes / 4, 2 * capacity, kMinimumBufferBytes});
-        if (g_deviceBytes.fetch_add(wanted) + wanted > deviceMemoryBudget()) {
-            g_deviceBytes.fetch_sub(wanted);
-            problem = "the batch would exceed half of the GPU's memory";
-            return false;
-        }
-        const cudaError_t status = cudaMallocAsync(&data, wanted, stream);
-        if (status != cudaSuccess) {
-            g_deviceBytes.fetch_sub(wanted);
-            data = nullptr;
-            problem = cudaGetErrorString(status);
-            cudaGetLastError();
-            return false;
-        }
-        capacity = wanted;
-        return true;
-    }
-    void release(cudaStream_t stream)
-    {
-        if (data) {
-            cudaFreeAsync(data, stream);
-            g_deviceBytes.fetch_sub(capacity);
-        }
-        data = nullptr;
-        capacity = 0;
-    }
-};
-
-bool check(cudaError_t status, std::string& problem)
-{
-    if (status == cudaSuccess)
-        return true;
-    problem = cudaGetErrorString(status);
-    cudaGetLastError();
-    return false;
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 __global__ void answerRays(const PrimitiveBvhNode* nodes, const PackedPrimitive* primitives, bool empty,
                            const RayQuery* queries, std::size_t count, double* answers)
@@ -118,15 +59,27 @@ __global__ void sampleCones(const PrimitiveBvhNode* nodes, const PackedPrimitive
 
 }  // namespace
 
-struct RayContext {
-    cudaStream_t stream = nullptr;
-    DeviceBuffer nodes, primitives, queries, answers;
-    DeviceBuffer cones, coneWords, coneTangents, coneCounts;
-    const double* tangentsOf = nullptr;  // the host arrays coneTangents holds a copy of
-    std::uint32_t tangentSamples = 0;
-    bool empty = true;
-    RayTimes times;
-};
+bool allocateDevice(void*& data, std::size_t bytes, cudaStream_t stream, std::string& problem)
+{
+    if (g_deviceBytes.fetch_add(bytes) + bytes > deviceMemoryBudget()) {
+        g_deviceBytes.fetch_sub(bytes);
+        problem = "the work would exceed half of the GPU's memory";
+        data = nullptr;
+        return false;
+    }
+    if (!check(cudaMallocAsync(&data, bytes, stream), problem)) {
+        g_deviceBytes.fetch_sub(bytes);
+        data = nullptr;
+        return false;
+    }
+    return true;
+}
+
+void freeDevice(void* data, std::size_t bytes, cudaStream_t stream)
+{
+    cudaFreeAsync(data, stream);
+    g_deviceBytes.fetch_sub(bytes);
+}
 
 std::size_t deviceMemoryBudget()
 {
@@ -177,6 +130,8 @@ bool bindBvh(RayContext* context, const PrimitiveBvhNode* nodes, std::size_t nod
     if (!context->nodes.reserve(nodeBytes, context->stream, problem) ||
         !context->primitives.reserve(primitiveBytes, context->stream, problem))
         return false;
+    context->boundNodes = static_cast<const PrimitiveBvhNode*>(context->nodes.data);
+    context->boundPrimitives = static_cast<const PackedPrimitive*>(context->primitives.data);
     const bool ok =
         check(cudaMemcpyAsync(context->nodes.data, nodes, nodeBytes, cudaMemcpyHostToDevice, context->stream),
               problem) &&
@@ -206,10 +161,9 @@ bool castRays(RayContext* context, const RayQuery* queries, std::size_t count, d
     start = std::chrono::steady_clock::now();
     const unsigned threads = 128;
     const unsigned blocks = unsigned((count + threads - 1) / threads);
-    answerRays<<<blocks, threads, 0, context->stream>>>(
-        static_cast<const PrimitiveBvhNode*>(context->nodes.data),
-        static_cast<const PackedPrimitive*>(context->primitives.data), context->empty,
-        static_cast<const RayQuery*>(context->queries.data), count, static_cast<double*>(context->answers.data));
+    answerRays<<<blocks, threads, 0, context->stream>>>(context->boundNodes, context->boundPrimitives, context->empty,
+                                                        static_cast<const RayQuery*>(context->queries.data), count,
+                                                        static_cast<double*>(context->answers.data));
     if (!check(cudaGetLastError(), problem) || !check(cudaStreamSynchronize(context->stream), problem))
         return false;
     context->times.kernelSeconds += secondsSince(start);
@@ -271,8 +225,7 @@ bool castCones(RayContext* context, const ConeJob* jobs, std::size_t jobCount, c
         return false;
     }
     sampleCones<<<unsigned(blocks), threads, 0, context->stream>>>(
-        static_cast<const PrimitiveBvhNode*>(context->nodes.data),
-        static_cast<const PackedPrimitive*>(context->primitives.data), context->empty, shortcuts,
+        context->boundNodes, context->boundPrimitives, context->empty, shortcuts,
         static_cast<const ConeJob*>(context->cones.data), tangents, tangents + samples, samples, blocksPerCone,
         static_cast<unsigned long long*>(context->coneWords.data),
         static_cast<unsigned long long*>(context->coneCounts.data));

@@ -31,37 +31,80 @@ bool extremeAgainst(const PreparedGeometry& g, const std::vector<Eigen::Vector3d
 
 enum class PairTest : std::uint8_t { Parallel, Rejected, Kept };
 
-// One entry's feature pairs: B in A's frame, and the filter and primitive of a single pair.
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "vertices are read as arrays of doubles");
+
+const double* doubles(const std::vector<Eigen::Vector3d>& points)
+{
+    return points.empty() ? nullptr : points.front().data();
+}
+
+CSpacePrimitive unpacked(const PackedPrimitive& p, PrimitiveKind kind)
+{
+    CSpacePrimitive out;
+    out.kind = kind;
+    for (std::size_t c = 0; c < 4; ++c)
+        out.corners[c] = Eigen::Vector3d(p.corners[c][0], p.corners[c][1], p.corners[c][2]);
+    out.normal = Eigen::Vector3d(p.normal[0], p.normal[1], p.normal[2]);
+    out.twoSided = p.twoSided != 0;
+    return out;
+}
+
+std::vector<std::uint32_t> edgeEnds(const PreparedGeometry& g)
+{
+    std::vector<std::uint32_t> ends(2 * g.edges.size());
+    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        ends[2 * e] = g.edges[e].v0;
+        ends[2 * e + 1] = g.edges[e].v1;
+    }
+    return ends;
+}
+
+// B in A's frame, where the feature pairs and their primitives are formed.
+void placeB(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k, EntryFeaturePairs& out)
+{
+    out.bVertices.resize(b.mesh.vertices.size());
+    for (std::size_t i = 0; i < out.bVertices.size(); ++i)
+        out.bVertices[i] = k * b.mesh.vertices[i];
+    out.bNormals.resize(b.faceNormals.size());
+    for (std::size_t f = 0; f < out.bNormals.size(); ++f)
+        out.bNormals[f] = k * b.faceNormals[f];
+    out.aEdges = edgeEnds(a);
+    out.bEdges = edgeEnds(b);
+}
+
+// One entry's feature pairs: the filter of a single pair, and its primitive (primitive_assembly.h).
 class PairFilter {
 public:
     PairFilter(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
-               const PrimitiveOptions& options)
-        : m_a(a), m_b(b), m_k(k), m_filter(options.filter), m_tol(options.tolerance),
-          m_bVertices(b.mesh.vertices.size()), m_bInFace(b.edges.size())
+               const PrimitiveOptions& options, const EntryFeaturePairs& placed)
+        : m_a(a), m_b(b), m_filter(options.filter), m_tol(options.tolerance), m_bVertices(placed.bVertices),
+          m_bNormals(placed.bNormals), m_arrays(placed.arrays(a, b)), m_bInFace(b.edges.size())
     {
-        for (std::size_t i = 0; i < m_bVertices.size(); ++i)
-            m_bVertices[i] = k * b.mesh.vertices[i];
         for (std::size_t e = 0; e < b.edges.size(); ++e)
             m_bInFace[e] = {k * b.edges[e].inFace[0], k * b.edges[e].inFace[1]};
     }
 
-    Eigen::Vector3d faceNormalB(std::size_t f) const { return m_k * m_b.faceNormals[f]; }
+    const Eigen::Vector3d& faceNormalB(std::size_t f) const { return m_bNormals[f]; }
 
     // FV: facet f of B shifted by −v; kept when v is extreme in A against n_f.
     bool keepsFaceVertex(const Eigen::Vector3d& normal, std::uint32_t v) const
     {
         return !m_filter || extremeAgainst(m_a, m_a.mesh.vertices, v, normal, m_tol);
     }
-    CSpacePrimitive faceVertex(std::size_t f, const Eigen::Vector3d& normal, std::uint32_t v) const
+    CSpacePrimitive faceVertex(std::uint32_t f, std::uint32_t v) const
     {
-        const Triangle& tri = m_b.mesh.triangles[f];
-        CSpacePrimitive p;
-        p.kind = PrimitiveKind::FaceVertex;
-        for (int c = 0; c < 3; ++c)
-            p.corners[std::size_t(c)] = m_bVertices[tri[std::size_t(c)]] - m_a.mesh.vertices[v];
-        p.corners[3] = p.corners[2];
-        p.normal = normal;
-        return p;
+        PackedPrimitive p;
+        assembleFaceVertex(m_arrays, {f, v}, p);
+        return unpacked(p, PrimitiveKind::FaceVertex);
+    }
+    // The same triangle with a normal of the caller's (a tie cover's plane).
+    CSpacePrimitive faceVertex(std::uint32_t f, const Eigen::Vector3d& normal, std::uint32_t v) const
+    {
+        PackedPrimitive p;
+        faceVertexCorners(m_arrays, f, v, p);
+        CSpacePrimitive out = unpacked(p, PrimitiveKind::FaceVertex);
+        out.normal = normal;
+        return out;
     }
 
     // VF: vertex w of B minus facet f of A; kept when w is extreme in B against n^A_f.
@@ -69,19 +112,11 @@ public:
     {
         return !m_filter || extremeAgainst(m_b, m_bVertices, w, m_a.faceNormals[f], m_tol);
     }
-    CSpacePrimitive vertexFace(std::size_t f, std::uint32_t w) const
+    CSpacePrimitive vertexFace(std::uint32_t f, std::uint32_t w) const
     {
-        const Triangle& tri = m_a.mesh.triangles[f];
-        const std::vector<Eigen::Vector3d>& aVertices = m_a.mesh.vertices;
-        CSpacePrimitive p;
-        p.kind = PrimitiveKind::VertexFace;
-        // −A reverses the facet's orientation.
-        p.corners[0] = m_bVertices[w] - aVertices[tri[0]];
-        p.corners[1] = m_bVertices[w] - aVertices[tri[2]];
-        p.corners[2] = m_bVertices[w] - aVertices[tri[1]];
-        p.corners[3] = p.corners[2];
-        p.normal = -m_a.faceNormals[f];
-        return p;
+        PackedPrimitive p;
+        assembleVertexFace(m_arrays, {f, w}, p);
+        return unpacked(p, PrimitiveKind::VertexFace);
     }
 
     // The parallelogram (p0, p1) − (q0, q1) of a boundary edge of B's face and one of A's, in
@@ -111,16 +146,14 @@ public:
     }
 
     // EE: edge e of B minus edge e' of A, a parallelogram; kept when B's in-face directions lie
-    // on one side of m = e × e' and A's on the other (zero counts as either side). Fills
-    // `primitive` (if given) when kept.
-    PairTest edgeEdge(std::size_t eb, std::size_t ea, CSpacePrimitive* primitive) const
+    // on one side of m = e × e' and A's on the other (zero counts as either side). A kept pair's
+    // second index carries the sides it was kept for (orientedEdge()).
+    PairTest edgeEdge(std::uint32_t eb, std::uint32_t ea, FeaturePair& pair) const
     {
         const EdgeFeature& edgeB = m_b.edges[eb];
-        const Eigen::Vector3d p0 = m_bVertices[edgeB.v0], p1 = m_bVertices[edgeB.v1];
-        const Eigen::Vector3d dirB = p1 - p0;
+        const Eigen::Vector3d dirB = m_bVertices[edgeB.v1] - m_bVertices[edgeB.v0];
         const EdgeFeature& edgeA = m_a.edges[ea];
-        const Eigen::Vector3d q0 = m_a.mesh.vertices[edgeA.v0], q1 = m_a.mesh.vertices[edgeA.v1];
-        const Eigen::Vector3d dirA = q1 - q0;
+        const Eigen::Vector3d dirA = m_a.mesh.vertices[edgeA.v1] - m_a.mesh.vertices[edgeA.v0];
         const Eigen::Vector3d m = dirB.cross(dirA);
         const double mNorm = m.norm();
         if (!(mNorm > 1e-12 * dirB.norm() * dirA.norm()))
@@ -145,24 +178,25 @@ public:
             if (!positive && !negative)
                 return PairTest::Rejected;
         }
-        if (primitive) {
-            CSpacePrimitive& p = *primitive;
-            p.kind = PrimitiveKind::EdgeEdge;
-            p.corners = {p0 - q0, p1 - q0, p1 - q1, p0 - q1};
-            // Outward normal −σ·m; both sides possible (or unfiltered): two-sided.
-            p.twoSided = positive == negative;
-            p.normal = (positive ? -1.0 : 1.0) * m / mNorm;
-        }
+        // Outward normal −σ·m; both sides possible (or unfiltered): two-sided.
+        pair = {eb, orientedEdge(ea, positive, negative)};
         return PairTest::Kept;
+    }
+    CSpacePrimitive edgeEdge(const FeaturePair& pair) const
+    {
+        PackedPrimitive p;
+        assembleEdgeEdge(m_arrays, pair, p);
+        return unpacked(p, PrimitiveKind::EdgeEdge);
     }
 
 private:
     const PreparedGeometry& m_a;
     const PreparedGeometry& m_b;
-    const Eigen::Matrix3d& m_k;
     bool m_filter;
     double m_tol;
-    std::vector<Eigen::Vector3d> m_bVertices;
+    const std::vector<Eigen::Vector3d>& m_bVertices;
+    const std::vector<Eigen::Vector3d>& m_bNormals;
+    AssemblyArrays m_arrays;
     std::vector<std::array<Eigen::Vector3d, 2>> m_bInFace;
 };
 
@@ -268,12 +302,6 @@ std::size_t tieCoverCostP(const PlanarFace& p, const PlanarFace& q)
     return p.triangles.size() + p.boundaryComponents.size() * q.triangles.size();
 }
 
-// At most the primitives emitTieCover() gives for P and Q (parallel boundary edges give none).
-std::size_t tieCoverBound(const PlanarFace& p, const PlanarFace& q)
-{
-    return p.boundary.size() * q.boundary.size() + std::min(tieCoverCostP(p, q), tieCoverCostP(q, p));
-}
-
 void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFace& q, const Eigen::Vector3d& normal,
                   EntryPrimitives& out)
 {
@@ -312,8 +340,6 @@ void emitTieCover(const PairFilter& filter, const PlanarFace& p, const PlanarFac
     out.coverPrimitives += out.primitives.size() - before;
 }
 
-using FeaturePair = std::array<std::uint32_t, 2>;
-
 // The kept feature pairs of one chunk of a loop, and the parallel pairs it met (EE only).
 struct KeptChunk {
     LargeVector<FeaturePair> pairs;
@@ -336,23 +362,27 @@ std::vector<KeptChunk> keptInChunks(std::size_t count, unsigned threads, const L
     return chunks;
 }
 
-std::size_t keptCount(const std::vector<KeptChunk>& chunks)
+// The chunks' pairs, in order, and their number.
+std::size_t takePairs(std::vector<KeptChunk>& chunks, std::vector<LargeVector<FeaturePair>>& into)
 {
     std::size_t total = 0;
-    for (const KeptChunk& chunk : chunks)
+    for (KeptChunk& chunk : chunks) {
         total += chunk.pairs.size();
+        into.push_back(std::move(chunk.pairs));
+    }
     return total;
 }
 
-// The filtered generation through the Gauss-map indexes. Kept pairs are listed first and their
-// primitives built afterwards into storage of the exact size: at millions of primitives the
-// growth of the output vector costs more than the filter. Each loop runs in chunks whose kept
-// pairs are concatenated in loop order, so the primitives are those of one loop on one thread.
-EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIndex& indexA, const PreparedGeometry& b,
-                                     const GaussMapIndex& indexB, const Eigen::Matrix3d& k,
-                                     const PrimitiveOptions& options, const PrimitiveBoundCallback& beforeBuilding)
+// The filtered generation's search through the Gauss-map indexes: the kept pairs of each loop,
+// the loops run in chunks whose kept pairs stay in loop order, so the primitives are those of
+// one loop on one thread; then the tie covers, built here.
+EntryFeaturePairs findThroughIndex(const PreparedGeometry& a, const GaussMapIndex& indexA, const PreparedGeometry& b,
+                                   const GaussMapIndex& indexB, const Eigen::Matrix3d& k,
+                                   const PrimitiveOptions& options)
 {
-    const PairFilter filter(a, b, k, options);
+    EntryFeaturePairs out;
+    placeB(a, b, k, out);
+    const PairFilter filter(a, b, k, options, out);
     const std::uint32_t aVertexCount = std::uint32_t(a.mesh.vertices.size());
     const std::uint32_t bVertexCount = std::uint32_t(b.mesh.vertices.size());
     const unsigned threads = generatesOnThreads(a, b, options) ? usableCores() : 1;
@@ -363,12 +393,12 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const std::vector<std::uint32_t>& faceOfA = a.planarFaces.faceOfTriangle;
     const std::vector<std::uint32_t>& faceOfB = b.planarFaces.faceOfTriangle;
 
-    const std::vector<KeptChunk> keptFaceVertex =
+    std::vector<KeptChunk> keptFaceVertex =
         keptInChunks(b.mesh.triangles.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
             std::vector<std::uint32_t> candidates;
             TiedVertexMarks tiedInA(anyTie ? aVertexCount : 0);
             for (std::uint32_t f = std::uint32_t(begin); f < end; ++f) {
-                const Eigen::Vector3d normal = filter.faceNormalB(f);
+                const Eigen::Vector3d& normal = filter.faceNormalB(f);
                 if (indexable(normal))
                     indexA.vertexCandidates(normal, candidates);
                 else
@@ -383,7 +413,7 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
 
     // The filter tests B's rotated edges against n^A_f, that is B's own edges against Kᵀ·n^A_f.
     const Eigen::Matrix3d kt = k.transpose();
-    const std::vector<KeptChunk> keptVertexFace =
+    std::vector<KeptChunk> keptVertexFace =
         keptInChunks(a.mesh.triangles.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
             std::vector<std::uint32_t> candidates;
             TiedVertexMarks tiedInB(anyTie ? bVertexCount : 0);
@@ -406,19 +436,20 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
     const Eigen::Matrix3d flip = -k;
     const std::vector<char>& flatA = a.planarFaces.interiorEdge;
     const std::vector<char>& flatB = b.planarFaces.interiorEdge;
-    const std::vector<KeptChunk> keptEdgeEdge =
+    std::vector<KeptChunk> keptEdgeEdge =
         keptInChunks(b.edges.size(), threads, [&](std::size_t begin, std::size_t end, KeptChunk& kept) {
             std::vector<std::uint32_t> candidates;
             std::vector<std::uint32_t> stamps(a.edges.size(), 0);
             std::uint32_t stamp = 0;
+            FeaturePair pair;
             for (std::uint32_t eb = std::uint32_t(begin); eb < end; ++eb) {
                 const double slack = indexB.directionSlack(eb);
                 if (slack < 0) {  // degenerate direction: compare with every edge
                     for (std::uint32_t ea = 0; ea < a.edges.size(); ++ea) {
-                        const PairTest test = filter.edgeEdge(eb, ea, nullptr);
+                        const PairTest test = filter.edgeEdge(eb, ea, pair);
                         kept.parallelPairs += test == PairTest::Parallel ? 1 : 0;
                         if (test == PairTest::Kept)
-                            kept.pairs.push_back({eb, ea});
+                            kept.pairs.push_back(pair);
                     }
                     continue;
                 }
@@ -449,66 +480,23 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
                     return false;
                 };
                 for (std::uint32_t ea : candidates)
-                    if (!(grouping && flatA[ea]) && !tiedEdges(ea) &&
-                        filter.edgeEdge(eb, ea, nullptr) == PairTest::Kept)
-                        kept.pairs.push_back({eb, ea});
+                    if (!(grouping && flatA[ea]) && !tiedEdges(ea) && filter.edgeEdge(eb, ea, pair) == PairTest::Kept)
+                        kept.pairs.push_back(pair);
             }
         });
 
     std::size_t parallelPairs = 0;
     for (const KeptChunk& chunk : keptEdgeEdge)
         parallelPairs += chunk.parallelPairs;
-    EntryPrimitives out;
     out.candidates.faceVertex = b.mesh.triangles.size() * a.mesh.vertices.size();
     out.candidates.vertexFace = a.mesh.triangles.size() * b.mesh.vertices.size();
     out.candidates.edgeEdge = b.edges.size() * a.edges.size() - parallelPairs;
-    out.kept = {keptCount(keptFaceVertex), keptCount(keptVertexFace), keptCount(keptEdgeEdge)};
-    // The exact size, up to the tie covers' parallel edges: growing a vector of a hundred
-    // million primitives would copy them and briefly hold one and a half times as many.
-    std::size_t coverBound = 0;
-    for (const auto& [p, q] : ties.pairs)
-        coverBound += tieCoverBound(b.planarFaces.faces[p], a.planarFaces.faces[q]);
-    if (beforeBuilding)
-        beforeBuilding(out.kept.total() + coverBound);
-    out.primitives.reserve(out.kept.total() + coverBound);
-    out.primitives.resize(out.kept.total());
+    out.kept.faceVertex = takePairs(keptFaceVertex, out.pairs[0]);
+    out.kept.vertexFace = takePairs(keptVertexFace, out.pairs[1]);
+    out.kept.edgeEdge = takePairs(keptEdgeEdge, out.pairs[2]);
 
-    // Every chunk's primitives, built at its place in the output: FV, VF, EE in loop order.
-    struct BuildJob {
-        PrimitiveKind kind;
-        const KeptChunk* chunk;
-        std::size_t first;
-    };
-    std::vector<BuildJob> jobs;
-    std::size_t first = 0;
-    for (const auto& [kind, chunks] :
-         {std::pair{PrimitiveKind::FaceVertex, &keptFaceVertex}, std::pair{PrimitiveKind::VertexFace, &keptVertexFace},
-          std::pair{PrimitiveKind::EdgeEdge, &keptEdgeEdge}})
-        for (const KeptChunk& chunk : *chunks) {
-            jobs.push_back({kind, &chunk, first});
-            first += chunk.pairs.size();
-        }
-    forEachChunkOnOwnThreads(jobs.size(), 1, threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t j = begin; j < end; ++j) {
-            CSpacePrimitive* to = out.primitives.data() + jobs[j].first;
-            for (const auto& [x, y] : jobs[j].chunk->pairs) {
-                switch (jobs[j].kind) {
-                case PrimitiveKind::FaceVertex:
-                    *to = filter.faceVertex(x, filter.faceNormalB(x), y);
-                    break;
-                case PrimitiveKind::VertexFace:
-                    *to = filter.vertexFace(x, y);
-                    break;
-                case PrimitiveKind::EdgeEdge:
-                    *to = CSpacePrimitive{};
-                    filter.edgeEdge(x, y, to);
-                    break;
-                }
-                ++to;
-            }
-        }
-    });
-    // The tie covers, tied pair by tied pair on the threads, appended in pair order.
+    // The tie covers, tied pair by tied pair on the threads, appended in pair order into storage
+    // of their exact size.
     std::vector<EntryPrimitives> covers(ties.pairs.size());
     forEachChunkOnOwnThreads(ties.pairs.size(), 1, threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t t = begin; t < end; ++t) {
@@ -516,8 +504,13 @@ EntryPrimitives generateThroughIndex(const PreparedGeometry& a, const GaussMapIn
             emitTieCover(filter, faceB, a.planarFaces.faces[ties.pairs[t][1]], k * faceB.normal, covers[t]);
         }
     });
-    for (const EntryPrimitives& cover : covers) {
-        out.primitives.insert(out.primitives.end(), cover.primitives.begin(), cover.primitives.end());
+    std::size_t coverCount = 0;
+    for (const EntryPrimitives& cover : covers)
+        coverCount += cover.primitives.size();
+    out.covers.reserve(coverCount);
+    for (EntryPrimitives& cover : covers) {
+        out.covers.insert(out.covers.end(), cover.primitives.begin(), cover.primitives.end());
+        LargeVector<CSpacePrimitive>().swap(cover.primitives);
         out.kept += cover.kept;
         out.coverPrimitives += cover.coverPrimitives;
         ++out.tiedFacePairs;
@@ -546,22 +539,49 @@ bool generatesOnThreads(const PreparedGeometry& a, const PreparedGeometry& b, co
     return featurePairCount(a, b) > options.parallelCandidates;
 }
 
+std::size_t EntryFeaturePairs::pairCount(PrimitiveKind kind) const
+{
+    std::size_t total = 0;
+    for (const LargeVector<FeaturePair>& chunk : pairs[std::size_t(kind)])
+        total += chunk.size();
+    return total;
+}
+
+AssemblyArrays EntryFeaturePairs::arrays(const PreparedGeometry& a, const PreparedGeometry& b) const
+{
+    const auto indices = [](const std::vector<Triangle>& triangles) {
+        return triangles.empty() ? nullptr : triangles.front().data();
+    };
+    AssemblyArrays g;
+    g.aVertices = doubles(a.mesh.vertices);
+    g.bVertices = doubles(bVertices);
+    g.aTriangles = indices(a.mesh.triangles);
+    g.bTriangles = indices(b.mesh.triangles);
+    g.aNormals = doubles(a.faceNormals);
+    g.bNormals = doubles(bNormals);
+    g.aEdges = aEdges.data();
+    g.bEdges = bEdges.data();
+    return g;
+}
+
 EntryPrimitives generatePrimitivesBruteForce(const PreparedGeometry& a, const PreparedGeometry& b,
                                              const Eigen::Matrix3d& k, const PrimitiveOptions& options)
 {
     EntryPrimitives out;
-    const PairFilter filter(a, b, k, options);
-    for (std::size_t f = 0; f < b.mesh.triangles.size(); ++f) {
-        const Eigen::Vector3d normal = filter.faceNormalB(f);
+    EntryFeaturePairs placed;
+    placeB(a, b, k, placed);
+    const PairFilter filter(a, b, k, options, placed);
+    for (std::uint32_t f = 0; f < b.mesh.triangles.size(); ++f) {
+        const Eigen::Vector3d& normal = filter.faceNormalB(f);
         for (std::uint32_t v = 0; v < a.mesh.vertices.size(); ++v) {
             ++out.candidates.faceVertex;
             if (!filter.keepsFaceVertex(normal, v))
                 continue;
-            out.primitives.push_back(filter.faceVertex(f, normal, v));
+            out.primitives.push_back(filter.faceVertex(f, v));
             ++out.kept.faceVertex;
         }
     }
-    for (std::size_t f = 0; f < a.mesh.triangles.size(); ++f)
+    for (std::uint32_t f = 0; f < a.mesh.triangles.size(); ++f)
         for (std::uint32_t w = 0; w < b.mesh.vertices.size(); ++w) {
             ++out.candidates.vertexFace;
             if (!filter.keepsVertexFace(f, w))
@@ -569,35 +589,88 @@ EntryPrimitives generatePrimitivesBruteForce(const PreparedGeometry& a, const Pr
             out.primitives.push_back(filter.vertexFace(f, w));
             ++out.kept.vertexFace;
         }
-    for (std::size_t eb = 0; eb < b.edges.size(); ++eb)
-        for (std::size_t ea = 0; ea < a.edges.size(); ++ea) {
-            CSpacePrimitive p;
-            const PairTest test = filter.edgeEdge(eb, ea, &p);
+    FeaturePair pair;
+    for (std::uint32_t eb = 0; eb < b.edges.size(); ++eb)
+        for (std::uint32_t ea = 0; ea < a.edges.size(); ++ea) {
+            const PairTest test = filter.edgeEdge(eb, ea, pair);
             if (test == PairTest::Parallel)
                 continue;
             ++out.candidates.edgeEdge;
             if (test == PairTest::Rejected)
                 continue;
-            out.primitives.push_back(p);
+            out.primitives.push_back(filter.edgeEdge(pair));
             ++out.kept.edgeEdge;
         }
+    return out;
+}
+
+std::optional<EntryFeaturePairs> findFeaturePairs(const PreparedGeometry& a, const PreparedGeometry& b,
+                                                  const Eigen::Matrix3d& k, const PrimitiveOptions& options)
+{
+    if (!options.filter || !(options.tolerance <= GaussMapIndex::kTolerance) || !nearlyOrthogonal(k))
+        return std::nullopt;
+    // Indexes are built by prepareGeometry(); a geometry assembled otherwise gets a temporary one.
+    std::optional<GaussMapIndex> ownA, ownB;
+    const GaussMapIndex* indexA = a.gaussMap && a.gaussMap->matches(a) ? a.gaussMap.get() : &ownA.emplace(a);
+    const GaussMapIndex* indexB = b.gaussMap && b.gaussMap->matches(b) ? b.gaussMap.get() : &ownB.emplace(b);
+    return findThroughIndex(a, *indexA, b, *indexB, k, options);
+}
+
+EntryPrimitives assemblePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, EntryFeaturePairs pairs,
+                                   const PrimitiveOptions& options)
+{
+    EntryPrimitives out;
+    static_cast<EntryCounts&>(out) = pairs;
+    // Built at their places in storage of the exact size: at millions of primitives the growth
+    // of a vector costs more than the filter.
+    out.primitives.resize(pairs.size());
+    const AssemblyArrays arrays = pairs.arrays(a, b);
+    struct BuildJob {
+        PrimitiveKind kind;
+        const LargeVector<FeaturePair>* chunk;
+        std::size_t first;
+    };
+    std::vector<BuildJob> jobs;
+    std::size_t first = 0;
+    for (const PrimitiveKind kind : {PrimitiveKind::FaceVertex, PrimitiveKind::VertexFace, PrimitiveKind::EdgeEdge})
+        for (const LargeVector<FeaturePair>& chunk : pairs.pairs[std::size_t(kind)]) {
+            jobs.push_back({kind, &chunk, first});
+            first += chunk.size();
+        }
+    const unsigned threads = generatesOnThreads(a, b, options) ? usableCores() : 1;
+    forEachChunkOnOwnThreads(jobs.size(), 1, threads, [&](std::size_t begin, std::size_t end) {
+        PackedPrimitive p;
+        for (std::size_t j = begin; j < end; ++j) {
+            CSpacePrimitive* to = out.primitives.data() + jobs[j].first;
+            const PrimitiveKind kind = jobs[j].kind;
+            for (const FeaturePair& pair : *jobs[j].chunk) {
+                if (kind == PrimitiveKind::FaceVertex)
+                    assembleFaceVertex(arrays, pair, p);
+                else if (kind == PrimitiveKind::VertexFace)
+                    assembleVertexFace(arrays, pair, p);
+                else
+                    assembleEdgeEdge(arrays, pair, p);
+                *to++ = unpacked(p, kind);
+            }
+        }
+    });
+    std::copy(pairs.covers.begin(), pairs.covers.end(), out.primitives.begin() + std::ptrdiff_t(first));
     return out;
 }
 
 EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,
                                    const PrimitiveOptions& options, const PrimitiveBoundCallback& beforeBuilding)
 {
-    if (!options.filter || !(options.tolerance <= GaussMapIndex::kTolerance) || !nearlyOrthogonal(k)) {
+    std::optional<EntryFeaturePairs> pairs = findFeaturePairs(a, b, k, options);
+    if (!pairs) {
         if (beforeBuilding)  // the loops keep at most every candidate
             beforeBuilding(b.mesh.triangles.size() * a.mesh.vertices.size() +
                            a.mesh.triangles.size() * b.mesh.vertices.size() + a.edges.size() * b.edges.size());
         return generatePrimitivesBruteForce(a, b, k, options);
     }
-    // Indexes are built by prepareGeometry(); a geometry assembled otherwise gets a temporary one.
-    std::optional<GaussMapIndex> ownA, ownB;
-    const GaussMapIndex* indexA = a.gaussMap && a.gaussMap->matches(a) ? a.gaussMap.get() : &ownA.emplace(a);
-    const GaussMapIndex* indexB = b.gaussMap && b.gaussMap->matches(b) ? b.gaussMap.get() : &ownB.emplace(b);
-    return generateThroughIndex(a, *indexA, b, *indexB, k, options, beforeBuilding);
+    if (beforeBuilding)
+        beforeBuilding(pairs->size());
+    return assemblePrimitives(a, b, std::move(*pairs), options);
 }
 
 }  // namespace unbolt::gpu

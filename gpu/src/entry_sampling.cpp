@@ -146,6 +146,22 @@ private:
     bool m_abandoned = false;
 };
 
+// What building a tree on the device holds of its memory, per primitive at most (cuda_trees.cu:
+// feature pair 8 bytes, box 24, codes and order twice 24, radix node 12, five words a node 20,
+// up to 1.5 nodes 84, the primitive 128, and some) and per tree (uploads, sort space).
+constexpr double kDeviceBytesPerPrimitive = 320;
+constexpr double kDeviceBytesPerTree = 64e6;
+
+// The device memory trees being built and sampled may hold at once: what is left of the
+// process's half of the card (cuda_rays.h) once the ray batches of every worker have theirs.
+double deviceTreeBudget(Backend backend)
+{
+    if (backend != Backend::Cuda)
+        return 0;
+    const double half = 0.5 * double(queryCudaDevice().totalMemory);
+    return std::max(0.5 * half, half - 8e9);
+}
+
 // The memory an entry of `primitives` holds of `budget` while it is built and sampled (none for
 // a small entry).
 double memoryShare(std::size_t primitives, const SharedBudget& budget)
@@ -154,16 +170,43 @@ double memoryShare(std::size_t primitives, const SharedBudget& budget)
     return bytes > kLargeEntryBytes ? std::min(budget.size(), bytes) : 0.0;
 }
 
-// One catalog entry while its chunks are sampled.
-struct EntryWork {
+// One catalog entry while its chunks are sampled: its tree on the host, or on the device with
+// the feature pairs it was built from (for a host copy, should a batch need one after all).
+struct EntryWork : EntryTree {
     std::once_flag built;
-    double memoryShare = 0;  // of Stage::largeEntries, held until its last chunk is done
+    double memoryShare = 0;        // of Stage::largeEntries, held until its last chunk is done
+    double deviceMemoryShare = 0;  // of Stage::deviceTrees, likewise
     std::optional<PrimitiveBvh> bvh;
+    std::unique_ptr<DeviceTree> device;
+    std::optional<EntryFeaturePairs> pairs;  // while `device` has no host copy
+    const PreparedGeometry* a = nullptr;
+    const PreparedGeometry* b = nullptr;
+    PrimitiveOptions options;
+    mutable std::once_flag hostBuilt;
+    mutable std::optional<PrimitiveBvh> hostCopy;
     RayShortcuts shortcuts;
-    std::optional<EntryPrimitives> counts;  // what generation kept, without the primitives
-    double generationSeconds = 0;           // with the wait for memory
+    std::optional<EntryCounts> counts;  // what generation kept
+    double generationSeconds = 0;       // with the wait for memory
     double memoryWaitSeconds = 0;
     std::atomic<std::size_t> chunksLeft{0};
+
+    const PrimitiveBvh& hostTree() const override
+    {
+        if (bvh)
+            return *bvh;
+        std::call_once(hostBuilt, [&] {
+            hostCopy.emplace(assemblePrimitives(*a, *b, *pairs, options).primitives, BvhBuild::Morton);
+        });
+        return *hostCopy;
+    }
+    const DeviceTree* deviceTree() const override { return device.get(); }
+    void release()
+    {
+        bvh.reset();
+        device.reset();
+        hostCopy.reset();
+        pairs.reset();
+    }
 };
 
 struct PairChunk {
@@ -177,8 +220,16 @@ struct Stage {
           BlockingStore& results, PreprocessStatistics& statistics)
         : in(inputs), control(task), sampler(results.broadSampler()),
           entries(std::make_unique<EntryWork[]>(entryCount)), executors(backend, inputs.settings.cpuBeforeCopying),
-          store(results), stats(statistics)
+          deviceTrees(deviceTreeBudget(backend)), store(results), stats(statistics)
     {
+    }
+
+    void noteTreeRefused(const std::string& problem)
+    {
+        std::lock_guard lock(merge);
+        ++treesRefused;
+        if (treeProblem.empty())
+            treeProblem = problem;
     }
 
     const SamplingInputs& in;
@@ -188,9 +239,12 @@ struct Stage {
     RayExecutorPool executors;
     SharedBudget largeEntries{in.settings.memoryBudget ? *in.settings.memoryBudget : halfTheMemory()};
     SharedBudget bigGenerations{double(in.settings.bigEntriesAtOnce)};
+    SharedBudget deviceTrees;
     std::mutex merge;
     BlockingStore& store;
     PreprocessStatistics& stats;
+    std::size_t treesRefused = 0;  // by the device, built on the host instead
+    std::string treeProblem;
 };
 
 // The pairs of one chunk: planned into batches of rays, cast, applied and merged.
@@ -291,62 +345,107 @@ private:
                                                                                     : BvhBuild::SurfaceArea;
     }
 
-    // The entry's BVH (built here if no chunk has yet) and an executor bound to it.
+    // The entry's tree (built here if no chunk has yet) and an executor bound to it.
     void prepare(double& generationSeconds)
     {
+        m_executor = m_stage.executors.take();
         EntryWork& work = m_work;
         std::call_once(work.built, [&] {
-            // Chunks are taken in order, an entry's together, so every chunk of an entry holding
-            // a share is already on a worker that needs nothing more: the wait always ends.
-            // The share is taken once generation knows how many primitives it will build.
-            const auto takeShare = [&](std::size_t bound) {
-                const double share = memoryShare(bound, m_stage.largeEntries);
-                if (share > 0) {
-                    const auto waitStart = std::chrono::steady_clock::now();
-                    m_stage.largeEntries.take(share, m_stage.control);
-                    work.memoryShare = share;
-                    work.memoryWaitSeconds = secondsSince(waitStart);
-                }
-            };
             const auto start = std::chrono::steady_clock::now();
-            // Entries that generate on threads of their own take a slot while they do: the cores
-            // go to the few biggest first (they come first), and none trails at the end the way
-            // it does sharing the cores with every other big entry in flight.
-            const bool big =
-                m_in.settings.bigEntriesAtOnce > 0 && generatesOnThreads(m_ga, m_gb, m_in.settings.primitives);
-            if (big)
-                m_stage.bigGenerations.take(1, m_stage.control);
-            const bool othersWait = m_pairCount > kPairsPerChunk;
-            PrimitiveOptions options = m_in.settings.primitives;
-            if (othersWait)
-                options.parallelCandidates = std::min(options.parallelCandidates, kSharedEntryParallelCandidates);
-            EntryPrimitives primitives;
-            try {
-                primitives = generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, options, takeShare);
-                const BvhBuild build = treeFor(primitives.primitives.size(), m_pairCount);
-                work.bvh.emplace(std::move(primitives.primitives), build,
-                                 othersWait ? kSharedEntryParallelPrimitives : PrimitiveBvh::kParallelAbove);
-            } catch (...) {
-                if (work.memoryShare > 0)
-                    m_stage.largeEntries.give(work.memoryShare);
-                if (big)
-                    m_stage.bigGenerations.give(1);
-                throw;
-            }
-            if (big)
-                m_stage.bigGenerations.give(1);
-            work.counts = std::move(primitives);
-            if (m_in.settings.solidCores) {
-                work.shortcuts.root = work.bvh->empty() ? nullptr : &work.bvh->nodes().front();
-                work.shortcuts.core = obstacleCore(m_ga.core, m_gb.core, m_entry.relativeRotation);
-            }
+            build(work);
             work.generationSeconds = secondsSince(start);
             generationSeconds += work.generationSeconds;
         });
-        m_executor = m_stage.executors.take();
-        m_executor->bind(*work.bvh);
+        m_executor->bind(work);
         if (m_in.settings.solidCores)
             m_plan.shortcuts = &work.shortcuts;
+    }
+
+    // Chunks are taken in order, an entry's together, so every chunk of an entry holding a share
+    // of a budget is already on a worker that needs nothing more: the waits always end.
+    void build(EntryWork& work)
+    {
+        // The memory share is taken once generation knows how many primitives it will build.
+        const auto takeShare = [&](std::size_t bound) {
+            const double share = memoryShare(bound, m_stage.largeEntries);
+            if (share > 0) {
+                const auto waitStart = std::chrono::steady_clock::now();
+                m_stage.largeEntries.take(share, m_stage.control);
+                work.memoryShare = share;
+                work.memoryWaitSeconds += secondsSince(waitStart);
+            }
+        };
+        // Entries that generate on threads of their own take a slot while they do: the cores go
+        // to the few biggest first (they come first), and none trails at the end the way it does
+        // sharing the cores with every other big entry in flight.
+        const bool big = m_in.settings.bigEntriesAtOnce > 0 && generatesOnThreads(m_ga, m_gb, m_in.settings.primitives);
+        if (big)
+            m_stage.bigGenerations.take(1, m_stage.control);
+        const bool othersWait = m_pairCount > kPairsPerChunk;
+        PrimitiveOptions options = m_in.settings.primitives;
+        if (othersWait)
+            options.parallelCandidates = std::min(options.parallelCandidates, kSharedEntryParallelCandidates);
+        const std::size_t parallelAbove = othersWait ? kSharedEntryParallelPrimitives : PrimitiveBvh::kParallelAbove;
+        try {
+            std::optional<EntryFeaturePairs> pairs = findFeaturePairs(m_ga, m_gb, m_entry.relativeRotation, options);
+            if (!pairs) {
+                EntryPrimitives primitives =
+                    generatePrimitives(m_ga, m_gb, m_entry.relativeRotation, options, takeShare);
+                work.counts = primitives;
+                const BvhBuild tree = treeFor(primitives.primitives.size(), m_pairCount);
+                work.bvh.emplace(std::move(primitives.primitives), tree, parallelAbove);
+            } else {
+                work.counts = *pairs;
+                const BvhBuild tree = treeFor(pairs->size(), m_pairCount);
+                if (!(tree == BvhBuild::Morton && pairs->size() >= m_in.settings.deviceTreesAbove &&
+                      buildOnDevice(work, *pairs, options))) {
+                    takeShare(pairs->size());
+                    work.bvh.emplace(assemblePrimitives(m_ga, m_gb, std::move(*pairs), options).primitives, tree,
+                                     parallelAbove);
+                }
+            }
+        } catch (...) {
+            if (work.memoryShare > 0)
+                m_stage.largeEntries.give(work.memoryShare);
+            if (work.deviceMemoryShare > 0)
+                m_stage.deviceTrees.give(work.deviceMemoryShare);
+            if (big)
+                m_stage.bigGenerations.give(1);
+            throw;
+        }
+        if (big)
+            m_stage.bigGenerations.give(1);
+        if (m_in.settings.solidCores) {
+            work.shortcuts.root = work.device         ? &work.device->root()
+                                  : work.bvh->empty() ? nullptr
+                                                      : &work.bvh->nodes().front();
+            work.shortcuts.core = obstacleCore(m_ga.core, m_gb.core, m_entry.relativeRotation);
+        }
+    }
+
+    // The entry's primitives and tree built on the device (CUDA backend) within its share of
+    // the device's memory; false where this executor or the device cannot (the host builds them).
+    bool buildOnDevice(EntryWork& work, EntryFeaturePairs& pairs, const PrimitiveOptions& options)
+    {
+        const double share = double(pairs.size()) * kDeviceBytesPerPrimitive + kDeviceBytesPerTree;
+        if (!(share <= m_stage.deviceTrees.size()))
+            return false;
+        const auto waitStart = std::chrono::steady_clock::now();
+        m_stage.deviceTrees.take(share, m_stage.control);
+        work.memoryWaitSeconds += secondsSince(waitStart);
+        std::string problem;
+        work.device = m_executor->buildTree(m_ga, m_gb, pairs, problem);
+        if (!work.device) {
+            m_stage.deviceTrees.give(share);
+            m_stage.noteTreeRefused(problem);
+            return false;
+        }
+        work.deviceMemoryShare = share;
+        work.a = &m_ga;
+        work.b = &m_gb;
+        work.options = options;
+        work.pairs = std::move(pairs);
+        return true;
     }
 
     void flush()
@@ -394,7 +493,7 @@ private:
         stats.raysByCore += m_raysByCore;
         stats.raysByBounds += m_plan.missedBounds + m_raysByBounds;
         if (lastChunk && m_work.counts) {
-            const EntryPrimitives& counts = *m_work.counts;
+            const EntryCounts& counts = *m_work.counts;
             if (m_work.generationSeconds > stats.longestEntrySeconds) {
                 stats.longestEntrySeconds = m_work.generationSeconds;
                 stats.longestEntryPrimitives = counts.kept.total();
@@ -405,9 +504,11 @@ private:
             stats.primitivesKept += counts.kept;
             stats.tiedFacePairs += counts.tiedFacePairs;
             stats.coverPrimitives += counts.coverPrimitives;
-            m_work.bvh.reset();
+            m_work.release();
             if (m_work.memoryShare > 0)
                 m_stage.largeEntries.give(m_work.memoryShare);
+            if (m_work.deviceMemoryShare > 0)
+                m_stage.deviceTrees.give(m_work.deviceMemoryShare);
         }
     }
 
@@ -469,6 +570,7 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
                 } catch (...) {
                     stage.largeEntries.abandon();  // an entry this chunk held may never finish now
                     stage.bigGenerations.abandon();
+                    stage.deviceTrees.abandon();
                     throw;
                 }
                 const std::size_t finished = ++done;
@@ -480,12 +582,18 @@ std::string sampleAllPairs(const SamplingInputs& inputs, Backend backend, Blocki
     const GpuTimes gpuTimes = stage.executors.times();
     stats.gpuSecondsTransfer = gpuTimes.transferSeconds;
     stats.gpuSecondsKernels = gpuTimes.kernelSeconds;
+    stats.gpuSecondsGeneration = gpuTimes.generationSeconds;
+    stats.gpuTrees = gpuTimes.treesBuilt;
+    stats.gpuTreePrimitives = gpuTimes.primitivesBuilt;
     stats.gpuRays = gpuTimes.rays;
     stats.gpuBatchesBeforeCopying = gpuTimes.batchesBeforeCopying;
-    if (gpuTimes.batchesOnCpu == 0)
-        return {};
-    return std::to_string(gpuTimes.batchesOnCpu) + " ray batches answered on the CPU (" + stage.executors.problem() +
-           ")";
+    std::string notice;
+    if (stage.treesRefused > 0)
+        notice = std::to_string(stage.treesRefused) + " trees built on the CPU (" + stage.treeProblem + ")";
+    if (gpuTimes.batchesOnCpu > 0)
+        notice += (notice.empty() ? "" : "; ") + std::to_string(gpuTimes.batchesOnCpu) +
+                  " ray batches answered on the CPU (" + stage.executors.problem() + ")";
+    return notice;
 }
 
 }  // namespace unbolt::gpu

@@ -1,6 +1,8 @@
 // The primitive BVH (see primitive_bvh.h).
 #include "unbolt/gpu/primitive_bvh.h"
 
+#include "unbolt/gpu/radix_tree.h"
+
 #include "unbolt/gpu/thread_pool.h"
 
 #include <algorithm>
@@ -13,49 +15,12 @@
 namespace unbolt::gpu {
 namespace {
 
-constexpr std::uint32_t kLeafSize = 4;
+constexpr std::uint32_t kLeafSize = kBvhLeafSize;
 constexpr int kBins = 16;
 
-// Single-precision bounds, rounded outward: the tree is built on boxes of a third the size, and a
-// box that only grows can never lose a hit. The tree's shape only changes how fast a ray is
-// answered, never the answer.
-float below(double x)
-{
-    const float f = float(x);
-    return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float above(double x)
-{
-    const float f = float(x);
-    return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
-
-struct Box {
-    float lo[3], hi[3];
-
-    static Box empty()
-    {
-        Box b;
-        for (int k = 0; k < 3; ++k) {
-            b.lo[k] = std::numeric_limits<float>::infinity();
-            b.hi[k] = -std::numeric_limits<float>::infinity();
-        }
-        return b;
-    }
-    void grow(const Box& o)
-    {
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], o.lo[k]);
-            hi[k] = std::max(hi[k], o.hi[k]);
-        }
-    }
-    void grow(const float p[3])
-    {
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], p[k]);
-            hi[k] = std::max(hi[k], p[k]);
-        }
-    }
+// The tree is built on single-precision boxes rounded outward (radix_tree.h), a third the size.
+struct Box : FloatBox {
+    static Box empty() { return {FloatBox::empty()}; }
     double halfArea() const
     {
         const double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
@@ -76,7 +41,7 @@ struct BuildItem {
     std::uint32_t index;
 
     // Twice the centre (only ever compared).
-    float centre(int axis) const { return box.lo[axis] + box.hi[axis]; }
+    float centre(int axis) const { return box.centre(axis); }
     void centre(float c[3]) const
     {
         for (int k = 0; k < 3; ++k)
@@ -195,28 +160,6 @@ std::pair<Range, Range> split(LargeVector<BuildItem>& items, const Range& range)
                          return x.centre(axis) != y.centre(axis) ? x.centre(axis) < y.centre(axis) : x.index < y.index;
                      });
     return {measured(items, range.begin, middle), measured(items, middle, range.end)};
-}
-
-PackedPrimitive packed(const CSpacePrimitive& source)
-{
-    PackedPrimitive p;
-    for (int c = 0; c < 4; ++c)
-        for (int k = 0; k < 3; ++k)
-            p.corners[c][k] = source.corners[std::size_t(c)][k];
-    for (int k = 0; k < 3; ++k)
-        p.normal[k] = source.normal[k];
-    p.cornerCount = std::uint8_t(source.cornerCount());
-    p.twoSided = source.twoSided ? 1 : 0;
-    return p;
-}
-
-// A node's box: the items' single-precision bounds grown by `pad` in double precision.
-void setNodeBox(PrimitiveBvhNode& node, const Box& box, double pad)
-{
-    for (int k = 0; k < 3; ++k) {
-        node.lo[k] = double(box.lo[k]) - pad;
-        node.hi[k] = double(box.hi[k]) + pad;
-    }
 }
 
 // A tree of more primitives than BvhThreading::parallelAbove is built on threads of its own: the
@@ -348,18 +291,6 @@ void buildSurfaceAreaTree(LargeVector<BuildItem>& items, const Range& root, doub
     buildTree(nodes, root, plan, grow, [](LargeVector<PrimitiveBvhNode>&, std::size_t) {});
 }
 
-// Bits 0, 3, 6, … of the result are those of x (21 bits).
-std::uint64_t spreadBits(std::uint64_t x)
-{
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffULL;
-    x = (x | x << 16) & 0x1f0000ff0000ffULL;
-    x = (x | x << 8) & 0x100f00f00f00f00fULL;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-    x = (x | x << 2) & 0x1249249249249249ULL;
-    return x;
-}
-
 using MortonKey = std::pair<std::uint64_t, std::uint32_t>;  // (code, item)
 
 // Sorts keys by code, ties in item order: what std::sort of the pairs gives, since items come
@@ -409,9 +340,10 @@ struct KeyRange {
 };
 
 // The tree of items sorted along a Morton curve through their centres: each node splits where
-// the highest bit of its codes changes (or at the middle where they are all equal), and boxes
-// are gathered bottom-up. Linear work after the sort, where surface-area splits take a pass
-// over the items per level.
+// the highest bit of its codes changes (or, where they are all equal, where the highest bit of
+// their positions does), and boxes are gathered bottom-up: the radix tree of radix_tree.h, which
+// the CUDA backend builds node by node. Linear work after the sort, where surface-area splits
+// take a pass over the items per level.
 void buildMortonTree(LargeVector<BuildItem>& items, const Range& root, double pad, const BuildPlan& plan,
                      LargeVector<PrimitiveBvhNode>& nodes)
 {
@@ -419,16 +351,7 @@ void buildMortonTree(LargeVector<BuildItem>& items, const Range& root, double pa
     LargeVector<MortonKey> keys(n);
     plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            float c[3];
-            items[i].centre(c);
-            std::uint64_t code = 0;
-            for (int k = 0; k < 3; ++k) {
-                const float extent = root.centres.hi[k] - root.centres.lo[k];
-                const double unit = extent > 0 ? double(c[k] - root.centres.lo[k]) / double(extent) : 0.0;
-                const double cell = (unit > 0 ? std::min(unit, 1.0) : 0.0) * double((1u << 21) - 1);  // NaN: 0
-                code |= spreadBits(std::uint64_t(cell)) << k;
-            }
-            keys[i] = {code, std::uint32_t(i)};
+            keys[i] = {mortonCode(items[i].box, root.centres), std::uint32_t(i)};
         }
     });
     sortByCode(keys, plan);
@@ -442,7 +365,7 @@ void buildMortonTree(LargeVector<BuildItem>& items, const Range& root, double pa
     }
     const auto split = [&](const KeyRange& range) {
         const std::uint64_t first = keys[range.begin].first, last = keys[range.end - 1].first;
-        std::uint32_t middle = range.begin + range.size() / 2;
+        std::uint32_t middle = equalCodesSplit(range.begin, range.end);
         if (first != last) {
             const std::uint64_t bit = std::uint64_t(1) << (63 - std::countl_zero(first ^ last));
             middle = std::uint32_t(std::partition_point(keys.begin() + range.begin, keys.begin() + range.end,
@@ -465,11 +388,7 @@ void buildMortonTree(LargeVector<BuildItem>& items, const Range& root, double pa
             PrimitiveBvhNode& node = into[i];
             if (node.count > 0)
                 continue;
-            const PrimitiveBvhNode &left = into[node.first], &right = into[node.first + 1];
-            for (int k = 0; k < 3; ++k) {
-                node.lo[k] = std::min(left.lo[k], right.lo[k]);
-                node.hi[k] = std::max(left.hi[k], right.hi[k]);
-            }
+            mergeNodeBoxes(node, into[node.first], into[node.first + 1]);
         }
     };
     buildTree(nodes, KeyRange{0, n}, plan, grow, innerBoxes);
@@ -495,6 +414,19 @@ Range measuredAll(const LargeVector<BuildItem>& items, const BuildPlan& plan)
 
 }  // namespace
 
+PackedPrimitive packedPrimitive(const CSpacePrimitive& source)
+{
+    PackedPrimitive p;
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 3; ++k)
+            p.corners[c][k] = source.corners[std::size_t(c)][k];
+    for (int k = 0; k < 3; ++k)
+        p.normal[k] = source.normal[k];
+    p.cornerCount = std::uint8_t(source.cornerCount());
+    p.twoSided = source.twoSided ? 1 : 0;
+    return p;
+}
+
 PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild build, std::size_t parallelAbove)
 {
     const std::size_t n = primitives.size();
@@ -506,24 +438,10 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
     plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
         double& scale = scales[begin / kItemsPerChunk];
         for (std::size_t i = begin; i < end; ++i) {
-            const CSpacePrimitive& p = primitives[i];
-            Eigen::Vector3d lo = p.corners[0], hi = p.corners[0];
-            for (int c = 1; c < p.cornerCount(); ++c) {
-                lo = lo.cwiseMin(p.corners[std::size_t(c)]);
-                hi = hi.cwiseMax(p.corners[std::size_t(c)]);
-            }
-            BuildItem& item = items[i];
-            item.index = std::uint32_t(i);
-            for (int k = 0; k < 3; ++k) {
-                item.box.lo[k] = below(lo[k]);
-                item.box.hi[k] = above(hi[k]);
-                scale = std::max({scale, std::abs(lo[k]), std::abs(hi[k])});
-            }
+            items[i] = {{primitiveBox(packedPrimitive(primitives[i]), scale)}, std::uint32_t(i)};
         }
     });
-    // Boxes grow by a hair more so that rounding in the slab test can never lose a hit.
-    const double scale = *std::max_element(scales.begin(), scales.end());
-    const double pad = 1e-12 * std::max(scale, 1e-300);
+    const double pad = boxPad(*std::max_element(scales.begin(), scales.end()));
 
     const Range root = measuredAll(items, plan);
     m_nodes.reserve(n + 2);  // surface-area splits leave about 0.65 nodes per primitive
@@ -536,7 +454,7 @@ PrimitiveBvh::PrimitiveBvh(LargeVector<CSpacePrimitive> primitives, BvhBuild bui
     m_primitives.resize(n);
     plan.forEachChunk(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
-            m_primitives[i] = packed(primitives[items[i].index]);
+            m_primitives[i] = packedPrimitive(primitives[items[i].index]);
     });
 }
 

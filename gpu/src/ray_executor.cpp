@@ -17,11 +17,11 @@ void castOnCpu(const PrimitiveBvh& bvh, const RayPlan& plan, RayAnswers& answers
 
 class CpuRayExecutor : public RayExecutor {
 public:
-    void bind(const PrimitiveBvh& bvh) override { m_bvh = &bvh; }
-    void cast(const RayPlan& plan, RayAnswers& answers) override { castOnCpu(*m_bvh, plan, answers); }
+    void bind(const EntryTree& tree) override { m_tree = &tree; }
+    void cast(const RayPlan& plan, RayAnswers& answers) override { castOnCpu(m_tree->hostTree(), plan, answers); }
 
 private:
-    const PrimitiveBvh* m_bvh = nullptr;
+    const EntryTree* m_tree = nullptr;
 };
 
 #ifdef UNBOLT_HAVE_CUDA
@@ -29,6 +29,26 @@ private:
 // about 0.8 µs a ray through an entry's tree on one host core, about 4 GB/s a stream for
 // pageable copies while every stream copies (H100 and H200 hosts, the engine example).
 constexpr double kBytesPerCpuRay = 3200;
+
+// A tree built on the device by one executor, bound by any.
+class CudaDeviceTree : public DeviceTree {
+public:
+    explicit CudaDeviceTree(cuda::DeviceTree* tree) : m_tree(tree), m_root(cuda::deviceTreeRoot(tree)) {}
+    ~CudaDeviceTree() override { cuda::destroyDeviceTree(m_tree); }
+    const PrimitiveBvhNode& root() const override { return m_root; }
+    std::size_t size() const override { return cuda::deviceTreePrimitives(m_tree); }
+    cuda::DeviceTree* tree() const { return m_tree; }
+
+private:
+    cuda::DeviceTree* m_tree;
+    PrimitiveBvhNode m_root;
+};
+
+template <typename T>
+cuda::HostSpan hostSpan(const std::vector<T>& values)
+{
+    return {values.data(), values.size() * sizeof(T)};
+}
 
 class CudaRayExecutor : public RayExecutor {
 public:
@@ -38,15 +58,52 @@ public:
     }
     ~CudaRayExecutor() override { cuda::destroyRayContext(m_context); }
 
-    // The tree is copied when the first batch that should go to the device comes.
-    void bind(const PrimitiveBvh& bvh) override
+    std::unique_ptr<DeviceTree> buildTree(const PreparedGeometry& a, const PreparedGeometry& b,
+                                          const EntryFeaturePairs& pairs, std::string& problem) override
     {
-        if (&bvh == m_bvh)
+        if (!m_context) {
+            problem = m_problem;
+            return nullptr;
+        }
+        cuda::TreeSource source;
+        source.aVertices = hostSpan(a.mesh.vertices);
+        source.bVertices = hostSpan(pairs.bVertices);
+        source.aTriangles = hostSpan(a.mesh.triangles);
+        source.bTriangles = hostSpan(b.mesh.triangles);
+        source.aNormals = hostSpan(a.faceNormals);
+        source.bNormals = hostSpan(pairs.bNormals);
+        source.aEdges = hostSpan(pairs.aEdges);
+        source.bEdges = hostSpan(pairs.bEdges);
+        for (const auto& chunks : pairs.pairs)
+            for (const LargeVector<FeaturePair>& chunk : chunks)
+                source.pairChunks.push_back({chunk.data(), chunk.size() * sizeof(FeaturePair)});
+        source.faceVertexCount = pairs.pairCount(PrimitiveKind::FaceVertex);
+        source.vertexFaceCount = pairs.pairCount(PrimitiveKind::VertexFace);
+        source.edgeEdgeCount = pairs.pairCount(PrimitiveKind::EdgeEdge);
+        LargeVector<PackedPrimitive> covers(pairs.covers.size());
+        for (std::size_t i = 0; i < covers.size(); ++i)
+            covers[i] = packedPrimitive(pairs.covers[i]);
+        source.covers = {covers.data(), covers.size() * sizeof(PackedPrimitive)};
+        source.coverCount = covers.size();
+        cuda::DeviceTree* tree = cuda::buildDeviceTree(m_context, source, problem);
+        return tree ? std::make_unique<CudaDeviceTree>(tree) : nullptr;
+    }
+
+    // A host tree is copied when the first batch that should go to the device comes; a device
+    // tree is bound as it is.
+    void bind(const EntryTree& tree) override
+    {
+        if (&tree == m_tree)
             return;  // the next chunk of the same entry: still bound, or still answered on the CPU
-        m_bvh = &bvh;
+        m_tree = &tree;
         m_bound = false;
         m_failed = false;
         m_cpuRays = 0;
+        const auto* device = static_cast<const CudaDeviceTree*>(tree.deviceTree());
+        if (device && m_context) {
+            cuda::bindDeviceTree(m_context, device->tree());
+            m_bound = true;
+        }
     }
     void cast(const RayPlan& plan, RayAnswers& answers) override
     {
@@ -54,13 +111,14 @@ public:
         if (!m_bound && !m_failed && m_cpuBeforeCopying && (m_cpuRays + rays) * kBytesPerCpuRay < treeBytes()) {
             m_cpuRays += rays;  // ski rental: the CPU until its rays would have paid for the copy
             ++m_batchesBeforeCopying;
-            castOnCpu(*m_bvh, plan, answers);
+            castOnCpu(m_tree->hostTree(), plan, answers);
             return;
         }
         std::string problem;
         if (!m_bound && !m_failed) {
-            m_bound = m_context && cuda::bindBvh(m_context, m_bvh->nodes().data(), m_bvh->nodes().size(),
-                                                 m_bvh->primitives().data(), m_bvh->primitives().size(), problem);
+            const PrimitiveBvh& bvh = m_tree->hostTree();
+            m_bound = m_context && cuda::bindBvh(m_context, bvh.nodes().data(), bvh.nodes().size(),
+                                                 bvh.primitives().data(), bvh.primitives().size(), problem);
             m_failed = !m_bound;
         }
         answers.rays.resize(plan.size());
@@ -73,7 +131,7 @@ public:
             return;
         note(problem);
         ++m_batchesOnCpu;
-        castOnCpu(*m_bvh, plan, answers);
+        castOnCpu(m_tree->hostTree(), plan, answers);
     }
     GpuTimes times() const override
     {
@@ -84,6 +142,9 @@ public:
             t.kernelSeconds = r.kernelSeconds;
             t.rays = r.rays;
             t.coneSamples = r.coneSamples;
+            t.generationSeconds = r.generationSeconds;
+            t.treesBuilt = r.treesBuilt;
+            t.primitivesBuilt = r.primitivesBuilt;
         }
         t.batchesOnCpu = m_batchesOnCpu;
         t.batchesBeforeCopying = m_batchesBeforeCopying;
@@ -100,13 +161,14 @@ private:
 
     double treeBytes() const
     {
-        return double(m_bvh->nodes().size() * sizeof(PrimitiveBvhNode) +
-                      m_bvh->primitives().size() * sizeof(PackedPrimitive));
+        const PrimitiveBvh& bvh = m_tree->hostTree();
+        return double(bvh.nodes().size() * sizeof(PrimitiveBvhNode) +
+                      bvh.primitives().size() * sizeof(PackedPrimitive));
     }
 
     bool m_cpuBeforeCopying;
     cuda::RayContext* m_context = nullptr;
-    const PrimitiveBvh* m_bvh = nullptr;
+    const EntryTree* m_tree = nullptr;
     bool m_bound = false;   // the tree is on the device
     bool m_failed = false;  // copying it failed: every batch goes to the CPU
     double m_cpuRays = 0;   // rays and cone samples of the tree answered on the CPU so far
@@ -117,6 +179,13 @@ private:
 
 }  // namespace
 
+std::unique_ptr<DeviceTree> RayExecutor::buildTree(const PreparedGeometry&, const PreparedGeometry&,
+                                                   const EntryFeaturePairs&, std::string& problem)
+{
+    problem = "trees are built on the host";
+    return nullptr;
+}
+
 GpuTimes& GpuTimes::operator+=(const GpuTimes& o)
 {
     transferSeconds += o.transferSeconds;
@@ -125,6 +194,9 @@ GpuTimes& GpuTimes::operator+=(const GpuTimes& o)
     coneSamples += o.coneSamples;
     batchesOnCpu += o.batchesOnCpu;
     batchesBeforeCopying += o.batchesBeforeCopying;
+    generationSeconds += o.generationSeconds;
+    treesBuilt += o.treesBuilt;
+    primitivesBuilt += o.primitivesBuilt;
     return *this;
 }
 

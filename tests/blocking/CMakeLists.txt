@@ -28,6 +28,8 @@ target_sources(unbolt_blocking_tests PRIVATE coplanar_grouping_test.cpp)
 target_sources(unbolt_blocking_tests PRIVATE solid_core_test.cpp)
 # Both ways of building the primitive BVH against a scan of every primitive.
 target_sources(unbolt_blocking_tests PRIVATE primitive_bvh_test.cpp)
+# The Morton tree built node by node as on the device, and primitives assembled from feature pairs.
+target_sources(unbolt_blocking_tests PRIVATE radix_tree_test.cpp)
 # Geometries already eroded at import: taken as they are, and rebuilt from their reports.
 target_sources(unbolt_blocking_tests PRIVATE already_eroded_test.cpp)
 # The benchmarks' scene files (bench/blocking_snapshot.cpp) written and read back.

@@ -44,6 +44,10 @@ struct BlockingSettings {
     // How many entries generate on threads of their own at once (PrimitiveOptions::
     // parallelCandidates); 0: no limit.
     int bigEntriesAtOnce = 4;
+    // CUDA backend: entries whose trees are built in Morton order (few rays for their
+    // primitives) and that have at least this many primitives get their primitives and tree
+    // built on the card from the feature pairs the CPU finds, the same tree the CPU builds.
+    std::size_t deviceTreesAbove = std::size_t(1) << 17;
 };
 
 // Why `settings` cannot be used (one sentence), or empty when they can. preprocess() throws
@@ -94,9 +98,11 @@ struct PreprocessStatistics {
     std::size_t longestEntryPrimitives = 0;
     // Summed over worker threads: waiting for memory before building a large entry.
     double threadSecondsMemoryWait = 0;
-    // CUDA backend: copies and kernels summed over its streams, rays it answered.
-    double gpuSecondsTransfer = 0, gpuSecondsKernels = 0;
+    // CUDA backend: copies and kernels summed over its streams, rays it answered, and the
+    // entries' trees it built (their kernels and sorts in gpuSecondsGeneration).
+    double gpuSecondsTransfer = 0, gpuSecondsKernels = 0, gpuSecondsGeneration = 0;
     std::size_t gpuRays = 0;
+    std::size_t gpuTrees = 0, gpuTreePrimitives = 0;
     std::size_t gpuBatchesBeforeCopying = 0;  // answered on the CPU (BlockingSettings::cpuBeforeCopying)
     // Coverage and depth rays cast, and coverage samples settled without a cast: blocked by a
     // solid core, free outside the primitives' bounds.

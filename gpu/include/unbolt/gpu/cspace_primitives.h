@@ -5,10 +5,12 @@
 
 #include "unbolt/gpu/large_buffer.h"
 #include "unbolt/gpu/prepared_geometry.h"
+#include "unbolt/gpu/primitive_assembly.h"
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace unbolt::gpu {
@@ -47,14 +49,34 @@ struct PrimitiveOptions {
     double parallelCandidates = 2e7;
 };
 
-struct EntryPrimitives {
-    LargeVector<CSpacePrimitive> primitives;
+// What one entry's generation counted.
+struct EntryCounts {
     PrimitiveCounts candidates;  // all feature pairs (non-degenerate)
-    PrimitiveCounts kept;        // what `primitives` holds, by kind
+    PrimitiveCounts kept;        // the primitives, by kind
     // Coplanar grouping: the tied face pairs, and the cover primitives emitted for their feature
     // pairs (counted in `kept` too).
     std::size_t tiedFacePairs = 0;
     std::size_t coverPrimitives = 0;
+};
+
+struct EntryPrimitives : EntryCounts {
+    LargeVector<CSpacePrimitive> primitives;
+};
+
+// One entry's kept feature pairs before their primitives are built (primitive_assembly.h): what
+// the filtered generation finds on the CPU, and what the CUDA backend builds the primitives and
+// their tree from on the card.
+struct EntryFeaturePairs : EntryCounts {
+    // FV, VF and EE pairs (PrimitiveKind order), each kind in chunks of loop order.
+    std::array<std::vector<LargeVector<FeaturePair>>, 3> pairs;
+    LargeVector<CSpacePrimitive> covers;  // the tie covers, built on the CPU, after the pairs
+    // B in A's frame, and the edges' ends (AssemblyArrays).
+    std::vector<Eigen::Vector3d> bVertices, bNormals;
+    std::vector<std::uint32_t> aEdges, bEdges;
+    std::size_t pairCount(PrimitiveKind kind) const;
+    std::size_t size() const { return kept.total(); }
+    // The arrays primitives are assembled from (A's own and B's triangles from the geometries).
+    AssemblyArrays arrays(const PreparedGeometry& a, const PreparedGeometry& b) const;
 };
 
 // All feature pairs of the entry of A and B (FV, VF and EE candidates): roughly what its
@@ -68,6 +90,17 @@ bool generatesOnThreads(const PreparedGeometry& a, const PreparedGeometry& b, co
 // Told how many primitives generation will build at most, once the kept feature pairs are
 // known and before the primitives are stored: a caller may wait there for the memory they need.
 using PrimitiveBoundCallback = std::function<void(std::size_t primitives)>;
+
+// The kept feature pairs of C_K = K·G_B ⊖ G_A, or nothing where the filtered generation does
+// not apply (filter off, a tolerance the Gauss-map index does not cover, K not orthogonal) and
+// only generatePrimitives() makes the primitives.
+std::optional<EntryFeaturePairs> findFeaturePairs(const PreparedGeometry& a, const PreparedGeometry& b,
+                                                  const Eigen::Matrix3d& k, const PrimitiveOptions& options = {});
+
+// The primitives of found feature pairs, in generation order (on threads of their own where
+// generation ran on them).
+EntryPrimitives assemblePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, EntryFeaturePairs pairs,
+                                   const PrimitiveOptions& options = {});
 
 // The primitives of C_K = K·G_B ⊖ G_A (A moving, B static) in A's local frame.
 EntryPrimitives generatePrimitives(const PreparedGeometry& a, const PreparedGeometry& b, const Eigen::Matrix3d& k,

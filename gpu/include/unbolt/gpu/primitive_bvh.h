@@ -17,6 +17,9 @@ namespace unbolt::gpu {
 // better choice where an entry's rays are few for its primitives (one pair of big parts).
 enum class BvhBuild : std::uint8_t { SurfaceArea, Morton };
 
+// A primitive as the tree keeps it (and the CUDA backend copies it).
+PackedPrimitive packedPrimitive(const CSpacePrimitive& primitive);
+
 class PrimitiveBvh {
 public:
     // Trees of more primitives than this are built on threads of their own, in subtrees cut by
