@@ -147,7 +147,10 @@ GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double 
     // (it absorbs the most modelling overlap), the part itself, then its inward simplification by
     // the largest step, which removes that detail and adds at most its bound to the deviation.
     const double simplification = steps.front();
-    std::optional<std::optional<TriangleMesh>> simplified;  // made once, when first needed
+    // The simplification, made the first time the part's own offset folds (none when it cannot
+    // be made).
+    bool simplifiedTried = false;
+    std::optional<TriangleMesh> simplified;
     for (const double e : steps) {
         prepared = prepareEroded(mesh, mesh, e);
         if (prepared.erosion.status == ErosionStatus::Eroded) {
@@ -161,11 +164,13 @@ GeometryReport erodeGeometry(const Scene& scene, std::uint32_t geometry, double 
         }
         report.thin = report.thin || prepared.erosion.thinnerThanTwoEpsilon;
         report.problem = prepared.erosion.problem;
-        if (!simplified)
+        if (!simplifiedTried) {
             simplified = erosionInput(mesh, simplification);
-        if (!*simplified)
+            simplifiedTried = true;
+        }
+        if (!simplified)
             continue;
-        PreparedGeometry fallback = prepareEroded(mesh, **simplified, e);
+        PreparedGeometry fallback = prepareEroded(mesh, *simplified, e);
         if (fallback.erosion.status == ErosionStatus::Eroded) {
             prepared = std::move(fallback);
             report.epsilon = e;
